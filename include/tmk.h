@@ -1,0 +1,173 @@
+/* tmk.h -- the whole public API of tmk: cubic curves in matrix form over structure-of-arrays batches. */
+#ifndef TMK_H
+#define TMK_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(_WIN32) && defined(TMK_BUILDING_DLL)
+#define TMK_API __declspec(dllexport)
+#elif defined(__GNUC__)
+#define TMK_API __attribute__((visibility("default")))
+#else
+#define TMK_API
+#endif
+
+#define TMK_VERSION_MAJOR 0
+#define TMK_VERSION_MINOR 1
+#define TMK_VERSION_PATCH 0
+/* The version as one number, MAJOR * 10000 + MINOR * 100 + PATCH, for compile-time checks. */
+#define TMK_VERSION (TMK_VERSION_MAJOR * 10000 + TMK_VERSION_MINOR * 100 + TMK_VERSION_PATCH)
+
+/* The version of the library actually linked, as "MAJOR.MINOR.PATCH"; never NULL. */
+TMK_API const char *tmk_version(void);
+
+/*
+ * Overview
+ * --------
+ * A cubic segment is value(t) = [t^3 t^2 t 1] * M * [k0 k1 k2 k3]^T. Every curve type is just its
+ * 4x4 matrix M (a tmk_basis); the knots come as four arrays (structure of arrays), so sample i
+ * uses knots k[0][i] .. k[3][i] and parameter t[i].
+ *
+ * Argument checks (every evaluation function), in this order:
+ *   1. n == 0 returns TMK_OK whatever the pointers (batched: also nchannels == 0).
+ *   2. A NULL pointer that would be used returns TMK_ERR_NULL (batched: the basis, t, channels and
+ *      out arrays first; the per-channel pointers after step 3, since the channel arrays can only
+ *      be read once nchannels is known to be sane).
+ *   3. A count whose byte size would overflow (n > PTRDIFF_MAX / sizeof(element), and for batched
+ *      nchannels > PTRDIFF_MAX / sizeof(tmk_knots_f32)) returns TMK_ERR_SIZE.
+ *   4. Overlaps return TMK_ERR_OVERLAP. An output may be exactly the same array as one of its own
+ *      inputs (in place): for direct and table calls, out may equal t or a knot array; for batched
+ *      calls, out[c] may equal one of channel c's own knot arrays. Every other overlap -- partial,
+ *      or (batched) with t, with another channel's inputs, or with another output, exact or
+ *      partial -- is refused.
+ *   5. A dispatched call (everything but tmk_eval_reference_f32) returns TMK_ERR_UNSUPPORTED when
+ *      TMK_ISA named an ISA that cannot run here and no tmk_isa_select has succeeded since.
+ * A refused call writes nothing. Any alignment works; nothing is written outside out[0..n).
+ * Evaluation calls never allocate, lock or print, and are safe to call from many threads at once.
+ *
+ * Accuracy contract (float32, every path but the table, every ISA), in the default floating-point
+ * environment (round to nearest, no flush-to-zero), for inputs whose terms |t|^(3-r) |M_rj| |k_j|
+ * all stay below FLT_MAX/64, where exact is the exact value for the given float inputs and the
+ * double basis entries:
+ *     |out - exact| <= 2^-20 * sum_j |k_j| sum_r |t|^(3-r) |M_rj| + 2^-140.
+ * Table, for t in [0,1], with E = tmk_lut_weight_error(lut):
+ *     |out - exact| <= E * sum_j |k_j| + 2^-19 * sum_j |k_j| sum_r |M_rj| + 2^-140.
+ * Non-finite inputs: NaN in t, or in a knot whose column of M is not all zero, gives NaN on every
+ * path. +-Inf inputs and inputs past the range above may give any value, +-Inf or NaN, but never a
+ * crash, a trap or an access outside the arrays.
+ *
+ * Bit-for-bit agreement: every ISA of one fusedness runs the same operations in the same order,
+ * so scalar and sse2 (separate multiply and add) agree with each other bit for bit, and avx2,
+ * avx512 and neon (fused multiply-add) agree with each other bit for bit. Batched results equal
+ * direct results bit for bit on the same ISA.
+ */
+
+typedef enum tmk_status {
+    TMK_OK = 0,
+    TMK_ERR_NULL = 1,        /* a required pointer is NULL while there is work to do */
+    TMK_ERR_SIZE = 2,        /* a count or table size is out of range */
+    TMK_ERR_OVERLAP = 3,     /* an output partially overlaps an input or another output */
+    TMK_ERR_UNSUPPORTED = 4, /* ISA not built in, not supported by this CPU, or unknown */
+    TMK_ERR_NOMEM = 5,
+    TMK_ERR_DOMAIN = 6       /* a basis entry is NaN or infinite where a finite one is required */
+} tmk_status;
+
+/* A short English description of status; never NULL, also for unknown values. */
+TMK_API const char *tmk_status_string(tmk_status status);
+
+/* ---- Bases ----------------------------------------------------------------------------------- */
+
+/* value = [t^3 t^2 t 1] * m * [k0 k1 k2 k3]^T ; row r multiplies t^(3-r), column j knot j */
+typedef struct tmk_basis { double m[4][4]; } tmk_basis;
+
+/* Cubic Bezier: knots are the four control points; the curve runs from k0 (t=0) to k3 (t=1). */
+TMK_API tmk_basis tmk_basis_bezier(void);
+/* Catmull-Rom: the curve runs from k1 to k2; identical, bit for bit, to tmk_basis_cardinal(0.5). */
+TMK_API tmk_basis tmk_basis_catmull_rom(void);
+/* Cardinal spline with tension c in Tom Duff's convention (c = 0: straight line from k1 to k2,
+ * c = 0.5: Catmull-Rom): [[-c,2-c,c-2,c],[2c,c-3,3-2c,-c],[-c,0,c,0],[0,1,0,0]]. Any c is accepted;
+ * a non-finite c gives a non-finite basis. */
+TMK_API tmk_basis tmk_basis_cardinal(double c);
+/* Uniform cubic B-spline, 1/6 [[-1,3,-3,1],[3,-6,3,0],[-3,0,3,0],[1,4,1,0]]. */
+TMK_API tmk_basis tmk_basis_bspline(void);
+/* Cubic Hermite, knots (p0, p1, m0, m1): [[2,-2,1,1],[-3,3,-2,-1],[0,0,1,0],[1,0,0,0]]. */
+TMK_API tmk_basis tmk_basis_hermite(void);
+/* The basis of d/dt of m's curve (a quadratic: its first row is zero); applied twice it gives the
+ * second derivative. m must not be NULL. */
+TMK_API tmk_basis tmk_basis_derivative(const tmk_basis *m);
+
+/* ---- Evaluation ------------------------------------------------------------------------------ */
+
+typedef struct tmk_knots_f32 { const float *k[4]; } tmk_knots_f32; /* k[j][i]: knot j of sample i */
+
+/* The literal formula, as a yardstick: [t^3 t^2 t 1] built in float, multiplied by M rounded to
+ * float, dotted with the knots, in plain scalar code that is never vectorized nor dispatched.
+ * Arguments and statuses as in the overview (steps 1-4). */
+TMK_API tmk_status tmk_eval_reference_f32(const tmk_basis *m, const float *t, tmk_knots_f32 knots,
+                                          float *out, size_t n);
+
+/* Direct strategy: out[i] = value at t[i] with knots knots.k[j][i], computed by the active ISA's
+ * kernel. Any t is accepted (outside [0,1] the cubic extrapolates). Statuses as in the overview. */
+TMK_API tmk_status tmk_eval_f32(const tmk_basis *m, const float *t, tmk_knots_f32 knots, float *out,
+                                size_t n);
+
+/* Batched strategy: nchannels knot sets share the t array; the weights t*M are computed once per
+ * sample and applied to every channel; out[c][i] receives channel c at t[i]. channels and out are
+ * arrays of nchannels entries. Statuses as in the overview. */
+TMK_API tmk_status tmk_eval_batched_f32(const tmk_basis *m, const float *t,
+                                        const tmk_knots_f32 *channels, float *const *out,
+                                        size_t nchannels, size_t n);
+
+/* ---- Lookup table ---------------------------------------------------------------------------- */
+
+/* An immutable table of the weights t*M at t_i = i/(entries-1), i = 0 .. entries-1, computed in
+ * long double and stored once in a layout every ISA's kernel reads. Safe to share between threads. */
+typedef struct tmk_lut tmk_lut;
+
+/* Builds a table for m with 2 <= entries <= TMK_LUT_MAX_ENTRIES.
+ * Returns TMK_ERR_NULL (m or lut NULL), TMK_ERR_SIZE (entries out of range), TMK_ERR_DOMAIN (an
+ * entry of m is NaN or infinite), TMK_ERR_NOMEM, or TMK_OK. *lut = NULL on failure (when lut is
+ * not NULL). */
+#define TMK_LUT_MAX_ENTRIES ((size_t)1 << 20)
+TMK_API tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut); /* *lut = NULL on failure */
+TMK_API void tmk_lut_destroy(tmk_lut *lut);               /* NULL is fine */
+/* An upper bound E on |w_j(t) - w^_j(t)| over t in [0,1] and every j, where w^_j is the exact
+ * linear interpolation between exact rows: the interpolation error alone (rounding is covered by
+ * the accuracy contract). E <= h^2/8 * max_j max_t |w_j''(t)| with h = 1/(entries-1). NaN for NULL. */
+TMK_API double tmk_lut_weight_error(const tmk_lut *lut);  /* NaN for NULL */
+/* The number of entries lut was built with; 0 for NULL. */
+TMK_API size_t tmk_lut_entries(const tmk_lut *lut);
+/* Table strategy: t is clamped to [0,1] (+-Inf and huge values clamp; NaN gives NaN), the two rows
+ * around it are interpolated linearly and dotted with the knots. No t can index outside the table.
+ * Statuses as in the overview (lut counts as a required pointer). */
+TMK_API tmk_status tmk_eval_lut_f32(const tmk_lut *lut, const float *t, tmk_knots_f32 knots,
+                                    float *out, size_t n);
+
+/* ---- Instruction sets -------------------------------------------------------------------------- */
+
+typedef enum tmk_isa { TMK_ISA_SCALAR = 0, TMK_ISA_SSE2, TMK_ISA_AVX2, TMK_ISA_AVX512, TMK_ISA_NEON, TMK_ISA_COUNT } tmk_isa;
+
+/* The ISA that dispatched calls use now. On first use tmk picks the best available ISA, or the one
+ * the environment variable TMK_ISA names (spelled as tmk_isa_name prints it). When TMK_ISA names an
+ * unknown or unavailable ISA, this returns TMK_ISA_COUNT and every dispatched call returns
+ * TMK_ERR_UNSUPPORTED until tmk_isa_select succeeds: loud, never a silent fallback. */
+TMK_API tmk_isa tmk_isa_active(void);
+/* 1 if isa is built in AND supported by this CPU and OS, else 0 (also for out-of-range values).
+ * The scalar ISA is always available. */
+TMK_API int tmk_isa_available(tmk_isa isa);               /* built in AND supported by this CPU and OS */
+/* Makes isa the active ISA for the whole process. TMK_ERR_UNSUPPORTED (and no change) for an
+ * unavailable or out-of-range value, else TMK_OK. Thread-safe; calls already running finish on the
+ * ISA they started with. */
+TMK_API tmk_status tmk_isa_select(tmk_isa isa);
+/* "scalar" "sse2" "avx2" "avx512" "neon"; "unknown" for other values; never NULL. */
+TMK_API const char *tmk_isa_name(tmk_isa isa);            /* "scalar" "sse2" "avx2" "avx512" "neon"; never NULL */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TMK_H */

@@ -1,0 +1,65 @@
+/* vec_avx2.h -- the vector ops of body.h for AVX2 + FMA: eight float lanes, fused multiply-add. */
+#ifndef TMK_VEC_AVX2_H
+#define TMK_VEC_AVX2_H
+#if !defined(__AVX2__) || !defined(__FMA__)
+#error "vec_avx2.h needs -mavx2 -mfma"
+#endif
+#include <immintrin.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef __m256 vf;
+#define VF_LANES 8
+#define VF_FUSED 1
+#define VF_HAS_STREAM 1
+#define VF_ISA TMK_ISA_AVX2
+
+static inline vf vf_loadu(const float *p) { return _mm256_loadu_ps(p); }
+static inline void vf_storeu(float *p, vf v) { _mm256_storeu_ps(p, v); }
+/* Lanes below n; maskload/maskstore never touch (nor fault on) the lanes masked off. */
+static inline __m256i vf_mask_(size_t n)
+{
+    return _mm256_cmpgt_epi32(_mm256_set1_epi32((int)n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+}
+static inline vf vf_load_partial(const float *p, size_t n) { return _mm256_maskload_ps(p, vf_mask_(n)); }
+static inline void vf_store_partial(float *p, vf v, size_t n) { _mm256_maskstore_ps(p, vf_mask_(n), v); }
+static inline vf vf_set1(float x) { return _mm256_set1_ps(x); }
+static inline vf vf_add(vf a, vf b) { return _mm256_add_ps(a, b); }
+static inline vf vf_sub(vf a, vf b) { return _mm256_sub_ps(a, b); }
+static inline vf vf_mul(vf a, vf b) { return _mm256_mul_ps(a, b); }
+static inline vf vf_fma(vf a, vf b, vf c) { return _mm256_fmadd_ps(a, b, c); }
+/* vmaxps/vminps return the second operand when either is NaN: exactly a > b ? a : b. */
+static inline vf vf_max_sel(vf a, vf b) { return _mm256_max_ps(a, b); }
+static inline vf vf_min_sel(vf a, vf b) { return _mm256_min_ps(a, b); }
+/* Lane pairs (k, k+4) share a register: each 16-byte half of a row goes into one 128-bit lane,
+ * then a 4x4 transpose inside both lanes puts weight j of all eight samples in one vector. */
+static inline void vf_transpose4_(__m256 *a, __m256 *b, __m256 *c, __m256 *d)
+{
+    __m256 t0 = _mm256_unpacklo_ps(*a, *b), t1 = _mm256_unpacklo_ps(*c, *d);
+    __m256 t2 = _mm256_unpackhi_ps(*a, *b), t3 = _mm256_unpackhi_ps(*c, *d);
+    *a = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t1)));
+    *b = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t1)));
+    *c = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t2), _mm256_castps_pd(t3)));
+    *d = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t2), _mm256_castps_pd(t3)));
+}
+static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
+{
+    const __m256i iv = _mm256_cvttps_epi32(xf);
+    int32_t idx[8];
+    _mm256_storeu_si256((__m256i *)idx, iv);
+    for (int h = 0; h < 2; h++) {
+        __m256 v[4];
+        for (int k = 0; k < 4; k++)
+            v[k] = _mm256_insertf128_ps(
+                _mm256_castps128_ps256(_mm_load_ps(rows + (size_t)idx[k] * 8 + 4 * h)),
+                _mm_load_ps(rows + (size_t)idx[k + 4] * 8 + 4 * h), 1);
+        vf_transpose4_(&v[0], &v[1], &v[2], &v[3]);
+        for (int k = 0; k < 4; k++) r[4 * h + k] = v[k];
+    }
+    return _mm256_cvtepi32_ps(iv);
+}
+/* Non-temporal store; p must be 32-byte aligned. */
+static inline void vf_stream(float *p, vf v) { _mm256_stream_ps(p, v); }
+static inline void vf_stream_fence(void) { _mm_sfence(); }
+
+#endif

@@ -1,0 +1,71 @@
+/* vec_avx512.h -- the vector ops of body.h for AVX-512 F: sixteen float lanes, fused multiply-add. */
+#ifndef TMK_VEC_AVX512_H
+#define TMK_VEC_AVX512_H
+#if !defined(__AVX512F__) || !defined(__FMA__)
+#error "vec_avx512.h needs -mavx512f -mfma"
+#endif
+#include <immintrin.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef __m512 vf;
+#define VF_LANES 16
+#define VF_FUSED 1
+#define VF_HAS_STREAM 1
+#define VF_ISA TMK_ISA_AVX512
+
+static inline vf vf_loadu(const float *p) { return _mm512_loadu_ps(p); }
+static inline void vf_storeu(float *p, vf v) { _mm512_storeu_ps(p, v); }
+/* Masked moves suppress faults on the lanes masked off, so a tail never touches memory past n. */
+static inline __mmask16 vf_mask_(size_t n) { return (__mmask16)((1u << n) - 1u); }
+static inline vf vf_load_partial(const float *p, size_t n) { return _mm512_maskz_loadu_ps(vf_mask_(n), p); }
+static inline void vf_store_partial(float *p, vf v, size_t n) { _mm512_mask_storeu_ps(p, vf_mask_(n), v); }
+static inline vf vf_set1(float x) { return _mm512_set1_ps(x); }
+static inline vf vf_add(vf a, vf b) { return _mm512_add_ps(a, b); }
+static inline vf vf_sub(vf a, vf b) { return _mm512_sub_ps(a, b); }
+static inline vf vf_mul(vf a, vf b) { return _mm512_mul_ps(a, b); }
+static inline vf vf_fma(vf a, vf b, vf c) { return _mm512_fmadd_ps(a, b, c); }
+/* vmaxps/vminps return the second operand when either is NaN: exactly a > b ? a : b. */
+static inline vf vf_max_sel(vf a, vf b) { return _mm512_max_ps(a, b); }
+static inline vf vf_min_sel(vf a, vf b) { return _mm512_min_ps(a, b); }
+static inline void vf_transpose4_(__m512 *a, __m512 *b, __m512 *c, __m512 *d)
+{
+    __m512 t0 = _mm512_unpacklo_ps(*a, *b), t1 = _mm512_unpacklo_ps(*c, *d);
+    __m512 t2 = _mm512_unpackhi_ps(*a, *b), t3 = _mm512_unpackhi_ps(*c, *d);
+    *a = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t1)));
+    *b = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t1)));
+    *c = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t2), _mm512_castps_pd(t3)));
+    *d = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t2), _mm512_castps_pd(t3)));
+}
+/* One 32-byte load brings a sample's whole row (weights, differences); two rows share a register
+ * (samples s and s+4 in group g = 0..1 cover 8g..8g+7). After a 4x4 transpose inside each 128-bit
+ * lane, lane 0/2 hold weights and 1/3 differences, and one lane shuffle puts them in sample order. */
+static inline __m512 vf_row_pair_(const float *rows, int32_t lo, int32_t hi)
+{
+    __m256 a = _mm256_load_ps(rows + (size_t)lo * 8), b = _mm256_load_ps(rows + (size_t)hi * 8);
+    return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(a)),
+                                               _mm256_castps_pd(b), 1));
+}
+static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
+{
+    const __m512i iv = _mm512_cvttps_epi32(xf);
+    int32_t idx[16];
+    _mm512_storeu_si512((void *)idx, iv);
+    __m512 z[8];
+    for (int k = 0; k < 4; k++) {
+        z[k] = vf_row_pair_(rows, idx[k], idx[k + 4]);
+        z[k + 4] = vf_row_pair_(rows, idx[k + 8], idx[k + 12]);
+    }
+    vf_transpose4_(&z[0], &z[1], &z[2], &z[3]);
+    vf_transpose4_(&z[4], &z[5], &z[6], &z[7]);
+    for (int j = 0; j < 4; j++) {
+        r[j] = _mm512_shuffle_f32x4(z[j], z[j + 4], _MM_SHUFFLE(2, 0, 2, 0));
+        r[4 + j] = _mm512_shuffle_f32x4(z[j], z[j + 4], _MM_SHUFFLE(3, 1, 3, 1));
+    }
+    return _mm512_cvtepi32_ps(iv);
+}
+/* Non-temporal store; p must be 64-byte aligned. */
+static inline void vf_stream(float *p, vf v) { _mm512_stream_ps(p, v); }
+static inline void vf_stream_fence(void) { _mm_sfence(); }
+
+#endif

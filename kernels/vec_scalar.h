@@ -1,0 +1,35 @@
+/* vec_scalar.h -- the vector ops of body.h for one float lane, multiply and add kept separate. */
+#ifndef TMK_VEC_SCALAR_H
+#define TMK_VEC_SCALAR_H
+#include <stddef.h>
+#include <stdint.h>
+
+typedef float vf;
+#define VF_LANES 1
+#define VF_FUSED 0
+#define VF_HAS_STREAM 0
+#define VF_ISA TMK_ISA_SCALAR
+
+static inline vf vf_loadu(const float *p) { return *p; }
+static inline void vf_storeu(float *p, vf v) { *p = v; }
+/* With one lane a partial vector is never needed; defined for the body's tail code. */
+static inline vf vf_load_partial(const float *p, size_t n) { return n ? *p : 0.0f; }
+static inline void vf_store_partial(float *p, vf v, size_t n) { if (n) *p = v; }
+static inline vf vf_set1(float x) { return x; }
+static inline vf vf_add(vf a, vf b) { return a + b; }
+static inline vf vf_sub(vf a, vf b) { return a - b; }
+static inline vf vf_mul(vf a, vf b) { return a * b; }
+/* Not fused: built with -ffp-contract=off, so scalar agrees bit for bit with sse2. */
+static inline vf vf_fma(vf a, vf b, vf c) { return a * b + c; }
+static inline vf vf_max_sel(vf a, vf b) { return a > b ? a : b; }
+static inline vf vf_min_sel(vf a, vf b) { return a < b ? a : b; }
+/* xf is a row index in [0, entries-2] (not yet truncated); r receives w0..w3, d0..d3 of that row. */
+static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
+{
+    const int32_t i = (int32_t)xf;
+    const float *p = rows + (size_t)i * 8;
+    for (int j = 0; j < 8; j++) r[j] = p[j];
+    return (float)i;
+}
+
+#endif

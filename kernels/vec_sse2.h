@@ -1,0 +1,64 @@
+/* vec_sse2.h -- the vector ops of body.h for SSE2: four float lanes, multiply and add separate. */
+#ifndef TMK_VEC_SSE2_H
+#define TMK_VEC_SSE2_H
+#ifndef __SSE2__
+#error "vec_sse2.h needs -msse2"
+#endif
+#include <emmintrin.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+typedef __m128 vf;
+#define VF_LANES 4
+#define VF_FUSED 0
+#define VF_HAS_STREAM 1
+#define VF_ISA TMK_ISA_SSE2
+
+static inline vf vf_loadu(const float *p) { return _mm_loadu_ps(p); }
+static inline void vf_storeu(float *p, vf v) { _mm_storeu_ps(p, v); }
+/* SSE2 has no masked moves: go through a buffer, touching only the n floats that exist. */
+static inline vf vf_load_partial(const float *p, size_t n)
+{
+    float b[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    memcpy(b, p, n * sizeof(float));
+    return _mm_loadu_ps(b);
+}
+static inline void vf_store_partial(float *p, vf v, size_t n)
+{
+    float b[4];
+    _mm_storeu_ps(b, v);
+    memcpy(p, b, n * sizeof(float));
+}
+static inline vf vf_set1(float x) { return _mm_set1_ps(x); }
+static inline vf vf_add(vf a, vf b) { return _mm_add_ps(a, b); }
+static inline vf vf_sub(vf a, vf b) { return _mm_sub_ps(a, b); }
+static inline vf vf_mul(vf a, vf b) { return _mm_mul_ps(a, b); }
+static inline vf vf_fma(vf a, vf b, vf c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+/* maxps/minps return the second operand when either is NaN: exactly a > b ? a : b. */
+static inline vf vf_max_sel(vf a, vf b) { return _mm_max_ps(a, b); }
+static inline vf vf_min_sel(vf a, vf b) { return _mm_min_ps(a, b); }
+/* Four rows, each two 16-byte halves (weights, differences), transposed into lanes. */
+static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
+{
+    const __m128i iv = _mm_cvttps_epi32(xf);
+    int32_t idx[4];
+    _mm_storeu_si128((__m128i *)idx, iv);
+    const float *p0 = rows + (size_t)idx[0] * 8, *p1 = rows + (size_t)idx[1] * 8;
+    const float *p2 = rows + (size_t)idx[2] * 8, *p3 = rows + (size_t)idx[3] * 8;
+    for (int h = 0; h < 2; h++) {
+        __m128 a = _mm_load_ps(p0 + 4 * h), b = _mm_load_ps(p1 + 4 * h);
+        __m128 c = _mm_load_ps(p2 + 4 * h), d = _mm_load_ps(p3 + 4 * h);
+        _MM_TRANSPOSE4_PS(a, b, c, d);
+        r[4 * h + 0] = a;
+        r[4 * h + 1] = b;
+        r[4 * h + 2] = c;
+        r[4 * h + 3] = d;
+    }
+    return _mm_cvtepi32_ps(iv);
+}
+/* Non-temporal store; p must be 16-byte aligned. */
+static inline void vf_stream(float *p, vf v) { _mm_stream_ps(p, v); }
+static inline void vf_stream_fence(void) { _mm_sfence(); }
+
+#endif

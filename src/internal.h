@@ -1,0 +1,79 @@
+/* internal.h -- what src/ and kernels/ share: kernel signatures, the kernel table, the table layout. */
+#ifndef TMK_INTERNAL_H
+#define TMK_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "tmk.h"
+
+#ifdef __cplusplus
+#define TMK_RESTRICT __restrict
+#else
+#define TMK_RESTRICT restrict
+#endif
+
+/* One signature macro per kernel kind keeps the typedefs, every per-ISA prototype and the table in
+ * step. mf is the basis rounded to float, row-major (mf[4*r + j] multiplies t^(3-r) and knot j).
+ * Kernels never check arguments: the entry points in src/api.c have done it. out may equal t or a
+ * knot array exactly (in place); kernels read every input of a sample before writing its output. */
+#define TMK_DIRECT_SIG(name)                                                                    \
+    void name(const float *TMK_RESTRICT mf, const float *t, const float *k0, const float *k1,  \
+              const float *k2, const float *k3, float *out, size_t n)
+#define TMK_BATCHED_SIG(name)                                                                   \
+    void name(const float *TMK_RESTRICT mf, const float *t, const tmk_knots_f32 *channels,     \
+              float *const *out, size_t nchannels, size_t n)
+/* rows: TMK_LUT_ROW_FLOATS floats per entry (see below); entries >= 2. */
+#define TMK_LUT_SIG(name)                                                                       \
+    void name(const float *TMK_RESTRICT rows, size_t entries, const float *t, const float *k0, \
+              const float *k1, const float *k2, const float *k3, float *out, size_t n)
+
+typedef TMK_DIRECT_SIG((*tmk_direct_fn));
+typedef TMK_BATCHED_SIG((*tmk_batched_fn));
+typedef TMK_LUT_SIG((*tmk_lut_fn));
+
+typedef struct tmk_kernels {
+    tmk_isa isa;
+    tmk_direct_fn direct;
+    tmk_batched_fn batched;
+    tmk_lut_fn lut;
+} tmk_kernels;
+
+/* Float table layout, shared by every ISA because a table outlives ISA selection: row i is
+ * w_0(t_i) .. w_3(t_i) followed by d_j = w_j(t_{i+1}) - w_j(t_i), both rounded once from long
+ * double, so one 32-byte load brings everything a sample needs and the lerp is one FMA a weight.
+ * The last row has d = 0 and is never the base of an interpolation. */
+#define TMK_LUT_ROW_FLOATS 8
+#define TMK_LUT_ALIGN 64
+
+struct tmk_lut {
+    tmk_basis basis;
+    size_t entries;
+    double weight_error;
+    float *rows; /* entries * TMK_LUT_ROW_FLOATS floats, TMK_LUT_ALIGN-aligned */
+};
+
+/* Direct calls whose output is at least this many samples stream it with non-temporal stores:
+ * 24 bytes a sample, so 2^21 samples move 48 MiB, well past any last-level cache a core sees
+ * (measured with bench/, see README). */
+#define TMK_STREAM_MIN_N ((size_t)1 << 21)
+
+/* Kernel tables, NULL-free only for the ISAs compiled in (TMK_HAVE_<ISA>). */
+extern const tmk_kernels tmk_kernels_scalar;
+extern const tmk_kernels tmk_kernels_sse2;
+extern const tmk_kernels tmk_kernels_avx2;
+extern const tmk_kernels tmk_kernels_avx512;
+extern const tmk_kernels tmk_kernels_neon;
+
+/* cpu.c: 1 if this CPU and OS can run isa's kernels (whether compiled in or not). */
+int tmk_cpu_supports(tmk_isa isa);
+
+/* dispatch.c: the kernel table that dispatched calls use now, resolving it on first use; its isa
+ * is TMK_ISA_COUNT when TMK_ISA named an ISA that cannot run here. Never NULL. */
+const tmk_kernels *tmk_active_kernels(void);
+/* The kernel table of isa, or NULL when it is not available. */
+const tmk_kernels *tmk_kernels_for(tmk_isa isa);
+
+/* basis.c: the basis rounded to float, row-major. */
+void tmk_basis_to_float(const tmk_basis *m, float mf[16]);
+
+#endif /* TMK_INTERNAL_H */
