@@ -1,1 +1,1 @@
-
+# tests/meson.build -- filled in by the test suite
