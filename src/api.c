@@ -81,25 +81,38 @@ tmk_status tmk_eval_batched_f32(const tmk_basis *m, const float *t, const tmk_kn
     if (!m || !t || !channels || !out) return TMK_ERR_NULL;
     if (n > PTRDIFF_MAX / sizeof(float) || nchannels > PTRDIFF_MAX / sizeof(tmk_knots_f32))
         return TMK_ERR_SIZE;
+    /* The checks cost as much as a few hundred samples if done pair by pair, so take the common
+     * layouts fast: the span of all inputs (found while looking for NULLs) lets an output that lies
+     * outside it pass in two compares, and outputs in increasing order are disjoint when each
+     * starts past the end of the one before. Anything else gets the exact pairwise test. */
+    uintptr_t lo = (uintptr_t)t, hi = (uintptr_t)t;
     for (size_t c = 0; c < nchannels; c++) {
         if (!out[c]) return TMK_ERR_NULL;
-        for (int j = 0; j < 4; j++)
-            if (!channels[c].k[j]) return TMK_ERR_NULL;
-    }
-    /* Every output against t, every output and every other channel's knots; against its own
-     * channel's knots it may be exact. Quadratic in nchannels, a few compares per pair. */
-    const size_t len = n * sizeof(float);
-    for (size_t c = 0; c < nchannels; c++) {
-        const float *o = out[c];
-        if (ranges_meet(o, t, len)) return TMK_ERR_OVERLAP;
-        for (size_t d = 0; d < nchannels; d++) {
-            for (int j = 0; j < 4; j++) {
-                const float *k = channels[d].k[j];
-                if (d == c ? bad_overlap(o, k, len) : ranges_meet(o, k, len)) return TMK_ERR_OVERLAP;
-            }
-            if (d > c && ranges_meet(o, out[d], len)) return TMK_ERR_OVERLAP;
+        for (int j = 0; j < 4; j++) {
+            const uintptr_t k = (uintptr_t)channels[c].k[j];
+            if (!k) return TMK_ERR_NULL;
+            lo = k < lo ? k : lo;
+            hi = k > hi ? k : hi;
         }
     }
+    const size_t len = n * sizeof(float);
+    int outs_sorted = 1;
+    for (size_t c = 0; c < nchannels; c++) {
+        const uintptr_t o = (uintptr_t)out[c];
+        if (c > 0 && o < (uintptr_t)out[c - 1] + len) outs_sorted = 0;
+        if (o + len <= lo || o >= hi + len) continue; /* apart from every input */
+        if (ranges_meet(out[c], t, len)) return TMK_ERR_OVERLAP;
+        for (size_t d = 0; d < nchannels; d++)
+            for (int j = 0; j < 4; j++) {
+                const float *k = channels[d].k[j];
+                if (d == c ? bad_overlap(out[c], k, len) : ranges_meet(out[c], k, len))
+                    return TMK_ERR_OVERLAP;
+            }
+    }
+    if (!outs_sorted)
+        for (size_t c = 0; c < nchannels; c++)
+            for (size_t d = c + 1; d < nchannels; d++)
+                if (ranges_meet(out[c], out[d], len)) return TMK_ERR_OVERLAP;
     const tmk_kernels *kt = tmk_active_kernels();
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     float mf[16];
