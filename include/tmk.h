@@ -122,10 +122,26 @@ TMK_API tmk_status tmk_eval_batched_f32(const tmk_basis *m, const float *t,
                                         const tmk_knots_f32 *channels, float *const *out,
                                         size_t nchannels, size_t n);
 
+/* ---- Double precision ------------------------------------------------------------------------ */
+/* Every float32 entry point has a float64 twin with the same semantics and the accuracy contract
+ * with 2^-49 in place of 2^-20, 2^-48 in place of 2^-19 and 2^-1060 in place of 2^-140 (terms
+ * below DBL_MAX/64); the size limit is n <= PTRDIFF_MAX / sizeof(double). */
+
+typedef struct tmk_knots_f64 { const double *k[4]; } tmk_knots_f64; /* k[j][i]: knot j of sample i */
+
+TMK_API tmk_status tmk_eval_reference_f64(const tmk_basis *m, const double *t, tmk_knots_f64 knots,
+                                          double *out, size_t n);
+TMK_API tmk_status tmk_eval_f64(const tmk_basis *m, const double *t, tmk_knots_f64 knots,
+                                double *out, size_t n);
+TMK_API tmk_status tmk_eval_batched_f64(const tmk_basis *m, const double *t,
+                                        const tmk_knots_f64 *channels, double *const *out,
+                                        size_t nchannels, size_t n);
+
 /* ---- Lookup table ---------------------------------------------------------------------------- */
 
 /* An immutable table of the weights t*M at t_i = i/(entries-1), i = 0 .. entries-1, computed in
- * long double and stored once in a layout every ISA's kernel reads. Safe to share between threads. */
+ * long double and stored once, in float and in double, in a layout every ISA's kernel reads. Safe
+ * to share between threads. */
 typedef struct tmk_lut tmk_lut;
 
 /* Builds a table for m with 2 <= entries <= TMK_LUT_MAX_ENTRIES.
@@ -146,6 +162,9 @@ TMK_API size_t tmk_lut_entries(const tmk_lut *lut);
  * Statuses as in the overview (lut counts as a required pointer). */
 TMK_API tmk_status tmk_eval_lut_f32(const tmk_lut *lut, const float *t, tmk_knots_f32 knots,
                                     float *out, size_t n);
+/* The same from the table's double rows (stored beside the float rows; E bounds both). */
+TMK_API tmk_status tmk_eval_lut_f64(const tmk_lut *lut, const double *t, tmk_knots_f64 knots,
+                                    double *out, size_t n);
 
 /* ---- Instruction sets -------------------------------------------------------------------------- */
 

@@ -61,5 +61,48 @@ static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 /* Non-temporal store; p must be 32-byte aligned. */
 static inline void vf_stream(float *p, vf v) { _mm256_stream_ps(p, v); }
 static inline void vf_stream_fence(void) { _mm_sfence(); }
+static inline void vd_stream_fence(void) { _mm_sfence(); }
+
+/* The same for double: four lanes. */
+typedef __m256d vd;
+#define VD_LANES 4
+#define VD_HAS_STREAM 1
+
+static inline vd vd_loadu(const double *p) { return _mm256_loadu_pd(p); }
+static inline void vd_storeu(double *p, vd v) { _mm256_storeu_pd(p, v); }
+static inline __m256i vd_mask_(size_t n)
+{
+    return _mm256_cmpgt_epi64(_mm256_set1_epi64x((long long)n), _mm256_setr_epi64x(0, 1, 2, 3));
+}
+static inline vd vd_load_partial(const double *p, size_t n) { return _mm256_maskload_pd(p, vd_mask_(n)); }
+static inline void vd_store_partial(double *p, vd v, size_t n) { _mm256_maskstore_pd(p, vd_mask_(n), v); }
+static inline vd vd_set1(double x) { return _mm256_set1_pd(x); }
+static inline vd vd_add(vd a, vd b) { return _mm256_add_pd(a, b); }
+static inline vd vd_sub(vd a, vd b) { return _mm256_sub_pd(a, b); }
+static inline vd vd_mul(vd a, vd b) { return _mm256_mul_pd(a, b); }
+static inline vd vd_fma(vd a, vd b, vd c) { return _mm256_fmadd_pd(a, b, c); }
+static inline vd vd_max_sel(vd a, vd b) { return _mm256_max_pd(a, b); }
+static inline vd vd_min_sel(vd a, vd b) { return _mm256_min_pd(a, b); }
+/* Four rows, each two 32-byte halves, through a 4x4 transpose of doubles. */
+static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
+{
+    const __m128i iv = _mm256_cvttpd_epi32(xf);
+    int32_t idx[4];
+    _mm_storeu_si128((__m128i *)idx, iv);
+    for (int h = 0; h < 2; h++) {
+        __m256d a = _mm256_load_pd(rows + (size_t)idx[0] * 8 + 4 * h);
+        __m256d b = _mm256_load_pd(rows + (size_t)idx[1] * 8 + 4 * h);
+        __m256d c = _mm256_load_pd(rows + (size_t)idx[2] * 8 + 4 * h);
+        __m256d d = _mm256_load_pd(rows + (size_t)idx[3] * 8 + 4 * h);
+        __m256d t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b);
+        __m256d t2 = _mm256_unpacklo_pd(c, d), t3 = _mm256_unpackhi_pd(c, d);
+        r[4 * h + 0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+        r[4 * h + 1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+        r[4 * h + 2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+        r[4 * h + 3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+    }
+    return _mm256_cvtepi32_pd(iv);
+}
+static inline void vd_stream(double *p, vd v) { _mm256_stream_pd(p, v); }
 
 #endif

@@ -13,6 +13,8 @@ typedef __m512 vf;
 #define VF_FUSED 1
 #define VF_HAS_STREAM 1
 #define VF_ISA TMK_ISA_AVX512
+/* 32 registers hold four vectors of weights beside the basis (measured: 4 beats 2 here). */
+#define VF_BATCH_UNROLL 4
 
 static inline vf vf_loadu(const float *p) { return _mm512_loadu_ps(p); }
 static inline void vf_storeu(float *p, vf v) { _mm512_storeu_ps(p, v); }
@@ -67,5 +69,49 @@ static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 /* Non-temporal store; p must be 64-byte aligned. */
 static inline void vf_stream(float *p, vf v) { _mm512_stream_ps(p, v); }
 static inline void vf_stream_fence(void) { _mm_sfence(); }
+static inline void vd_stream_fence(void) { _mm_sfence(); }
+
+/* The same for double: eight lanes. */
+typedef __m512d vd;
+#define VD_LANES 8
+#define VD_HAS_STREAM 1
+
+static inline vd vd_loadu(const double *p) { return _mm512_loadu_pd(p); }
+static inline void vd_storeu(double *p, vd v) { _mm512_storeu_pd(p, v); }
+static inline __mmask8 vd_mask_(size_t n) { return (__mmask8)((1u << n) - 1u); }
+static inline vd vd_load_partial(const double *p, size_t n) { return _mm512_maskz_loadu_pd(vd_mask_(n), p); }
+static inline void vd_store_partial(double *p, vd v, size_t n) { _mm512_mask_storeu_pd(p, vd_mask_(n), v); }
+static inline vd vd_set1(double x) { return _mm512_set1_pd(x); }
+static inline vd vd_add(vd a, vd b) { return _mm512_add_pd(a, b); }
+static inline vd vd_sub(vd a, vd b) { return _mm512_sub_pd(a, b); }
+static inline vd vd_mul(vd a, vd b) { return _mm512_mul_pd(a, b); }
+static inline vd vd_fma(vd a, vd b, vd c) { return _mm512_fmadd_pd(a, b, c); }
+static inline vd vd_max_sel(vd a, vd b) { return _mm512_max_pd(a, b); }
+static inline vd vd_min_sel(vd a, vd b) { return _mm512_min_pd(a, b); }
+/* Rows s and s+2 (s = 0, 1, 4, 5) share a register, one 32-byte half of each row at a time; a
+ * 4x4 transpose inside each 256-bit half and one 128-bit lane shuffle put them in sample order. */
+static inline __m512d vd_half_pair_(const double *rows, int32_t lo, int32_t hi, int h)
+{
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rows + (size_t)lo * 8 + 4 * h)),
+                              _mm256_load_pd(rows + (size_t)hi * 8 + 4 * h), 1);
+}
+static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
+{
+    const __m256i iv = _mm512_cvttpd_epi32(xf);
+    int32_t idx[8];
+    _mm256_storeu_si256((__m256i *)idx, iv);
+    for (int h = 0; h < 2; h++) {
+        __m512d z0 = vd_half_pair_(rows, idx[0], idx[2], h), z1 = vd_half_pair_(rows, idx[1], idx[3], h);
+        __m512d z2 = vd_half_pair_(rows, idx[4], idx[6], h), z3 = vd_half_pair_(rows, idx[5], idx[7], h);
+        __m512d t0 = _mm512_unpacklo_pd(z0, z1), t1 = _mm512_unpackhi_pd(z0, z1);
+        __m512d t2 = _mm512_unpacklo_pd(z2, z3), t3 = _mm512_unpackhi_pd(z2, z3);
+        r[4 * h + 0] = _mm512_shuffle_f64x2(t0, t2, _MM_SHUFFLE(2, 0, 2, 0));
+        r[4 * h + 1] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(2, 0, 2, 0));
+        r[4 * h + 2] = _mm512_shuffle_f64x2(t0, t2, _MM_SHUFFLE(3, 1, 3, 1));
+        r[4 * h + 3] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(3, 1, 3, 1));
+    }
+    return _mm512_cvtepi32_pd(iv);
+}
+static inline void vd_stream(double *p, vd v) { _mm512_stream_pd(p, v); }
 
 #endif

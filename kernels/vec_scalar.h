@@ -32,4 +32,28 @@ static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
     return (float)i;
 }
 
+/* The same for double. */
+typedef double vd;
+#define VD_LANES 1
+#define VD_HAS_STREAM 0
+
+static inline vd vd_loadu(const double *p) { return *p; }
+static inline void vd_storeu(double *p, vd v) { *p = v; }
+static inline vd vd_load_partial(const double *p, size_t n) { return n ? *p : 0.0; }
+static inline void vd_store_partial(double *p, vd v, size_t n) { if (n) *p = v; }
+static inline vd vd_set1(double x) { return x; }
+static inline vd vd_add(vd a, vd b) { return a + b; }
+static inline vd vd_sub(vd a, vd b) { return a - b; }
+static inline vd vd_mul(vd a, vd b) { return a * b; }
+static inline vd vd_fma(vd a, vd b, vd c) { return a * b + c; }
+static inline vd vd_max_sel(vd a, vd b) { return a > b ? a : b; }
+static inline vd vd_min_sel(vd a, vd b) { return a < b ? a : b; }
+static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
+{
+    const int32_t i = (int32_t)xf;
+    const double *p = rows + (size_t)i * 8;
+    for (int j = 0; j < 8; j++) r[j] = p[j];
+    return (double)i;
+}
+
 #endif

@@ -60,5 +60,47 @@ static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 /* Non-temporal store; p must be 16-byte aligned. */
 static inline void vf_stream(float *p, vf v) { _mm_stream_ps(p, v); }
 static inline void vf_stream_fence(void) { _mm_sfence(); }
+static inline void vd_stream_fence(void) { _mm_sfence(); }
+
+/* The same for double: two lanes. */
+typedef __m128d vd;
+#define VD_LANES 2
+#define VD_HAS_STREAM 1
+
+static inline vd vd_loadu(const double *p) { return _mm_loadu_pd(p); }
+static inline void vd_storeu(double *p, vd v) { _mm_storeu_pd(p, v); }
+static inline vd vd_load_partial(const double *p, size_t n)
+{
+    double b[2] = {0.0, 0.0};
+    memcpy(b, p, n * sizeof(double));
+    return _mm_loadu_pd(b);
+}
+static inline void vd_store_partial(double *p, vd v, size_t n)
+{
+    double b[2];
+    _mm_storeu_pd(b, v);
+    memcpy(p, b, n * sizeof(double));
+}
+static inline vd vd_set1(double x) { return _mm_set1_pd(x); }
+static inline vd vd_add(vd a, vd b) { return _mm_add_pd(a, b); }
+static inline vd vd_sub(vd a, vd b) { return _mm_sub_pd(a, b); }
+static inline vd vd_mul(vd a, vd b) { return _mm_mul_pd(a, b); }
+static inline vd vd_fma(vd a, vd b, vd c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
+static inline vd vd_max_sel(vd a, vd b) { return _mm_max_pd(a, b); }
+static inline vd vd_min_sel(vd a, vd b) { return _mm_min_pd(a, b); }
+/* Two 64-byte rows, interleaved pairwise. */
+static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
+{
+    const __m128i iv = _mm_cvttpd_epi32(xf);
+    const double *p0 = rows + (size_t)_mm_cvtsi128_si32(iv) * 8;
+    const double *p1 = rows + (size_t)_mm_cvtsi128_si32(_mm_shuffle_epi32(iv, 1)) * 8;
+    for (int h = 0; h < 4; h++) {
+        __m128d a = _mm_load_pd(p0 + 2 * h), b = _mm_load_pd(p1 + 2 * h);
+        r[2 * h] = _mm_unpacklo_pd(a, b);
+        r[2 * h + 1] = _mm_unpackhi_pd(a, b);
+    }
+    return _mm_cvtepi32_pd(iv);
+}
+static inline void vd_stream(double *p, vd v) { _mm_stream_pd(p, v); }
 
 #endif

@@ -2,8 +2,8 @@
 #include <stdint.h>
 #include "internal.h"
 
-void tmk_reference_kernel(const float *TMK_RESTRICT mf, const float *t, const float *k0,
-                          const float *k1, const float *k2, const float *k3, float *out, size_t n);
+TMK_DIRECT_SIG(tmk_reference_kernel_f32, float);
+TMK_DIRECT_SIG(tmk_reference_kernel_f64, double);
 
 const char *tmk_version(void) { return "0.1.0"; }
 
@@ -36,99 +36,35 @@ static int bad_overlap(const void *out, const void *in, size_t len)
 }
 
 /* The checks every single-output call shares (steps 2-4 of tmk.h; the caller did step 1). */
-static tmk_status check_single(const void *head, const float *t, tmk_knots_f32 k, const float *out,
-                               size_t n)
+static tmk_status check_single(const void *head, const void *t, const void *k0, const void *k1,
+                               const void *k2, const void *k3, const void *out, size_t n,
+                               size_t elsize)
 {
-    if (!head || !t || !out || !k.k[0] || !k.k[1] || !k.k[2] || !k.k[3]) return TMK_ERR_NULL;
-    if (n > PTRDIFF_MAX / sizeof(float)) return TMK_ERR_SIZE;
-    const size_t len = n * sizeof(float);
+    const void *const k[4] = {k0, k1, k2, k3};
+    if (!head || !t || !out || !k0 || !k1 || !k2 || !k3) return TMK_ERR_NULL;
+    if (n > PTRDIFF_MAX / elsize) return TMK_ERR_SIZE;
+    const size_t len = n * elsize;
     if (bad_overlap(out, t, len)) return TMK_ERR_OVERLAP;
     for (int j = 0; j < 4; j++)
-        if (bad_overlap(out, k.k[j], len)) return TMK_ERR_OVERLAP;
+        if (bad_overlap(out, k[j], len)) return TMK_ERR_OVERLAP;
     return TMK_OK;
 }
 
-tmk_status tmk_eval_reference_f32(const tmk_basis *m, const float *t, tmk_knots_f32 knots,
-                                  float *out, size_t n)
-{
-    if (n == 0) return TMK_OK;
-    tmk_status s = check_single(m, t, knots, out, n);
-    if (s != TMK_OK) return s;
-    float mf[16];
-    tmk_basis_to_float(m, mf);
-    tmk_reference_kernel(mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
-    return TMK_OK;
-}
+#define T_S float
+#define T_SFX f32
+#define T_KNOTS tmk_knots_f32
+#define T_TO_S tmk_basis_to_float
+#define T_LUT_ROWS(lut) ((lut)->rows)
+#include "api_tmpl.h"
+#undef T_S
+#undef T_SFX
+#undef T_KNOTS
+#undef T_TO_S
+#undef T_LUT_ROWS
 
-tmk_status tmk_eval_f32(const tmk_basis *m, const float *t, tmk_knots_f32 knots, float *out,
-                        size_t n)
-{
-    if (n == 0) return TMK_OK;
-    tmk_status s = check_single(m, t, knots, out, n);
-    if (s != TMK_OK) return s;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
-    float mf[16];
-    tmk_basis_to_float(m, mf);
-    kt->direct(mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
-    return TMK_OK;
-}
-
-tmk_status tmk_eval_batched_f32(const tmk_basis *m, const float *t, const tmk_knots_f32 *channels,
-                                float *const *out, size_t nchannels, size_t n)
-{
-    if (n == 0 || nchannels == 0) return TMK_OK;
-    if (!m || !t || !channels || !out) return TMK_ERR_NULL;
-    if (n > PTRDIFF_MAX / sizeof(float) || nchannels > PTRDIFF_MAX / sizeof(tmk_knots_f32))
-        return TMK_ERR_SIZE;
-    /* The checks cost as much as a few hundred samples if done pair by pair, so take the common
-     * layouts fast: the span of all inputs (found while looking for NULLs) lets an output that lies
-     * outside it pass in two compares, and outputs in increasing order are disjoint when each
-     * starts past the end of the one before. Anything else gets the exact pairwise test. */
-    uintptr_t lo = (uintptr_t)t, hi = (uintptr_t)t;
-    for (size_t c = 0; c < nchannels; c++) {
-        if (!out[c]) return TMK_ERR_NULL;
-        for (int j = 0; j < 4; j++) {
-            const uintptr_t k = (uintptr_t)channels[c].k[j];
-            if (!k) return TMK_ERR_NULL;
-            lo = k < lo ? k : lo;
-            hi = k > hi ? k : hi;
-        }
-    }
-    const size_t len = n * sizeof(float);
-    int outs_sorted = 1;
-    for (size_t c = 0; c < nchannels; c++) {
-        const uintptr_t o = (uintptr_t)out[c];
-        if (c > 0 && o < (uintptr_t)out[c - 1] + len) outs_sorted = 0;
-        if (o + len <= lo || o >= hi + len) continue; /* apart from every input */
-        if (ranges_meet(out[c], t, len)) return TMK_ERR_OVERLAP;
-        for (size_t d = 0; d < nchannels; d++)
-            for (int j = 0; j < 4; j++) {
-                const float *k = channels[d].k[j];
-                if (d == c ? bad_overlap(out[c], k, len) : ranges_meet(out[c], k, len))
-                    return TMK_ERR_OVERLAP;
-            }
-    }
-    if (!outs_sorted)
-        for (size_t c = 0; c < nchannels; c++)
-            for (size_t d = c + 1; d < nchannels; d++)
-                if (ranges_meet(out[c], out[d], len)) return TMK_ERR_OVERLAP;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
-    float mf[16];
-    tmk_basis_to_float(m, mf);
-    kt->batched(mf, t, channels, out, nchannels, n);
-    return TMK_OK;
-}
-
-tmk_status tmk_eval_lut_f32(const tmk_lut *lut, const float *t, tmk_knots_f32 knots, float *out,
-                            size_t n)
-{
-    if (n == 0) return TMK_OK;
-    tmk_status s = check_single(lut, t, knots, out, n);
-    if (s != TMK_OK) return s;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
-    kt->lut(lut->rows, lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
-    return TMK_OK;
-}
+#define T_S double
+#define T_SFX f64
+#define T_KNOTS tmk_knots_f64
+#define T_TO_S tmk_basis_to_double
+#define T_LUT_ROWS(lut) ((lut)->rows64)
+#include "api_tmpl.h"

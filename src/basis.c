@@ -55,3 +55,9 @@ void tmk_basis_to_float(const tmk_basis *m, float mf[16])
     for (int r = 0; r < 4; r++)
         for (int j = 0; j < 4; j++) mf[4 * r + j] = (float)m->m[r][j];
 }
+
+void tmk_basis_to_double(const tmk_basis *m, double md[16])
+{
+    for (int r = 0; r < 4; r++)
+        for (int j = 0; j < 4; j++) md[4 * r + j] = m->m[r][j];
+}

@@ -13,43 +13,51 @@
 #endif
 
 /* One signature macro per kernel kind keeps the typedefs, every per-ISA prototype and the table in
- * step. mf is the basis rounded to float, row-major (mf[4*r + j] multiplies t^(3-r) and knot j).
- * Kernels never check arguments: the entry points in src/api.c have done it. out may equal t or a
- * knot array exactly (in place); kernels read every input of a sample before writing its output. */
-#define TMK_DIRECT_SIG(name)                                                                    \
-    void name(const float *TMK_RESTRICT mf, const float *t, const float *k0, const float *k1,  \
-              const float *k2, const float *k3, float *out, size_t n)
-#define TMK_BATCHED_SIG(name)                                                                   \
-    void name(const float *TMK_RESTRICT mf, const float *t, const tmk_knots_f32 *channels,     \
-              float *const *out, size_t nchannels, size_t n)
-/* rows: TMK_LUT_ROW_FLOATS floats per entry (see below); entries >= 2. */
-#define TMK_LUT_SIG(name)                                                                       \
-    void name(const float *TMK_RESTRICT rows, size_t entries, const float *t, const float *k0, \
-              const float *k1, const float *k2, const float *k3, float *out, size_t n)
+ * step; S is the element type (float or double), KNOTS its knots struct. mf is the basis rounded
+ * to S, row-major (mf[4*r + j] multiplies t^(3-r) and knot j). Kernels never check arguments:
+ * the entry points in src/api.c have done it. out may equal t or a knot array exactly (in place);
+ * kernels read every input of a sample before writing its output. */
+#define TMK_DIRECT_SIG(name, S)                                                                 \
+    void name(const S *TMK_RESTRICT mf, const S *t, const S *k0, const S *k1, const S *k2,     \
+              const S *k3, S *out, size_t n)
+#define TMK_BATCHED_SIG(name, S, KNOTS)                                                         \
+    void name(const S *TMK_RESTRICT mf, const S *t, const KNOTS *channels, S *const *out,      \
+              size_t nchannels, size_t n)
+/* rows: TMK_LUT_ROW_WIDTH elements per entry (see below); 2 <= entries <= 2^20. */
+#define TMK_LUT_SIG(name, S)                                                                    \
+    void name(const S *TMK_RESTRICT rows, size_t entries, const S *t, const S *k0, const S *k1, \
+              const S *k2, const S *k3, S *out, size_t n)
 
-typedef TMK_DIRECT_SIG((*tmk_direct_fn));
-typedef TMK_BATCHED_SIG((*tmk_batched_fn));
-typedef TMK_LUT_SIG((*tmk_lut_fn));
+typedef TMK_DIRECT_SIG((*tmk_direct_f32_fn), float);
+typedef TMK_BATCHED_SIG((*tmk_batched_f32_fn), float, tmk_knots_f32);
+typedef TMK_LUT_SIG((*tmk_lut_f32_fn), float);
+typedef TMK_DIRECT_SIG((*tmk_direct_f64_fn), double);
+typedef TMK_BATCHED_SIG((*tmk_batched_f64_fn), double, tmk_knots_f64);
+typedef TMK_LUT_SIG((*tmk_lut_f64_fn), double);
 
 typedef struct tmk_kernels {
     tmk_isa isa;
-    tmk_direct_fn direct;
-    tmk_batched_fn batched;
-    tmk_lut_fn lut;
+    tmk_direct_f32_fn direct_f32;
+    tmk_batched_f32_fn batched_f32;
+    tmk_lut_f32_fn lut_f32;
+    tmk_direct_f64_fn direct_f64;
+    tmk_batched_f64_fn batched_f64;
+    tmk_lut_f64_fn lut_f64;
 } tmk_kernels;
 
-/* Float table layout, shared by every ISA because a table outlives ISA selection: row i is
+/* Table layout, shared by every ISA because a table outlives ISA selection: row i is
  * w_0(t_i) .. w_3(t_i) followed by d_j = w_j(t_{i+1}) - w_j(t_i), both rounded once from long
- * double, so one 32-byte load brings everything a sample needs and the lerp is one FMA a weight.
- * The last row has d = 0 and is never the base of an interpolation. */
-#define TMK_LUT_ROW_FLOATS 8
+ * double, so one 32-byte (float) or 64-byte (double) load brings everything a sample needs and the
+ * lerp is one FMA a weight. The last row has d = 0 and is never the base of an interpolation. */
+#define TMK_LUT_ROW_WIDTH 8
 #define TMK_LUT_ALIGN 64
 
 struct tmk_lut {
     tmk_basis basis;
     size_t entries;
     double weight_error;
-    float *rows; /* entries * TMK_LUT_ROW_FLOATS floats, TMK_LUT_ALIGN-aligned */
+    float *rows;    /* entries * TMK_LUT_ROW_WIDTH floats, TMK_LUT_ALIGN-aligned */
+    double *rows64; /* the same rows in double */
 };
 
 /* Direct calls whose output is at least this many samples stream it with non-temporal stores:
@@ -75,5 +83,6 @@ const tmk_kernels *tmk_kernels_for(tmk_isa isa);
 
 /* basis.c: the basis rounded to float, row-major. */
 void tmk_basis_to_float(const tmk_basis *m, float mf[16]);
+void tmk_basis_to_double(const tmk_basis *m, double md[16]);
 
 #endif /* TMK_INTERNAL_H */

@@ -38,9 +38,12 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
 
     tmk_lut *l = malloc(sizeof *l);
     if (!l) return TMK_ERR_NOMEM;
-    const size_t bytes = entries * TMK_LUT_ROW_FLOATS * sizeof(float); /* a multiple of 64 */
-    l->rows = aligned_alloc(TMK_LUT_ALIGN, bytes);
-    if (!l->rows) {
+    /* Both sizes are multiples of 64, as aligned_alloc wants. */
+    l->rows = aligned_alloc(TMK_LUT_ALIGN, entries * TMK_LUT_ROW_WIDTH * sizeof(float));
+    l->rows64 = aligned_alloc(TMK_LUT_ALIGN, entries * TMK_LUT_ROW_WIDTH * sizeof(double));
+    if (!l->rows || !l->rows64) {
+        free(l->rows);
+        free(l->rows64);
         free(l);
         return TMK_ERR_NOMEM;
     }
@@ -52,7 +55,8 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
     long double cur[4], next[4];
     weights_ld(m, 0.0L, cur);
     for (size_t i = 0; i < entries; i++) {
-        float *row = l->rows + i * TMK_LUT_ROW_FLOATS;
+        float *row = l->rows + i * TMK_LUT_ROW_WIDTH;
+        double *row64 = l->rows64 + i * TMK_LUT_ROW_WIDTH;
         if (i + 1 < entries) {
             weights_ld(m, (long double)(i + 1) / last, next);
         } else {
@@ -61,6 +65,8 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
         for (int j = 0; j < 4; j++) {
             row[j] = (float)cur[j];
             row[4 + j] = (float)(next[j] - cur[j]);
+            row64[j] = (double)cur[j];
+            row64[4 + j] = (double)(next[j] - cur[j]);
         }
         for (int j = 0; j < 4; j++) cur[j] = next[j];
     }
@@ -72,6 +78,7 @@ void tmk_lut_destroy(tmk_lut *lut)
 {
     if (!lut) return;
     free(lut->rows);
+    free(lut->rows64);
     free(lut);
 }
 

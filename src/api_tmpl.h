@@ -1,0 +1,100 @@
+/* api_tmpl.h -- the entry points of one element type; api.c includes it for float and for double. */
+/* Parameters: T_S the element type, T_SFX f32 or f64, T_KNOTS its knots struct, T_TO_S the basis
+ * rounding function. */
+
+#define T_CAT_(a, b) a##_##b
+#define T_CAT(a, b) T_CAT_(a, b)
+#define T_API(name) T_CAT(tmk_##name, T_SFX)
+#define T_K(name) T_CAT(name, T_SFX)
+
+tmk_status T_API(eval_reference)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out,
+                                 size_t n)
+{
+    if (n == 0) return TMK_OK;
+    tmk_status s = check_single(m, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n,
+                                sizeof(T_S));
+    if (s != TMK_OK) return s;
+    T_S mf[16];
+    T_TO_S(m, mf);
+    T_CAT(tmk_reference_kernel, T_SFX)(mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
+    return TMK_OK;
+}
+
+tmk_status T_API(eval)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out, size_t n)
+{
+    if (n == 0) return TMK_OK;
+    tmk_status s = check_single(m, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n,
+                                sizeof(T_S));
+    if (s != TMK_OK) return s;
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
+    T_S mf[16];
+    T_TO_S(m, mf);
+    kt->T_K(direct)(mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
+    return TMK_OK;
+}
+
+tmk_status T_API(eval_batched)(const tmk_basis *m, const T_S *t, const T_KNOTS *channels,
+                               T_S *const *out, size_t nchannels, size_t n)
+{
+    if (n == 0 || nchannels == 0) return TMK_OK;
+    if (!m || !t || !channels || !out) return TMK_ERR_NULL;
+    if (n > PTRDIFF_MAX / sizeof(T_S) || nchannels > PTRDIFF_MAX / sizeof(T_KNOTS))
+        return TMK_ERR_SIZE;
+    /* The checks cost as much as a few hundred samples if done pair by pair, so take the common
+     * layouts fast: the span of all inputs (found while looking for NULLs) lets an output that lies
+     * outside it pass in two compares, and outputs in increasing order are disjoint when each
+     * starts past the end of the one before. Anything else gets the exact pairwise test. */
+    uintptr_t lo = (uintptr_t)t, hi = (uintptr_t)t;
+    for (size_t c = 0; c < nchannels; c++) {
+        if (!out[c]) return TMK_ERR_NULL;
+        for (int j = 0; j < 4; j++) {
+            const uintptr_t k = (uintptr_t)channels[c].k[j];
+            if (!k) return TMK_ERR_NULL;
+            lo = k < lo ? k : lo;
+            hi = k > hi ? k : hi;
+        }
+    }
+    const size_t len = n * sizeof(T_S);
+    int outs_sorted = 1;
+    for (size_t c = 0; c < nchannels; c++) {
+        const uintptr_t o = (uintptr_t)out[c];
+        if (c > 0 && o < (uintptr_t)out[c - 1] + len) outs_sorted = 0;
+        if (o + len <= lo || o >= hi + len) continue; /* apart from every input */
+        if (ranges_meet(out[c], t, len)) return TMK_ERR_OVERLAP;
+        for (size_t d = 0; d < nchannels; d++)
+            for (int j = 0; j < 4; j++) {
+                const T_S *k = channels[d].k[j];
+                if (d == c ? bad_overlap(out[c], k, len) : ranges_meet(out[c], k, len))
+                    return TMK_ERR_OVERLAP;
+            }
+    }
+    if (!outs_sorted)
+        for (size_t c = 0; c < nchannels; c++)
+            for (size_t d = c + 1; d < nchannels; d++)
+                if (ranges_meet(out[c], out[d], len)) return TMK_ERR_OVERLAP;
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
+    T_S mf[16];
+    T_TO_S(m, mf);
+    kt->T_K(batched)(mf, t, channels, out, nchannels, n);
+    return TMK_OK;
+}
+
+tmk_status T_API(eval_lut)(const tmk_lut *lut, const T_S *t, T_KNOTS knots, T_S *out, size_t n)
+{
+    if (n == 0) return TMK_OK;
+    tmk_status s = check_single(lut, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n,
+                                sizeof(T_S));
+    if (s != TMK_OK) return s;
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
+    kt->T_K(lut)(T_LUT_ROWS(lut), lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3],
+                 out, n);
+    return TMK_OK;
+}
+
+#undef T_K
+#undef T_API
+#undef T_CAT
+#undef T_CAT_
