@@ -137,6 +137,41 @@ TMK_API tmk_status tmk_eval_batched_f64(const tmk_basis *m, const double *t,
                                         const tmk_knots_f64 *channels, double *const *out,
                                         size_t nchannels, size_t n);
 
+/* ---- Whole splines -------------------------------------------------------------------------- */
+/* A spline of npoints control values (one channel, or one array per channel) and nseg segments:
+ * segment s (0 <= s < nseg) uses points[s*step + j], j = 0..3, so nseg = (npoints - 4)/step + 1.
+ * step 1: Catmull-Rom, cardinal, B-spline chains; step 3: Bezier chains sharing end points.
+ * A parameter u is clamped to [0, nseg]; s = min(floor(u), nseg - 1) and t = u - s, so u = nseg is
+ * the end of the last segment (t = 1). NaN u gives NaN and never indexes outside points; +-Inf
+ * clamp. u need not be sorted. Accuracy: the segment contract above, applied to segment s at t.
+ * A float u resolves a segment only to ulp(u): splines beyond about 2^16 segments want the f64
+ * functions. Shape errors (TMK_ERR_SIZE, checked after NULL as in the overview): npoints < 4,
+ * step == 0, (npoints - 4) not a multiple of step, or nseg >= 2^31. Overlaps: out may be exactly u
+ * (in place, single-channel call only) but must not overlap points at all; in the batched call
+ * out[c] must not overlap u, any channel's points or another output. */
+TMK_API tmk_status tmk_spline_eval_f32(const tmk_basis *m, size_t step, const float *points, size_t npoints,
+                                       const float *u, float *out, size_t n);
+/* channel c's control values are points[c][0..npoints); callers hold them as `const float *pts[C]` */
+TMK_API tmk_status tmk_spline_eval_batched_f32(const tmk_basis *m, size_t step, const float *const *points,
+                                               size_t npoints, const float *u, float *const *out,
+                                               size_t nchannels, size_t n);
+/* per_segment samples per segment at t = j/per_segment, then the end point: nout = nseg*per_segment + 1.
+ * Sample s*per_segment + j is segment s at t = j * (1/per_segment) (Horner on per-segment power-
+ * basis coefficients); the last is the curve's end. Accuracy: the segment contract plus
+ * 2^-21 * sum_j |k_j| sum_r |M_rj| (f64: 2^-50) of the exact value at the real t = j/per_segment.
+ * TMK_ERR_SIZE also when per_segment == 0, per_segment > 2^24 (f64: 2^53), or nout differs from
+ * nseg*per_segment + 1 (computed without overflow). out must not overlap points. nout == 0 is
+ * TMK_OK, writing nothing. */
+TMK_API tmk_status tmk_spline_sample_f32(const tmk_basis *m, size_t step, const float *points, size_t npoints,
+                                         size_t per_segment, float *out, size_t nout);
+TMK_API tmk_status tmk_spline_eval_f64(const tmk_basis *m, size_t step, const double *points, size_t npoints,
+                                       const double *u, double *out, size_t n);
+TMK_API tmk_status tmk_spline_eval_batched_f64(const tmk_basis *m, size_t step, const double *const *points,
+                                               size_t npoints, const double *u, double *const *out,
+                                               size_t nchannels, size_t n);
+TMK_API tmk_status tmk_spline_sample_f64(const tmk_basis *m, size_t step, const double *points, size_t npoints,
+                                         size_t per_segment, double *out, size_t nout);
+
 /* ---- Lookup table ---------------------------------------------------------------------------- */
 
 /* An immutable table of the weights t*M at t_i = i/(entries-1), i = 0 .. entries-1, computed in

@@ -4,7 +4,8 @@
  * vf, VF_LANES, vf_loadu, vf_storeu, vf_load_partial, vf_store_partial, vf_set1, vf_add, vf_sub,
  * vf_mul, vf_fma (a*b+c, fused exactly when VF_FUSED), vf_max_sel (a > b ? a : b, so b when
  * either is NaN), vf_min_sel (a < b ? a : b), vf_lut_fetch, VF_HAS_STREAM with vf_stream /
- * vf_stream_fence, and optionally VF_BATCH_UNROLL; and the same for double with vd_ / VD_
+ * vf_stream_fence, vf_iota ({0, 1, 2, ...}), vf_trunc_offsets (off[i] = trunc(x_i) * step, returning
+ * trunc(x) as floats), vf_fetch4 (lane i loads base[off[i] + 0..3]), and optionally VF_BATCH_UNROLL; and the same for double with vd_ / VD_
  * prefixes when it defines VD_LANES. The body also compiles as C++, so that the benchmark harness
  * can instantiate it with a counting number type. Tails run the same vector code on a partial
  * vector, so a result never depends on where in the array its sample sits. */
@@ -68,5 +69,7 @@ const tmk_kernels TMK_CAT_(tmk_kernels, TMK_SUFFIX) = {
     VF_ISA,
     TMK_F32_(direct), TMK_F32_(batched), TMK_F32_(lut),
     TMK_F64_(direct), TMK_F64_(batched), TMK_F64_(lut),
+    TMK_F32_(spline), TMK_F32_(spline_batched), TMK_F32_(sample),
+    TMK_F64_(spline), TMK_F64_(spline_batched), TMK_F64_(sample),
 };
 #endif

@@ -164,6 +164,88 @@ TMK_LUT_SIG(T_FN(lut), T_S)
     }
 }
 
+/* Splines: u is clamped to [0, nseg] keeping NaN; the segment s = min(trunc(u), nseg - 1) comes
+ * from a copy in which NaN became 0 (so no u can address outside points), and t = u - s is exact
+ * because u and s are close. useg = nseg and ulast = nseg - 1, both rounded down to T_S by the
+ * caller. */
+static inline T_V T_FN(spline_t)(T_V u, T_V useg, T_V ulast, size_t step, size_t off[T_L])
+{
+    const T_V zero = T_O(set1)(0);
+    T_V uc = T_O(min_sel)(useg, T_O(max_sel)(zero, u));  /* NaN stays NaN */
+    T_V us = T_O(min_sel)(T_O(max_sel)(uc, zero), ulast); /* NaN becomes 0 */
+    return T_O(sub)(uc, T_O(trunc_offsets)(us, step, off));
+}
+
+TMK_SPLINE_SIG(T_FN(spline), T_S)
+{
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
+    for (size_t i = 0; i < n; i += T_L) {
+        const size_t rem = n - i < T_L ? n - i : T_L;
+        size_t off[T_L];
+        T_V t = T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off);
+        T_V k[4];
+        T_O(fetch4)(points, off, k);
+        T_V r = T_FN(direct1)(&M, t, k[0], k[1], k[2], k[3]);
+        if (rem == T_L) T_O(storeu)(out + i, r);
+        else T_O(store_partial)(out + i, r, rem);
+    }
+}
+
+TMK_SPLINE_BATCHED_SIG(T_FN(spline_batched), T_S)
+{
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
+    for (size_t i = 0; i < n; i += T_L) {
+        const size_t rem = n - i < T_L ? n - i : T_L;
+        size_t off[T_L];
+        T_V w[4];
+        T_FN(weights)(&M, T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off), w);
+        for (size_t c = 0; c < nchannels; c++) {
+            T_V k[4];
+            T_O(fetch4)(points[c], off, k);
+            T_V r = T_FN(dot)(w, k[0], k[1], k[2], k[3]);
+            if (rem == T_L) T_O(storeu)(out[c] + i, r);
+            else T_O(store_partial)(out[c] + i, r, rem);
+        }
+    }
+}
+
+/* Uniform sampling: per segment the power-basis coefficients c_r = sum_j M_rj k_j once, then three
+ * FMAs of Horner an output. t = j * (1/per_segment), with j exact (per_segment <= 2^24 in float). */
+static inline void T_FN(coeffs)(const T_FN(mat) *M, const T_S *p, T_V c[4])
+{
+    const T_V k0 = T_O(set1)(p[0]), k1 = T_O(set1)(p[1]), k2 = T_O(set1)(p[2]), k3 = T_O(set1)(p[3]);
+    for (int r = 0; r < 4; r++)
+        c[r] = T_O(fma)(M->m[4 * r + 3], k3,
+                        T_O(fma)(M->m[4 * r + 2], k2, T_O(fma)(M->m[4 * r + 1], k1, T_O(mul)(M->m[4 * r], k0))));
+}
+
+static inline T_V T_FN(horner)(const T_V c[4], T_V t)
+{
+    return T_O(fma)(T_O(fma)(T_O(fma)(c[0], t, c[1]), t, c[2]), t, c[3]);
+}
+
+TMK_SAMPLE_SIG(T_FN(sample), T_S)
+{
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    const T_V inv = T_O(set1)((T_S)1 / (T_S)per_segment), iota = T_O(iota)();
+    T_V c[4];
+    for (size_t s = 0; s < nseg; s++) {
+        T_FN(coeffs)(&M, points + s * step, c);
+        T_S *o = out + s * per_segment;
+        size_t j = 0;
+        for (; j + T_L <= per_segment; j += T_L)
+            T_O(storeu)(o + j, T_FN(horner)(c, T_O(mul)(T_O(add)(T_O(set1)((T_S)j), iota), inv)));
+        if (j < per_segment)
+            T_O(store_partial)(o + j, T_FN(horner)(c, T_O(mul)(T_O(add)(T_O(set1)((T_S)j), iota), inv)),
+                               per_segment - j);
+    }
+    /* The curve's end, u = nseg: the last segment (nseg >= 1) at t = 1. */
+    T_FN(coeffs)(&M, points + (nseg - 1) * step, c);
+    T_O(store_partial)(out + nseg * per_segment, T_FN(horner)(c, T_O(set1)(1)), 1);
+}
+
 #undef T_FN
 #undef T_CAT3
 #undef T_CAT3_

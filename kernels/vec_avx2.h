@@ -105,4 +105,42 @@ static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
 }
 static inline void vd_stream(double *p, vd v) { _mm256_stream_pd(p, v); }
 
+/* Spline helpers: segment offsets, and four consecutive points a lane through a transpose. */
+static inline vf vf_iota(void) { return _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7); }
+static inline vf vf_trunc_offsets(vf x, size_t step, size_t off[8])
+{
+    const __m256i iv = _mm256_cvttps_epi32(x);
+    int32_t idx[8];
+    _mm256_storeu_si256((__m256i *)idx, iv);
+    for (int i = 0; i < 8; i++) off[i] = (size_t)idx[i] * step;
+    return _mm256_cvtepi32_ps(iv);
+}
+static inline void vf_fetch4(const float *base, const size_t off[8], vf k[4])
+{
+    for (int i = 0; i < 4; i++)
+        k[i] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(base + off[i])),
+                                    _mm_loadu_ps(base + off[i + 4]), 1);
+    vf_transpose4_(&k[0], &k[1], &k[2], &k[3]);
+}
+static inline vd vd_iota(void) { return _mm256_setr_pd(0, 1, 2, 3); }
+static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[4])
+{
+    const __m128i iv = _mm256_cvttpd_epi32(x);
+    int32_t idx[4];
+    _mm_storeu_si128((__m128i *)idx, iv);
+    for (int i = 0; i < 4; i++) off[i] = (size_t)idx[i] * step;
+    return _mm256_cvtepi32_pd(iv);
+}
+static inline void vd_fetch4(const double *base, const size_t off[4], vd k[4])
+{
+    __m256d a = _mm256_loadu_pd(base + off[0]), b = _mm256_loadu_pd(base + off[1]);
+    __m256d c = _mm256_loadu_pd(base + off[2]), d = _mm256_loadu_pd(base + off[3]);
+    __m256d t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b);
+    __m256d t2 = _mm256_unpacklo_pd(c, d), t3 = _mm256_unpackhi_pd(c, d);
+    k[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    k[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    k[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    k[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
 #endif

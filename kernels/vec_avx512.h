@@ -114,4 +114,53 @@ static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
 }
 static inline void vd_stream(double *p, vd v) { _mm512_stream_pd(p, v); }
 
+/* Spline helpers: segment offsets, and four consecutive points a lane: register k holds samples
+ * k, 4+k, 8+k, 12+k in its 128-bit lanes, so one transpose inside the lanes gives sample order. */
+static inline vf vf_iota(void)
+{
+    return _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+static inline vf vf_trunc_offsets(vf x, size_t step, size_t off[16])
+{
+    const __m512i iv = _mm512_cvttps_epi32(x);
+    int32_t idx[16];
+    _mm512_storeu_si512((void *)idx, iv);
+    for (int i = 0; i < 16; i++) off[i] = (size_t)idx[i] * step;
+    return _mm512_cvtepi32_ps(iv);
+}
+static inline void vf_fetch4(const float *base, const size_t off[16], vf k[4])
+{
+    for (int i = 0; i < 4; i++) {
+        __m512 z = _mm512_castps128_ps512(_mm_loadu_ps(base + off[i]));
+        z = _mm512_insertf32x4(z, _mm_loadu_ps(base + off[4 + i]), 1);
+        z = _mm512_insertf32x4(z, _mm_loadu_ps(base + off[8 + i]), 2);
+        k[i] = _mm512_insertf32x4(z, _mm_loadu_ps(base + off[12 + i]), 3);
+    }
+    vf_transpose4_(&k[0], &k[1], &k[2], &k[3]);
+}
+static inline vd vd_iota(void) { return _mm512_setr_pd(0, 1, 2, 3, 4, 5, 6, 7); }
+static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[8])
+{
+    const __m256i iv = _mm512_cvttpd_epi32(x);
+    int32_t idx[8];
+    _mm256_storeu_si256((__m256i *)idx, iv);
+    for (int i = 0; i < 8; i++) off[i] = (size_t)idx[i] * step;
+    return _mm512_cvtepi32_pd(iv);
+}
+/* Lanes s and s+2 (s = 0, 1, 4, 5) share a register, as in vd_lut_fetch. */
+static inline void vd_fetch4(const double *base, const size_t off[8], vd k[4])
+{
+    __m512d z[4];
+    static const int pair[4][2] = {{0, 2}, {1, 3}, {4, 6}, {5, 7}};
+    for (int i = 0; i < 4; i++)
+        z[i] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(base + off[pair[i][0]])),
+                                  _mm256_loadu_pd(base + off[pair[i][1]]), 1);
+    __m512d t0 = _mm512_unpacklo_pd(z[0], z[1]), t1 = _mm512_unpackhi_pd(z[0], z[1]);
+    __m512d t2 = _mm512_unpacklo_pd(z[2], z[3]), t3 = _mm512_unpackhi_pd(z[2], z[3]);
+    k[0] = _mm512_shuffle_f64x2(t0, t2, _MM_SHUFFLE(2, 0, 2, 0));
+    k[1] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(2, 0, 2, 0));
+    k[2] = _mm512_shuffle_f64x2(t0, t2, _MM_SHUFFLE(3, 1, 3, 1));
+    k[3] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(3, 1, 3, 1));
+}
+
 #endif

@@ -56,4 +56,28 @@ static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
     return (double)i;
 }
 
+/* Spline helpers: segment offsets and four consecutive points a lane. */
+static inline vf vf_iota(void) { return 0.0f; }
+static inline vf vf_trunc_offsets(vf x, size_t step, size_t off[1])
+{
+    const int32_t i = (int32_t)x;
+    off[0] = (size_t)i * step;
+    return (float)i;
+}
+static inline void vf_fetch4(const float *base, const size_t off[1], vf k[4])
+{
+    for (int j = 0; j < 4; j++) k[j] = base[off[0] + j];
+}
+static inline vd vd_iota(void) { return 0.0; }
+static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[1])
+{
+    const int32_t i = (int32_t)x;
+    off[0] = (size_t)i * step;
+    return (double)i;
+}
+static inline void vd_fetch4(const double *base, const size_t off[1], vd k[4])
+{
+    for (int j = 0; j < 4; j++) k[j] = base[off[0] + j];
+}
+
 #endif

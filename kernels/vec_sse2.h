@@ -103,4 +103,41 @@ static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
 }
 static inline void vd_stream(double *p, vd v) { _mm_stream_pd(p, v); }
 
+/* Spline helpers: segment offsets, and four consecutive points a lane through a transpose. */
+static inline vf vf_iota(void) { return _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f); }
+static inline vf vf_trunc_offsets(vf x, size_t step, size_t off[4])
+{
+    const __m128i iv = _mm_cvttps_epi32(x);
+    int32_t idx[4];
+    _mm_storeu_si128((__m128i *)idx, iv);
+    for (int i = 0; i < 4; i++) off[i] = (size_t)idx[i] * step;
+    return _mm_cvtepi32_ps(iv);
+}
+static inline void vf_fetch4(const float *base, const size_t off[4], vf k[4])
+{
+    __m128 a = _mm_loadu_ps(base + off[0]), b = _mm_loadu_ps(base + off[1]);
+    __m128 c = _mm_loadu_ps(base + off[2]), d = _mm_loadu_ps(base + off[3]);
+    _MM_TRANSPOSE4_PS(a, b, c, d);
+    k[0] = a;
+    k[1] = b;
+    k[2] = c;
+    k[3] = d;
+}
+static inline vd vd_iota(void) { return _mm_setr_pd(0.0, 1.0); }
+static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[2])
+{
+    const __m128i iv = _mm_cvttpd_epi32(x);
+    off[0] = (size_t)_mm_cvtsi128_si32(iv) * step;
+    off[1] = (size_t)_mm_cvtsi128_si32(_mm_shuffle_epi32(iv, 1)) * step;
+    return _mm_cvtepi32_pd(iv);
+}
+static inline void vd_fetch4(const double *base, const size_t off[2], vd k[4])
+{
+    for (int h = 0; h < 2; h++) {
+        __m128d a = _mm_loadu_pd(base + off[0] + 2 * h), b = _mm_loadu_pd(base + off[1] + 2 * h);
+        k[2 * h] = _mm_unpacklo_pd(a, b);
+        k[2 * h + 1] = _mm_unpackhi_pd(a, b);
+    }
+}
+
 #endif

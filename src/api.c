@@ -1,4 +1,5 @@
 /* api.c -- the public evaluation entry points: check arguments once, then call the active kernel. */
+#include <math.h>
 #include <stdint.h>
 #include "internal.h"
 
@@ -29,6 +30,23 @@ static int ranges_meet(const void *a, const void *b, size_t len)
     return x < y + len && y < x + len;
 }
 
+/* Byte ranges [a, a+alen) and [b, b+blen) share a byte. */
+static int spans_meet(const void *a, size_t alen, const void *b, size_t blen)
+{
+    const uintptr_t x = (uintptr_t)a, y = (uintptr_t)b;
+    return x < y + blen && y < x + alen;
+}
+
+/* The spline shape rules: npoints >= 4, step >= 1, (npoints - 4) a multiple of step, the points'
+ * bytes addressable, and fewer than 2^31 segments (the kernels index segments in 32 bits). */
+static tmk_status spline_shape(size_t npoints, size_t step, size_t elsize, size_t *nseg)
+{
+    if (npoints < 4 || step == 0 || (npoints - 4) % step != 0 || npoints > PTRDIFF_MAX / elsize)
+        return TMK_ERR_SIZE;
+    *nseg = (npoints - 4) / step + 1;
+    return *nseg <= INT32_MAX ? TMK_OK : TMK_ERR_SIZE;
+}
+
 /* out may be exactly in, or apart from it; anything in between is a partial overlap. */
 static int bad_overlap(const void *out, const void *in, size_t len)
 {
@@ -55,16 +73,22 @@ static tmk_status check_single(const void *head, const void *t, const void *k0, 
 #define T_KNOTS tmk_knots_f32
 #define T_TO_S tmk_basis_to_float
 #define T_LUT_ROWS(lut) ((lut)->rows)
+#define T_NEXTAFTER nextafterf
+#define T_SAMPLE_MAX ((size_t)1 << 24)
 #include "api_tmpl.h"
 #undef T_S
 #undef T_SFX
 #undef T_KNOTS
 #undef T_TO_S
 #undef T_LUT_ROWS
+#undef T_NEXTAFTER
+#undef T_SAMPLE_MAX
 
 #define T_S double
 #define T_SFX f64
 #define T_KNOTS tmk_knots_f64
 #define T_TO_S tmk_basis_to_double
 #define T_LUT_ROWS(lut) ((lut)->rows64)
+#define T_NEXTAFTER nextafter
+#define T_SAMPLE_MAX ((size_t)1 << 53)
 #include "api_tmpl.h"

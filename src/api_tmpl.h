@@ -1,6 +1,7 @@
 /* api_tmpl.h -- the entry points of one element type; api.c includes it for float and for double. */
 /* Parameters: T_S the element type, T_SFX f32 or f64, T_KNOTS its knots struct, T_TO_S the basis
- * rounding function. */
+ * rounding function, T_LUT_ROWS the table's rows of this type, T_NEXTAFTER nextafter for T_S,
+ * T_SAMPLE_MAX the largest per_segment whose sample numbers are exact in T_S. */
 
 #define T_CAT_(a, b) a##_##b
 #define T_CAT(a, b) T_CAT_(a, b)
@@ -91,6 +92,84 @@ tmk_status T_API(eval_lut)(const tmk_lut *lut, const T_S *t, T_KNOTS knots, T_S 
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     kt->T_K(lut)(T_LUT_ROWS(lut), lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3],
                  out, n);
+    return TMK_OK;
+}
+
+/* nseg_down and last_down for the spline kernels: nseg and nseg - 1 rounded down to T_S. */
+static T_S T_K(round_down)(size_t x)
+{
+    T_S f = (T_S)x;
+    if ((double)f > (double)x) f = T_NEXTAFTER(f, (T_S)0); /* x < 2^31: exact in double */
+    return f;
+}
+
+tmk_status T_API(spline_eval)(const tmk_basis *m, size_t step, const T_S *points, size_t npoints,
+                              const T_S *u, T_S *out, size_t n)
+{
+    if (n == 0) return TMK_OK;
+    if (!m || !points || !u || !out) return TMK_ERR_NULL;
+    size_t nseg;
+    tmk_status s = spline_shape(npoints, step, sizeof(T_S), &nseg);
+    if (s != TMK_OK) return s;
+    if (n > PTRDIFF_MAX / sizeof(T_S)) return TMK_ERR_SIZE;
+    const size_t len = n * sizeof(T_S);
+    if (bad_overlap(out, u, len) || spans_meet(out, len, points, npoints * sizeof(T_S)))
+        return TMK_ERR_OVERLAP;
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
+    T_S mf[16];
+    T_TO_S(m, mf);
+    kt->T_K(spline)(mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
+    return TMK_OK;
+}
+
+tmk_status T_API(spline_eval_batched)(const tmk_basis *m, size_t step, const T_S *const *points,
+                                      size_t npoints, const T_S *u, T_S *const *out,
+                                      size_t nchannels, size_t n)
+{
+    if (n == 0 || nchannels == 0) return TMK_OK;
+    if (!m || !points || !u || !out) return TMK_ERR_NULL;
+    size_t nseg;
+    tmk_status s = spline_shape(npoints, step, sizeof(T_S), &nseg);
+    if (s != TMK_OK) return s;
+    if (n > PTRDIFF_MAX / sizeof(T_S) || nchannels > PTRDIFF_MAX / sizeof(T_S *)) return TMK_ERR_SIZE;
+    for (size_t c = 0; c < nchannels; c++)
+        if (!points[c] || !out[c]) return TMK_ERR_NULL;
+    const size_t len = n * sizeof(T_S), plen = npoints * sizeof(T_S);
+    for (size_t c = 0; c < nchannels; c++) {
+        if (ranges_meet(out[c], u, len)) return TMK_ERR_OVERLAP;
+        for (size_t d = 0; d < nchannels; d++) {
+            if (spans_meet(out[c], len, points[d], plen)) return TMK_ERR_OVERLAP;
+            if (d > c && ranges_meet(out[c], out[d], len)) return TMK_ERR_OVERLAP;
+        }
+    }
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
+    T_S mf[16];
+    T_TO_S(m, mf);
+    kt->T_K(spline_batched)(mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
+                            out, nchannels, n);
+    return TMK_OK;
+}
+
+tmk_status T_API(spline_sample)(const tmk_basis *m, size_t step, const T_S *points, size_t npoints,
+                                size_t per_segment, T_S *out, size_t nout)
+{
+    if (nout == 0) return TMK_OK;
+    if (!m || !points || !out) return TMK_ERR_NULL;
+    size_t nseg;
+    tmk_status s = spline_shape(npoints, step, sizeof(T_S), &nseg);
+    if (s != TMK_OK) return s;
+    /* per_segment is bounded so that j stays exact in T_S (t = j * (1/per_segment)). */
+    if (per_segment == 0 || per_segment > T_SAMPLE_MAX || nseg > (SIZE_MAX - 1) / per_segment ||
+        nout != nseg * per_segment + 1 || nout > PTRDIFF_MAX / sizeof(T_S))
+        return TMK_ERR_SIZE;
+    if (spans_meet(out, nout * sizeof(T_S), points, npoints * sizeof(T_S))) return TMK_ERR_OVERLAP;
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
+    T_S mf[16];
+    T_TO_S(m, mf);
+    kt->T_K(sample)(mf, step, points, nseg, per_segment, out);
     return TMK_OK;
 }
 

@@ -24,7 +24,7 @@ static const tmk_kernels *const compiled[] = {
 
 /* What dispatched calls get when TMK_ISA named an ISA that cannot run here: the entry points see
  * isa == TMK_ISA_COUNT and refuse, so no kernel of it is ever called. */
-static const tmk_kernels unsupported = {TMK_ISA_COUNT, NULL, NULL, NULL, NULL, NULL, NULL};
+static const tmk_kernels unsupported = {.isa = TMK_ISA_COUNT};
 
 /* NULL until first use. Resolution is idempotent, so racing first calls all store the same
  * answer; a tmk_isa_select that comes first wins, since resolution only replaces NULL. */

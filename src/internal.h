@@ -28,12 +28,31 @@
     void name(const S *TMK_RESTRICT rows, size_t entries, const S *t, const S *k0, const S *k1, \
               const S *k2, const S *k3, S *out, size_t n)
 
+/* Splines: segment s uses points[s*step + j]; nseg_down and last_down are nseg and nseg - 1
+ * rounded down to S, so that clamping u never rounds up past the last segment (nseg < 2^31). */
+#define TMK_SPLINE_SIG(name, S)                                                                 \
+    void name(const S *TMK_RESTRICT mf, size_t step, const S *points, S nseg_down, S last_down, \
+              const S *u, S *out, size_t n)
+#define TMK_SPLINE_BATCHED_SIG(name, S)                                                         \
+    void name(const S *TMK_RESTRICT mf, size_t step, const S *const *points, S nseg_down,      \
+              S last_down, const S *u, S *const *out, size_t nchannels, size_t n)
+/* Uniform sampling: writes nseg * per_segment + 1 outputs. */
+#define TMK_SAMPLE_SIG(name, S)                                                                 \
+    void name(const S *TMK_RESTRICT mf, size_t step, const S *points, size_t nseg,             \
+              size_t per_segment, S *out)
+
 typedef TMK_DIRECT_SIG((*tmk_direct_f32_fn), float);
 typedef TMK_BATCHED_SIG((*tmk_batched_f32_fn), float, tmk_knots_f32);
 typedef TMK_LUT_SIG((*tmk_lut_f32_fn), float);
 typedef TMK_DIRECT_SIG((*tmk_direct_f64_fn), double);
 typedef TMK_BATCHED_SIG((*tmk_batched_f64_fn), double, tmk_knots_f64);
 typedef TMK_LUT_SIG((*tmk_lut_f64_fn), double);
+typedef TMK_SPLINE_SIG((*tmk_spline_f32_fn), float);
+typedef TMK_SPLINE_BATCHED_SIG((*tmk_spline_batched_f32_fn), float);
+typedef TMK_SAMPLE_SIG((*tmk_sample_f32_fn), float);
+typedef TMK_SPLINE_SIG((*tmk_spline_f64_fn), double);
+typedef TMK_SPLINE_BATCHED_SIG((*tmk_spline_batched_f64_fn), double);
+typedef TMK_SAMPLE_SIG((*tmk_sample_f64_fn), double);
 
 typedef struct tmk_kernels {
     tmk_isa isa;
@@ -43,6 +62,12 @@ typedef struct tmk_kernels {
     tmk_direct_f64_fn direct_f64;
     tmk_batched_f64_fn batched_f64;
     tmk_lut_f64_fn lut_f64;
+    tmk_spline_f32_fn spline_f32;
+    tmk_spline_batched_f32_fn spline_batched_f32;
+    tmk_sample_f32_fn sample_f32;
+    tmk_spline_f64_fn spline_f64;
+    tmk_spline_batched_f64_fn spline_batched_f64;
+    tmk_sample_f64_fn sample_f64;
 } tmk_kernels;
 
 /* Table layout, shared by every ISA because a table outlives ISA selection: row i is
