@@ -62,8 +62,9 @@ TMK_API const char *tmk_version(void);
  *
  * Bit-for-bit agreement: every ISA of one fusedness runs the same operations in the same order,
  * so scalar and sse2 (separate multiply and add) agree with each other bit for bit, and avx2,
- * avx512 and neon (fused multiply-add) agree with each other bit for bit. Batched results equal
- * direct results bit for bit on the same ISA.
+ * avx512 and neon (fused multiply-add) agree with each other bit for bit. Batched and spline
+ * results equal direct results bit for bit on the same ISA when the call takes the same kernel
+ * kind (see tmk_kind below: the kind depends on the basis, the call's size and tmk_specialize).
  */
 
 typedef enum tmk_status {
@@ -99,6 +100,37 @@ TMK_API tmk_basis tmk_basis_hermite(void);
 /* The basis of d/dt of m's curve (a quadratic: its first row is zero); applied twice it gives the
  * second derivative. m must not be NULL. */
 TMK_API tmk_basis tmk_basis_derivative(const tmk_basis *m);
+
+/* ---- Kernel kinds ------------------------------------------------------------------------- */
+/* A general 4x4 basis costs 16 multiply-adds a sample. The evaluation calls recognise structure in
+ * the basis once per call and, where they find it, run a kernel that needs fewer operations, with
+ * the same accuracy contract (stated with the basis's entries): */
+typedef enum tmk_kind {
+    TMK_KIND_GENERAL = 0,          /* any matrix: weights by Horner, then the dot */
+    TMK_KIND_QUADRATIC,            /* first row zero (every derivative basis); equals general bit for bit for finite t */
+    TMK_KIND_LINEAR,               /* first two rows zero (second derivatives); likewise */
+    TMK_KIND_CARDINAL,             /* exactly tmk_basis_cardinal(c) with |c| <= 1, Catmull-Rom included */
+    TMK_KIND_CARDINAL_DERIVATIVE,  /* exactly tmk_basis_derivative(&cardinal(c)) with |c| <= 1 */
+    TMK_KIND_BSPLINE,              /* exactly tmk_basis_bspline() */
+    TMK_KIND_BEZIER,               /* exactly tmk_basis_bezier() */
+    TMK_KIND_HERMITE,              /* exactly tmk_basis_hermite() */
+    TMK_KIND_COUNT
+} tmk_kind;
+
+/* The kind the evaluation calls use for m (entries compared by value, so a matrix one ulp away
+ * from a built-in basis is general). TMK_KIND_GENERAL for NULL. */
+TMK_API tmk_kind tmk_basis_kind(const tmk_basis *m);
+/* "general" "quadratic" "linear" "cardinal" "cardinal_derivative" "bspline" "bezier" "hermite";
+ * "unknown" for other values; never NULL. */
+TMK_API const char *tmk_kind_name(tmk_kind kind);
+/* Calls with fewer samples (batched: channel-samples) than this take the general kernel: below it,
+ * recognising the basis costs more than the specialised kernel saves. */
+#define TMK_SPECIALIZE_MIN_N 128
+/* Process-wide switch, for tests and benchmarks: 0 makes every call take the general kernel, 1
+ * (the default) lets calls specialise, any other value only asks. Returns the previous setting.
+ * Thread-safe (an atomic); calls already running finish as they started. Results may change in
+ * the last bits with the kind, never beyond the accuracy contract. */
+TMK_API int tmk_specialize(int enable);
 
 /* ---- Evaluation ------------------------------------------------------------------------------ */
 

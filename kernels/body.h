@@ -1,14 +1,18 @@
 /* body.h -- instantiates body_tmpl.h for float (and double, where the ISA header has it) and the kernel table. */
 /* The including file includes its vec_<isa>.h first, then defines TMK_SUFFIX (the ISA's lowercase
  * name). That header names its tmk_isa as VF_ISA and defines the float ops body_tmpl.h uses:
- * vf, VF_LANES, vf_loadu, vf_storeu, vf_load_partial, vf_store_partial, vf_set1, vf_add, vf_sub,
- * vf_mul, vf_fma (a*b+c, fused exactly when VF_FUSED), vf_max_sel (a > b ? a : b, so b when
- * either is NaN), vf_min_sel (a < b ? a : b), vf_lut_fetch, VF_HAS_STREAM with vf_stream /
- * vf_stream_fence, vf_iota ({0, 1, 2, ...}), vf_trunc_offsets (off[i] = trunc(x_i) * step, returning
- * trunc(x) as floats), vf_fetch4 (lane i loads base[off[i] + 0..3]), and optionally VF_BATCH_UNROLL; and the same for double with vd_ / VD_
- * prefixes when it defines VD_LANES. The body also compiles as C++, so that the benchmark harness
- * can instantiate it with a counting number type. Tails run the same vector code on a partial
- * vector, so a result never depends on where in the array its sample sits. */
+ *   vf, VF_LANES, vf_loadu, vf_storeu, vf_load_partial, vf_store_partial (n < VF_LANES lanes,
+ *   never touching memory past them), vf_set1, vf_add, vf_sub, vf_mul, vf_fma (a*b + c) and
+ *   vf_fnma (c - a*b), both fused exactly when VF_FUSED, vf_max_sel (a > b ? a : b, so b when
+ *   either is NaN), vf_min_sel (a < b ? a : b), vf_lut_fetch (a table row a lane, transposed),
+ *   vf_iota ({0, 1, 2, ...}), vf_trunc_offsets (off[i] = trunc(x_i) * step, returning trunc(x)),
+ *   vf_fetch4 (lane i loads base[off[i] + 0..3], transposed), VF_HAS_STREAM with vf_stream and
+ *   vf_stream_fence, and optionally VF_BATCH_UNROLL;
+ * and the same for double with vd_ / VD_ prefixes (VD_LANES, VD_HAS_STREAM, ...). The body also
+ * compiles as C++, so that the benchmark harness can instantiate it with a counting number type
+ * (defining TMK_BODY_NO_TABLE, and the vd_ ops only if it wants the double kernels). Tails run the
+ * same vector code on a partial vector, so a result never depends on where in the array its
+ * sample sits. */
 
 #include "../src/internal.h"
 
@@ -55,21 +59,17 @@
 #undef T_STREAM
 #undef T_KNOTS
 #undef T_BATCH_UNROLL
-#define TMK_F64_(name) TMK_CAT_(tmk_##name##_f64, TMK_SUFFIX)
-#else
-#define TMK_F64_(name) NULL
 #endif
 
+#ifndef TMK_BODY_NO_TABLE
+#ifndef VD_LANES
+#error "a kernel table needs the double ops (vd_*) too"
+#endif
 #define TMK_CAT2_(a, b) a##_##b
 #define TMK_CAT_(a, b) TMK_CAT2_(a, b)
-#define TMK_F32_(name) TMK_CAT_(tmk_##name##_f32, TMK_SUFFIX)
-
-#ifndef TMK_BODY_NO_TABLE
 const tmk_kernels TMK_CAT_(tmk_kernels, TMK_SUFFIX) = {
     VF_ISA,
-    TMK_F32_(direct), TMK_F32_(batched), TMK_F32_(lut),
-    TMK_F64_(direct), TMK_F64_(batched), TMK_F64_(lut),
-    TMK_F32_(spline), TMK_F32_(spline_batched), TMK_F32_(sample),
-    TMK_F64_(spline), TMK_F64_(spline_batched), TMK_F64_(sample),
+    &TMK_CAT_(tmk_part_f32, TMK_SUFFIX),
+    &TMK_CAT_(tmk_part_f64, TMK_SUFFIX),
 };
 #endif

@@ -32,98 +32,186 @@ static inline T_V T_FN(dot)(const T_V w[4], T_V k0, T_V k1, T_V k2, T_V k3)
     return T_O(fma)(w[3], k3, T_O(fma)(w[2], k2, T_O(fma)(w[1], k1, T_O(mul)(w[0], k0))));
 }
 
-static inline T_V T_FN(direct1)(const T_FN(mat) *M, T_V t, T_V k0, T_V k1, T_V k2, T_V k3)
+/* Splines: u is clamped to [0, nseg] keeping NaN; the segment s = min(trunc(u), nseg - 1) comes
+ * from a copy in which NaN became 0 (so no u can address outside points), and t = u - s is exact
+ * because u and s are close. useg = nseg and ulast = nseg - 1, both rounded down to T_S by the
+ * caller. */
+static inline T_V T_FN(spline_t)(T_V u, T_V useg, T_V ulast, size_t step, size_t off[T_L])
 {
-    T_V w[4];
-    T_FN(weights)(M, t, w);
-    return T_FN(dot)(w, k0, k1, k2, k3);
+    const T_V zero = T_O(set1)(0);
+    T_V uc = T_O(min_sel)(useg, T_O(max_sel)(zero, u));  /* NaN stays NaN */
+    T_V us = T_O(min_sel)(T_O(max_sel)(uc, zero), ulast); /* NaN becomes 0 */
+    return T_O(sub)(uc, T_O(trunc_offsets)(us, step, off));
 }
 
-#define T_DIRECT_AT(i)                                                                        \
-    T_FN(direct1)(&M, T_O(loadu)(t + (i)), T_O(loadu)(k0 + (i)), T_O(loadu)(k1 + (i)),         \
-                  T_O(loadu)(k2 + (i)), T_O(loadu)(k3 + (i)))
+/* ---- Kernel kinds ------------------------------------------------------------------------
+ * Each kind is a per-sample part every channel shares (K_PREP: weights, or just t) and a
+ * per-channel part (K_APPLY). The general kind is the 4x4 product; the others use the structure
+ * src/kind.c recognised, and each keeps the accuracy contract stated with the basis's entries. */
 
-/* The partial vector at the start of the arrays (rem < T_L samples): masked or buffered, never
- * past rem. */
-static inline void T_FN(direct_part)(const T_FN(mat) *M, const T_S *t, const T_S *k0,
-                                     const T_S *k1, const T_S *k2, const T_S *k3, T_S *out,
-                                     size_t rem)
+typedef struct T_FN(st) { T_V w[4]; } T_FN(st);
+
+/* General: weights by Horner (12 multiply-adds), then the dot (4). */
+static inline void T_FN(prep_general)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    T_V r = T_FN(direct1)(M, T_O(load_partial)(t, rem), T_O(load_partial)(k0, rem),
-                          T_O(load_partial)(k1, rem), T_O(load_partial)(k2, rem),
-                          T_O(load_partial)(k3, rem));
-    T_O(store_partial)(out, r, rem);
+    T_FN(weights)(M, t, st->w);
+}
+static inline T_V T_FN(apply_weights)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
+                                      T_V k2, T_V k3)
+{
+    (void)M;
+    return T_FN(dot)(st->w, k0, k1, k2, k3);
 }
 
-TMK_DIRECT_SIG(T_FN(direct), T_S)
+/* Zero first row (every derivative basis): two multiply-adds a weight. For finite t this equals
+ * the general kernel bit for bit, since fma(0, t, x) = x. */
+static inline void T_FN(prep_quadratic)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    const T_FN(mat) M = T_FN(load_mat)(mf);
-    size_t i = 0;
-#if T_STREAM
-    /* Far past the last-level cache the output is only written back to memory: non-temporal
-     * stores skip the read-for-ownership. They need an aligned address, so peel a head first. */
-    if (n >= TMK_STREAM_MIN_N && ((uintptr_t)out % sizeof(T_S)) == 0) {
-        const uintptr_t vbytes = T_L * sizeof(T_S);
-        size_t head = (size_t)((vbytes - (uintptr_t)out % vbytes) % vbytes) / sizeof(T_S);
-        if (head) {
-            T_FN(direct_part)(&M, t, k0, k1, k2, k3, out, head);
-            i = head;
-        }
-        for (; i + 2 * T_L <= n; i += 2 * T_L) {
-            T_V r0 = T_DIRECT_AT(i), r1 = T_DIRECT_AT(i + T_L);
-            T_O(stream)(out + i, r0);
-            T_O(stream)(out + i + T_L, r1);
-        }
-        T_O(stream_fence)();
-    }
-#endif
-    for (; i + 4 * T_L <= n; i += 4 * T_L) {
-        T_V r0 = T_DIRECT_AT(i), r1 = T_DIRECT_AT(i + T_L);
-        T_V r2 = T_DIRECT_AT(i + 2 * T_L), r3 = T_DIRECT_AT(i + 3 * T_L);
-        T_O(storeu)(out + i, r0);
-        T_O(storeu)(out + i + T_L, r1);
-        T_O(storeu)(out + i + 2 * T_L, r2);
-        T_O(storeu)(out + i + 3 * T_L, r3);
-    }
-    for (; i + T_L <= n; i += T_L) T_O(storeu)(out + i, T_DIRECT_AT(i));
-    if (i < n) T_FN(direct_part)(&M, t + i, k0 + i, k1 + i, k2 + i, k3 + i, out + i, n - i);
+    for (int j = 0; j < 4; j++)
+        st->w[j] = T_O(fma)(T_O(fma)(M->m[4 + j], t, M->m[8 + j]), t, M->m[12 + j]);
 }
-#undef T_DIRECT_AT
 
-/* Batched: the weights of T_BATCH_UNROLL vectors of samples stay in registers while every
- * channel uses them (the ISA header picks the unroll its register file affords). */
-TMK_BATCHED_SIG(T_FN(batched), T_S, T_KNOTS)
+/* Zero first two rows (second derivatives): one multiply-add a weight. */
+static inline void T_FN(prep_linear)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    enum { U = T_BATCH_UNROLL };
-    const T_FN(mat) M = T_FN(load_mat)(mf);
-    size_t i = 0;
-    for (; i + U * T_L <= n; i += U * T_L) {
-        T_V w[U][4];
-        for (int u = 0; u < U; u++) T_FN(weights)(&M, T_O(loadu)(t + i + u * T_L), w[u]);
-        for (size_t c = 0; c < nchannels; c++) {
-            const T_S *const *k = channels[c].k;
-            T_S *o = out[c];
-            T_V r[U];
-            for (int u = 0; u < U; u++) {
-                const size_t j = i + u * T_L;
-                r[u] = T_FN(dot)(w[u], T_O(loadu)(k[0] + j), T_O(loadu)(k[1] + j),
-                                 T_O(loadu)(k[2] + j), T_O(loadu)(k[3] + j));
-            }
-            for (int u = 0; u < U; u++) T_O(storeu)(o + i + u * T_L, r[u]);
-        }
-    }
-    for (; i < n; i += T_L) {
-        const size_t rem = n - i < T_L ? n - i : T_L;
-        T_V w[4];
-        T_FN(weights)(&M, T_O(load_partial)(t + i, rem), w);
-        for (size_t c = 0; c < nchannels; c++) {
-            const T_S *const *k = channels[c].k;
-            T_V r = T_FN(dot)(w, T_O(load_partial)(k[0] + i, rem), T_O(load_partial)(k[1] + i, rem),
-                              T_O(load_partial)(k[2] + i, rem), T_O(load_partial)(k[3] + i, rem));
-            T_O(store_partial)(out[c] + i, r, rem);
-        }
-    }
+    for (int j = 0; j < 4; j++) st->w[j] = T_O(fma)(M->m[8 + j], t, M->m[12 + j]);
 }
+
+/* Coefficient kinds share only t, and build the power-basis coefficients from the knots with
+ * adds and subtracts (which run beside the multiply-add pipes) before three steps of Horner. */
+static inline void T_FN(prep_t)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
+{
+    (void)M;
+    st->w[0] = t;
+}
+
+/* Hermite form with end values p0, p1 and tangents m0, m1: a3 = s - 2B, a2 = 3B - (m0 + s),
+ * a1 = m0, a0 = p0 with B = p1 - p0 and s = m0 + m1. Horner runs on -(a3 t + a2) so that every
+ * step is one fma or fnma. */
+static inline T_V T_FN(hermite_form)(T_V t, T_V p0, T_V p1, T_V m0, T_V m1)
+{
+    const T_V two = T_O(set1)(2), three = T_O(set1)(3);
+    T_V B = T_O(sub)(p1, p0), s = T_O(add)(m0, m1);
+    T_V a3 = T_O(fnma)(two, B, s);
+    T_V na2 = T_O(fnma)(three, B, T_O(add)(m0, s));
+    T_V g = T_O(fnma)(a3, t, na2);
+    return T_O(fma)(T_O(fnma)(g, t, m0), t, p0);
+}
+static inline T_V T_FN(apply_hermite)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
+                                      T_V k2, T_V k3)
+{
+    (void)M;
+    return T_FN(hermite_form)(st->w[0], k0, k1, k2, k3);
+}
+
+/* Cardinal(c): Hermite between k1 and k2 with tangents c (k2 - k0) and c (k3 - k1); c is the
+ * basis entry M_22 (recognised only for |c| <= 1, where no entry nearly cancels). */
+static inline T_V T_FN(apply_cardinal)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
+                                       T_V k2, T_V k3)
+{
+    const T_V c = M->m[10];
+    return T_FN(hermite_form)(st->w[0], k1, k2, T_O(mul)(c, T_O(sub)(k2, k0)),
+                              T_O(mul)(c, T_O(sub)(k3, k1)));
+}
+
+/* d/dt of cardinal(c): 3 a3 t^2 + 2 a2 t + a1 with the cardinal's a3, a2, a1; c is M_32. */
+static inline T_V T_FN(apply_dcardinal)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
+                                        T_V k2, T_V k3)
+{
+    const T_V c = M->m[14], two = T_O(set1)(2), three = T_O(set1)(3);
+    const T_V t = st->w[0];
+    T_V m0 = T_O(mul)(c, T_O(sub)(k2, k0)), m1 = T_O(mul)(c, T_O(sub)(k3, k1));
+    T_V B = T_O(sub)(k2, k1), s = T_O(add)(m0, m1);
+    T_V a3 = T_O(fnma)(two, B, s);
+    T_V na2 = T_O(fnma)(three, B, T_O(add)(m0, s));
+    T_V ng = T_O(fnma)(a3, T_O(mul)(three, t), T_O(add)(na2, na2)); /* -(3 a3 t + 2 a2) */
+    return T_O(fnma)(ng, t, m0);
+}
+
+/* Bezier: a3 = (k3 - k0) + 3 (k1 - k2), a2 = 3 (k0 + k2 - 2 k1), a1 = 3 (k1 - k0), a0 = k0. */
+static inline T_V T_FN(apply_bezier)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
+                                     T_V k2, T_V k3)
+{
+    (void)M;
+    const T_V two = T_O(set1)(2), three = T_O(set1)(3), t = st->w[0];
+    T_V a3 = T_O(fma)(three, T_O(sub)(k1, k2), T_O(sub)(k3, k0));
+    T_V a2 = T_O(mul)(three, T_O(fnma)(two, k1, T_O(add)(k0, k2)));
+    T_V a1 = T_O(mul)(three, T_O(sub)(k1, k0));
+    return T_O(fma)(T_O(fma)(T_O(fma)(a3, t, a2), t, a1), t, k0);
+}
+
+/* Uniform B-spline, six times its coefficients: (k3 - k0) + 3 (k1 - k2), 3 (k0 + k2 - 2 k1),
+ * 3 (k2 - k0), k0 + k2 + 4 k1; one multiply by 1/6 at the end. */
+static inline T_V T_FN(apply_bspline)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
+                                      T_V k2, T_V k3)
+{
+    (void)M;
+    const T_V two = T_O(set1)(2), three = T_O(set1)(3), four = T_O(set1)(4), t = st->w[0];
+    T_V e = T_O(add)(k0, k2);
+    T_V a3 = T_O(fma)(three, T_O(sub)(k1, k2), T_O(sub)(k3, k0));
+    T_V a2 = T_O(mul)(three, T_O(fnma)(two, k1, e));
+    T_V a1 = T_O(mul)(three, T_O(sub)(k2, k0));
+    T_V a0 = T_O(fma)(four, k1, e);
+    T_V p6 = T_O(fma)(T_O(fma)(T_O(fma)(a3, t, a2), t, a1), t, a0);
+    return T_O(mul)(p6, T_O(set1)((T_S)1 / (T_S)6));
+}
+
+#define K_NAME general
+#define K_PREP T_FN(prep_general)
+#define K_APPLY T_FN(apply_weights)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME quadratic
+#define K_PREP T_FN(prep_quadratic)
+#define K_APPLY T_FN(apply_weights)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME linear
+#define K_PREP T_FN(prep_linear)
+#define K_APPLY T_FN(apply_weights)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME cardinal
+#define K_PREP T_FN(prep_t)
+#define K_APPLY T_FN(apply_cardinal)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME dcardinal
+#define K_PREP T_FN(prep_t)
+#define K_APPLY T_FN(apply_dcardinal)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME bspline
+#define K_PREP T_FN(prep_t)
+#define K_APPLY T_FN(apply_bspline)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME bezier
+#define K_PREP T_FN(prep_t)
+#define K_APPLY T_FN(apply_bezier)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
+#define K_NAME hermite
+#define K_PREP T_FN(prep_t)
+#define K_APPLY T_FN(apply_hermite)
+#include "body_kind.h"
+#undef K_NAME
+#undef K_PREP
+#undef K_APPLY
 
 /* Table: clamp t to [0,1] keeping NaN, find the row below, lerp each weight with the stored
  * difference to the next row, dot with the knots. The index is computed from a copy in which NaN
@@ -141,7 +229,7 @@ static inline T_V T_FN(lut1)(const T_S *TMK_RESTRICT rows, T_V e1, T_V e2, T_V t
     return T_FN(dot)(w, k0, k1, k2, k3);
 }
 
-TMK_LUT_SIG(T_FN(lut), T_S)
+static TMK_LUT_SIG(T_FN(lut), T_S)
 {
     /* entries <= 2^20, so both are exact in either type. */
     const T_V e1 = T_O(set1)((T_S)(entries - 1)), e2 = T_O(set1)((T_S)(entries - 2));
@@ -164,53 +252,6 @@ TMK_LUT_SIG(T_FN(lut), T_S)
     }
 }
 
-/* Splines: u is clamped to [0, nseg] keeping NaN; the segment s = min(trunc(u), nseg - 1) comes
- * from a copy in which NaN became 0 (so no u can address outside points), and t = u - s is exact
- * because u and s are close. useg = nseg and ulast = nseg - 1, both rounded down to T_S by the
- * caller. */
-static inline T_V T_FN(spline_t)(T_V u, T_V useg, T_V ulast, size_t step, size_t off[T_L])
-{
-    const T_V zero = T_O(set1)(0);
-    T_V uc = T_O(min_sel)(useg, T_O(max_sel)(zero, u));  /* NaN stays NaN */
-    T_V us = T_O(min_sel)(T_O(max_sel)(uc, zero), ulast); /* NaN becomes 0 */
-    return T_O(sub)(uc, T_O(trunc_offsets)(us, step, off));
-}
-
-TMK_SPLINE_SIG(T_FN(spline), T_S)
-{
-    const T_FN(mat) M = T_FN(load_mat)(mf);
-    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
-    for (size_t i = 0; i < n; i += T_L) {
-        const size_t rem = n - i < T_L ? n - i : T_L;
-        size_t off[T_L];
-        T_V t = T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off);
-        T_V k[4];
-        T_O(fetch4)(points, off, k);
-        T_V r = T_FN(direct1)(&M, t, k[0], k[1], k[2], k[3]);
-        if (rem == T_L) T_O(storeu)(out + i, r);
-        else T_O(store_partial)(out + i, r, rem);
-    }
-}
-
-TMK_SPLINE_BATCHED_SIG(T_FN(spline_batched), T_S)
-{
-    const T_FN(mat) M = T_FN(load_mat)(mf);
-    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
-    for (size_t i = 0; i < n; i += T_L) {
-        const size_t rem = n - i < T_L ? n - i : T_L;
-        size_t off[T_L];
-        T_V w[4];
-        T_FN(weights)(&M, T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off), w);
-        for (size_t c = 0; c < nchannels; c++) {
-            T_V k[4];
-            T_O(fetch4)(points[c], off, k);
-            T_V r = T_FN(dot)(w, k[0], k[1], k[2], k[3]);
-            if (rem == T_L) T_O(storeu)(out[c] + i, r);
-            else T_O(store_partial)(out[c] + i, r, rem);
-        }
-    }
-}
-
 /* Uniform sampling: per segment the power-basis coefficients c_r = sum_j M_rj k_j once, then three
  * FMAs of Horner an output. t = j * (1/per_segment), with j exact (per_segment <= 2^24 in float). */
 static inline void T_FN(coeffs)(const T_FN(mat) *M, const T_S *p, T_V c[4])
@@ -226,7 +267,7 @@ static inline T_V T_FN(horner)(const T_V c[4], T_V t)
     return T_O(fma)(T_O(fma)(T_O(fma)(c[0], t, c[1]), t, c[2]), t, c[3]);
 }
 
-TMK_SAMPLE_SIG(T_FN(sample), T_S)
+static TMK_SAMPLE_SIG(T_FN(sample), T_S)
 {
     const T_FN(mat) M = T_FN(load_mat)(mf);
     const T_V inv = T_O(set1)((T_S)1 / (T_S)per_segment), iota = T_O(iota)();
@@ -246,6 +287,15 @@ TMK_SAMPLE_SIG(T_FN(sample), T_S)
     T_O(store_partial)(out + nseg * per_segment, T_FN(horner)(c, T_O(set1)(1)), 1);
 }
 
+/* This element type's part of the kernel table, kinds in tmk_kind order. */
+#define T_KIND_LIST(loop)                                                                      \
+    {T_FN(loop##_general), T_FN(loop##_quadratic), T_FN(loop##_linear), T_FN(loop##_cardinal), \
+     T_FN(loop##_dcardinal), T_FN(loop##_bspline), T_FN(loop##_bezier), T_FN(loop##_hermite)}
+static const T_CAT3(kernels, T_SFX, part) T_FN(part) = {
+    T_KIND_LIST(direct), T_KIND_LIST(batched), T_FN(lut),
+    T_KIND_LIST(spline), T_KIND_LIST(spline_batched), T_FN(sample),
+};
+#undef T_KIND_LIST
 #undef T_FN
 #undef T_CAT3
 #undef T_CAT3_

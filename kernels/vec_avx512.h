@@ -27,6 +27,7 @@ static inline vf vf_add(vf a, vf b) { return _mm512_add_ps(a, b); }
 static inline vf vf_sub(vf a, vf b) { return _mm512_sub_ps(a, b); }
 static inline vf vf_mul(vf a, vf b) { return _mm512_mul_ps(a, b); }
 static inline vf vf_fma(vf a, vf b, vf c) { return _mm512_fmadd_ps(a, b, c); }
+static inline vf vf_fnma(vf a, vf b, vf c) { return _mm512_fnmadd_ps(a, b, c); }
 /* vmaxps/vminps return the second operand when either is NaN: exactly a > b ? a : b. */
 static inline vf vf_max_sel(vf a, vf b) { return _mm512_max_ps(a, b); }
 static inline vf vf_min_sel(vf a, vf b) { return _mm512_min_ps(a, b); }
@@ -86,6 +87,7 @@ static inline vd vd_add(vd a, vd b) { return _mm512_add_pd(a, b); }
 static inline vd vd_sub(vd a, vd b) { return _mm512_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm512_mul_pd(a, b); }
 static inline vd vd_fma(vd a, vd b, vd c) { return _mm512_fmadd_pd(a, b, c); }
+static inline vd vd_fnma(vd a, vd b, vd c) { return _mm512_fnmadd_pd(a, b, c); }
 static inline vd vd_max_sel(vd a, vd b) { return _mm512_max_pd(a, b); }
 static inline vd vd_min_sel(vd a, vd b) { return _mm512_min_pd(a, b); }
 /* Rows s and s+2 (s = 0, 1, 4, 5) share a register, one 32-byte half of each row at a time; a

@@ -21,6 +21,7 @@ static inline vf vf_sub(vf a, vf b) { return a - b; }
 static inline vf vf_mul(vf a, vf b) { return a * b; }
 /* Not fused: built with -ffp-contract=off, so scalar agrees bit for bit with sse2. */
 static inline vf vf_fma(vf a, vf b, vf c) { return a * b + c; }
+static inline vf vf_fnma(vf a, vf b, vf c) { return c - a * b; }
 static inline vf vf_max_sel(vf a, vf b) { return a > b ? a : b; }
 static inline vf vf_min_sel(vf a, vf b) { return a < b ? a : b; }
 /* xf is a row index in [0, entries-2] (not yet truncated); r receives w0..w3, d0..d3 of that row. */
@@ -46,6 +47,7 @@ static inline vd vd_add(vd a, vd b) { return a + b; }
 static inline vd vd_sub(vd a, vd b) { return a - b; }
 static inline vd vd_mul(vd a, vd b) { return a * b; }
 static inline vd vd_fma(vd a, vd b, vd c) { return a * b + c; }
+static inline vd vd_fnma(vd a, vd b, vd c) { return c - a * b; }
 static inline vd vd_max_sel(vd a, vd b) { return a > b ? a : b; }
 static inline vd vd_min_sel(vd a, vd b) { return a < b ? a : b; }
 static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])

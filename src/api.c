@@ -37,6 +37,12 @@ static int spans_meet(const void *a, size_t alen, const void *b, size_t blen)
     return x < y + blen && y < x + alen;
 }
 
+/* Channel-samples of a batched call, saturating: what recognising the basis is weighed against. */
+static size_t work(size_t n, size_t nchannels)
+{
+    return n > SIZE_MAX / nchannels ? SIZE_MAX : n * nchannels;
+}
+
 /* The spline shape rules: npoints >= 4, step >= 1, (npoints - 4) a multiple of step, the points'
  * bytes addressable, and fewer than 2^31 segments (the kernels index segments in 32 bits). */
 static tmk_status spline_shape(size_t npoints, size_t step, size_t elsize, size_t *nseg)

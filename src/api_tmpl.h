@@ -7,6 +7,7 @@
 #define T_CAT(a, b) T_CAT_(a, b)
 #define T_API(name) T_CAT(tmk_##name, T_SFX)
 #define T_K(name) T_CAT(name, T_SFX)
+#define T_PART(kt) ((kt)->T_SFX)
 
 tmk_status T_API(eval_reference)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out,
                                  size_t n)
@@ -31,7 +32,7 @@ tmk_status T_API(eval)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    kt->T_K(direct)(mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
+    T_PART(kt)->direct[tmk_call_kind(m, n)](mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
     return TMK_OK;
 }
 
@@ -78,7 +79,7 @@ tmk_status T_API(eval_batched)(const tmk_basis *m, const T_S *t, const T_KNOTS *
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    kt->T_K(batched)(mf, t, channels, out, nchannels, n);
+    T_PART(kt)->batched[tmk_call_kind(m, work(n, nchannels))](mf, t, channels, out, nchannels, n);
     return TMK_OK;
 }
 
@@ -90,7 +91,7 @@ tmk_status T_API(eval_lut)(const tmk_lut *lut, const T_S *t, T_KNOTS knots, T_S 
     if (s != TMK_OK) return s;
     const tmk_kernels *kt = tmk_active_kernels();
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
-    kt->T_K(lut)(T_LUT_ROWS(lut), lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3],
+    T_PART(kt)->lut(T_LUT_ROWS(lut), lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3],
                  out, n);
     return TMK_OK;
 }
@@ -119,7 +120,7 @@ tmk_status T_API(spline_eval)(const tmk_basis *m, size_t step, const T_S *points
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    kt->T_K(spline)(mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
+    T_PART(kt)->spline[tmk_call_kind(m, n)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
     return TMK_OK;
 }
 
@@ -147,7 +148,7 @@ tmk_status T_API(spline_eval_batched)(const tmk_basis *m, size_t step, const T_S
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    kt->T_K(spline_batched)(mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
+    T_PART(kt)->spline_batched[tmk_call_kind(m, work(n, nchannels))](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
                             out, nchannels, n);
     return TMK_OK;
 }
@@ -169,11 +170,12 @@ tmk_status T_API(spline_sample)(const tmk_basis *m, size_t step, const T_S *poin
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    kt->T_K(sample)(mf, step, points, nseg, per_segment, out);
+    T_PART(kt)->sample(mf, step, points, nseg, per_segment, out);
     return TMK_OK;
 }
 
 #undef T_K
+#undef T_PART
 #undef T_API
 #undef T_CAT
 #undef T_CAT_

@@ -41,33 +41,27 @@
     void name(const S *TMK_RESTRICT mf, size_t step, const S *points, size_t nseg,             \
               size_t per_segment, S *out)
 
-typedef TMK_DIRECT_SIG((*tmk_direct_f32_fn), float);
-typedef TMK_BATCHED_SIG((*tmk_batched_f32_fn), float, tmk_knots_f32);
-typedef TMK_LUT_SIG((*tmk_lut_f32_fn), float);
-typedef TMK_DIRECT_SIG((*tmk_direct_f64_fn), double);
-typedef TMK_BATCHED_SIG((*tmk_batched_f64_fn), double, tmk_knots_f64);
-typedef TMK_LUT_SIG((*tmk_lut_f64_fn), double);
-typedef TMK_SPLINE_SIG((*tmk_spline_f32_fn), float);
-typedef TMK_SPLINE_BATCHED_SIG((*tmk_spline_batched_f32_fn), float);
-typedef TMK_SAMPLE_SIG((*tmk_sample_f32_fn), float);
-typedef TMK_SPLINE_SIG((*tmk_spline_f64_fn), double);
-typedef TMK_SPLINE_BATCHED_SIG((*tmk_spline_batched_f64_fn), double);
-typedef TMK_SAMPLE_SIG((*tmk_sample_f64_fn), double);
+/* Kernel kinds: the general 4x4 product and the structures src/kind.c recognises. The order is
+ * public (tmk_kind in tmk.h) and indexes the per-kind kernel arrays below. */
+#define TMK_NKINDS ((int)TMK_KIND_COUNT)
+
+/* One element type's kernels; per-kind arrays are indexed by tmk_kind. */
+#define TMK_KERNEL_PART(S, KNOTS, name)                                                        \
+    typedef struct name {                                                                      \
+        TMK_DIRECT_SIG((*direct[TMK_NKINDS]), S);                                              \
+        TMK_BATCHED_SIG((*batched[TMK_NKINDS]), S, KNOTS);                                     \
+        TMK_LUT_SIG((*lut), S);                                                                \
+        TMK_SPLINE_SIG((*spline[TMK_NKINDS]), S);                                              \
+        TMK_SPLINE_BATCHED_SIG((*spline_batched[TMK_NKINDS]), S);                              \
+        TMK_SAMPLE_SIG((*sample), S);                                                          \
+    } name
+TMK_KERNEL_PART(float, tmk_knots_f32, tmk_kernels_f32_part);
+TMK_KERNEL_PART(double, tmk_knots_f64, tmk_kernels_f64_part);
 
 typedef struct tmk_kernels {
     tmk_isa isa;
-    tmk_direct_f32_fn direct_f32;
-    tmk_batched_f32_fn batched_f32;
-    tmk_lut_f32_fn lut_f32;
-    tmk_direct_f64_fn direct_f64;
-    tmk_batched_f64_fn batched_f64;
-    tmk_lut_f64_fn lut_f64;
-    tmk_spline_f32_fn spline_f32;
-    tmk_spline_batched_f32_fn spline_batched_f32;
-    tmk_sample_f32_fn sample_f32;
-    tmk_spline_f64_fn spline_f64;
-    tmk_spline_batched_f64_fn spline_batched_f64;
-    tmk_sample_f64_fn sample_f64;
+    const tmk_kernels_f32_part *f32;
+    const tmk_kernels_f64_part *f64;
 } tmk_kernels;
 
 /* Table layout, shared by every ISA because a table outlives ISA selection: row i is
@@ -105,6 +99,10 @@ int tmk_cpu_supports(tmk_isa isa);
 const tmk_kernels *tmk_active_kernels(void);
 /* The kernel table of isa, or NULL when it is not available. */
 const tmk_kernels *tmk_kernels_for(tmk_isa isa);
+
+/* kind.c: the kernel kind for a call of n samples on basis m: tmk_basis_kind(m) when
+ * specialisation is on and n is large enough to repay recognising it, else TMK_KIND_GENERAL. */
+tmk_kind tmk_call_kind(const tmk_basis *m, size_t n);
 
 /* basis.c: the basis rounded to float, row-major. */
 void tmk_basis_to_float(const tmk_basis *m, float mf[16]);

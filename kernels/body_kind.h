@@ -1,0 +1,140 @@
+/* body_kind.h -- the direct, batched and spline loops of one kernel kind; body_tmpl.h includes it once per kind. */
+/* Parameters: K_NAME the kind's name, K_PREP(M, t, st) the per-sample work every channel shares
+ * (weights, or just t), K_APPLY(M, st, k0, k1, k2, k3) the per-channel result. Direct is
+ * K_APPLY(K_PREP(t)), so batched and spline results equal direct ones bit for bit. */
+
+#define K_CAT_(a, b) a##_##b
+#define K_CAT(a, b) K_CAT_(a, b)
+#define K_FN(name) T_FN(K_CAT(name, K_NAME))
+
+static inline T_V K_FN(one)(const T_FN(mat) *M, T_V t, T_V k0, T_V k1, T_V k2, T_V k3)
+{
+    T_FN(st) st;
+    K_PREP(M, t, &st);
+    return K_APPLY(M, &st, k0, k1, k2, k3);
+}
+
+#define K_AT(i)                                                                               \
+    K_FN(one)(&M, T_O(loadu)(t + (i)), T_O(loadu)(k0 + (i)), T_O(loadu)(k1 + (i)),             \
+              T_O(loadu)(k2 + (i)), T_O(loadu)(k3 + (i)))
+
+/* The partial vector at the start of the arrays (rem < T_L samples): masked or buffered, never
+ * past rem. */
+static inline void K_FN(direct_part)(const T_FN(mat) *M, const T_S *t, const T_S *k0,
+                                     const T_S *k1, const T_S *k2, const T_S *k3, T_S *out,
+                                     size_t rem)
+{
+    T_V r = K_FN(one)(M, T_O(load_partial)(t, rem), T_O(load_partial)(k0, rem),
+                      T_O(load_partial)(k1, rem), T_O(load_partial)(k2, rem),
+                      T_O(load_partial)(k3, rem));
+    T_O(store_partial)(out, r, rem);
+}
+
+static TMK_DIRECT_SIG(K_FN(direct), T_S)
+{
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    size_t i = 0;
+#if T_STREAM
+    /* Far past the last-level cache the output is only written back to memory: non-temporal
+     * stores skip the read-for-ownership. They need an aligned address, so peel a head first. */
+    if (n >= TMK_STREAM_MIN_N && ((uintptr_t)out % sizeof(T_S)) == 0) {
+        const uintptr_t vbytes = T_L * sizeof(T_S);
+        size_t head = (size_t)((vbytes - (uintptr_t)out % vbytes) % vbytes) / sizeof(T_S);
+        if (head) {
+            K_FN(direct_part)(&M, t, k0, k1, k2, k3, out, head);
+            i = head;
+        }
+        for (; i + 2 * T_L <= n; i += 2 * T_L) {
+            T_V r0 = K_AT(i), r1 = K_AT(i + T_L);
+            T_O(stream)(out + i, r0);
+            T_O(stream)(out + i + T_L, r1);
+        }
+        T_O(stream_fence)();
+    }
+#endif
+    for (; i + 4 * T_L <= n; i += 4 * T_L) {
+        T_V r0 = K_AT(i), r1 = K_AT(i + T_L), r2 = K_AT(i + 2 * T_L), r3 = K_AT(i + 3 * T_L);
+        T_O(storeu)(out + i, r0);
+        T_O(storeu)(out + i + T_L, r1);
+        T_O(storeu)(out + i + 2 * T_L, r2);
+        T_O(storeu)(out + i + 3 * T_L, r3);
+    }
+    for (; i + T_L <= n; i += T_L) T_O(storeu)(out + i, K_AT(i));
+    if (i < n) K_FN(direct_part)(&M, t + i, k0 + i, k1 + i, k2 + i, k3 + i, out + i, n - i);
+}
+#undef K_AT
+
+/* Batched: the shared work of T_BATCH_UNROLL vectors of samples stays in registers while every
+ * channel uses it (the ISA header picks the unroll its register file affords). */
+static TMK_BATCHED_SIG(K_FN(batched), T_S, T_KNOTS)
+{
+    enum { U = T_BATCH_UNROLL };
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    size_t i = 0;
+    for (; i + U * T_L <= n; i += U * T_L) {
+        T_FN(st) st[U];
+        for (int u = 0; u < U; u++) K_PREP(&M, T_O(loadu)(t + i + u * T_L), &st[u]);
+        for (size_t c = 0; c < nchannels; c++) {
+            const T_S *const *k = channels[c].k;
+            T_S *o = out[c];
+            T_V r[U];
+            for (int u = 0; u < U; u++) {
+                const size_t j = i + u * T_L;
+                r[u] = K_APPLY(&M, &st[u], T_O(loadu)(k[0] + j), T_O(loadu)(k[1] + j),
+                               T_O(loadu)(k[2] + j), T_O(loadu)(k[3] + j));
+            }
+            for (int u = 0; u < U; u++) T_O(storeu)(o + i + u * T_L, r[u]);
+        }
+    }
+    for (; i < n; i += T_L) {
+        const size_t rem = n - i < T_L ? n - i : T_L;
+        T_FN(st) st;
+        K_PREP(&M, T_O(load_partial)(t + i, rem), &st);
+        for (size_t c = 0; c < nchannels; c++) {
+            const T_S *const *k = channels[c].k;
+            T_V r = K_APPLY(&M, &st, T_O(load_partial)(k[0] + i, rem),
+                            T_O(load_partial)(k[1] + i, rem), T_O(load_partial)(k[2] + i, rem),
+                            T_O(load_partial)(k[3] + i, rem));
+            T_O(store_partial)(out[c] + i, r, rem);
+        }
+    }
+}
+
+static TMK_SPLINE_SIG(K_FN(spline), T_S)
+{
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
+    for (size_t i = 0; i < n; i += T_L) {
+        const size_t rem = n - i < T_L ? n - i : T_L;
+        size_t off[T_L];
+        T_V t = T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off);
+        T_V k[4];
+        T_O(fetch4)(points, off, k);
+        T_V r = K_FN(one)(&M, t, k[0], k[1], k[2], k[3]);
+        if (rem == T_L) T_O(storeu)(out + i, r);
+        else T_O(store_partial)(out + i, r, rem);
+    }
+}
+
+static TMK_SPLINE_BATCHED_SIG(K_FN(spline_batched), T_S)
+{
+    const T_FN(mat) M = T_FN(load_mat)(mf);
+    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
+    for (size_t i = 0; i < n; i += T_L) {
+        const size_t rem = n - i < T_L ? n - i : T_L;
+        size_t off[T_L];
+        T_FN(st) st;
+        K_PREP(&M, T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off), &st);
+        for (size_t c = 0; c < nchannels; c++) {
+            T_V k[4];
+            T_O(fetch4)(points[c], off, k);
+            T_V r = K_APPLY(&M, &st, k[0], k[1], k[2], k[3]);
+            if (rem == T_L) T_O(storeu)(out[c] + i, r);
+            else T_O(store_partial)(out[c] + i, r, rem);
+        }
+    }
+}
+
+#undef K_FN
+#undef K_CAT
+#undef K_CAT_
