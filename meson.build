@@ -19,18 +19,43 @@ endif
 inc = include_directories('include')
 m_dep = cc.find_library('m', required: false)
 
-# The ISAs this host architecture can have, each with the flags its kernel file is built with.
+# The ISAs this host architecture can have, best first, each with the flags its kernel file is
+# built with and the predefined macros that show the compiler flags already guarantee it.
 cpu = host_machine.cpu_family()
-isa_flags = {'scalar': []}
+isa_list = []
 if cpu == 'x86_64' or cpu == 'x86'
-  isa_flags += {
-    'sse2': ['-msse2'],
-    'avx2': ['-mavx2', '-mfma'],
-    'avx512': ['-mavx512f', '-mavx512vl', '-mavx512dq', '-mfma'],
-  }
+  isa_list = [
+    ['avx512', ['-mavx512f', '-mavx512vl', '-mavx512dq', '-mfma'],
+      'defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__) && defined(__FMA__)'],
+    ['avx2', ['-mavx2', '-mfma'], 'defined(__AVX2__) && defined(__FMA__)'],
+    ['sse2', ['-msse2'], 'defined(__SSE2__)'],
+  ]
 elif cpu == 'aarch64'
-  isa_flags += {'neon': []}
+  isa_list = [['neon', [], 'defined(__aarch64__)']]
 endif
+
+isa_flags = {}
+native_args = []
+if get_option('dispatch') == 'native'
+  # No detection: the scalar kernels and those of the best ISA the build's flags guarantee.
+  foreach e : isa_list
+    if isa_flags.keys().length() == 0 and cc.compiles('#if !(' + e[2] + ')\n#error not guaranteed\n#endif\n',
+        args: get_option('c_args'), name: e[0] + ' guaranteed by c_args')
+      isa_flags += {e[0]: []}
+      native_args += '-DTMK_NATIVE_ISA=TMK_ISA_' + e[0].to_upper()
+    endif
+  endforeach
+  if isa_flags.keys().length() == 0
+    native_args += '-DTMK_NATIVE_ISA=TMK_ISA_SCALAR'
+  endif
+  native_args += '-DTMK_DISPATCH_NATIVE'
+else
+  foreach e : isa_list
+    isa_flags += {e[0]: e[1]}
+  endforeach
+endif
+isa_flags += {'scalar': []}
+summary('ISAs built', isa_flags.keys())
 
 kernel_objects = []
 have_args = []
@@ -53,7 +78,7 @@ tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/dispatch.c', 'src/
 
 tmk_lib = both_libraries('tmk', tmk_src,
   objects: kernel_objects + ref_lib.extract_all_objects(recursive: false),
-  c_args: have_args,
+  c_args: have_args + native_args,
   include_directories: inc,
   dependencies: m_dep,
   gnu_symbol_visibility: 'hidden',

@@ -1,7 +1,12 @@
 /* cpu.c -- what this CPU and OS can run: cpuid + xgetbv on x86, HWCAP on AArch64. */
 #include "internal.h"
 
-#if defined(__x86_64__) || defined(__i386__)
+#if defined(TMK_DISPATCH_NATIVE)
+/* Built for one known CPU (-Ddispatch=native): the compiler flags guarantee TMK_NATIVE_ISA, so
+ * nothing is detected and nothing else is built. */
+int tmk_cpu_supports(tmk_isa isa) { return isa == TMK_ISA_SCALAR || isa == TMK_NATIVE_ISA; }
+
+#elif defined(__x86_64__) || defined(__i386__)
 #include <cpuid.h>
 #include <stdatomic.h>
 
