@@ -82,7 +82,9 @@ struct tmk_lut {
 /* Direct calls whose output is at least this many samples stream it with non-temporal stores:
  * 24 bytes a sample, so 2^21 samples move 48 MiB, well past any last-level cache a core sees
  * (measured with bench/, see README). */
+#ifndef TMK_STREAM_MIN_N /* overridable for measuring where it belongs */
 #define TMK_STREAM_MIN_N ((size_t)1 << 21)
+#endif
 
 /* Kernel tables, NULL-free only for the ISAs compiled in (TMK_HAVE_<ISA>). */
 extern const tmk_kernels tmk_kernels_scalar;
