@@ -54,7 +54,9 @@ else
     isa_flags += {e[0]: e[1]}
   endforeach
 endif
-isa_flags += {'scalar': []}
+# The scalar kernels stay one lane: left to the auto-vectorizer they become a second sse2 (on
+# x86), and the scalar ISA is what the other ISAs are measured against.
+isa_flags += {'scalar': cc.get_supported_arguments('-fno-tree-vectorize', '-fno-tree-slp-vectorize')}
 summary('ISAs built', isa_flags.keys())
 
 kernel_objects = []
@@ -100,8 +102,23 @@ pkg.generate(tmk_lib.get_shared_lib(),
   description: 'Cubic curves in matrix form over structure-of-arrays batches, with SIMD dispatch',
   libraries_private: m_dep)
 
+# CMake package config, so that find_package(tmk) works against an install (templates in cmake/).
+cmake_conf = configuration_data({
+  'TMK_VERSION': meson.project_version(),
+  'TMK_PREFIX': get_option('prefix'),
+  'TMK_LIBDIR': get_option('libdir'),
+  'TMK_INCLUDEDIR': get_option('includedir'),
+  'TMK_STATIC_DEPS': m_dep.found() ? 'm' : '',
+  'TMK_SIZEOF_VOID_P': cc.sizeof('void*'),
+})
+foreach f : ['tmkConfig.cmake', 'tmkConfigVersion.cmake']
+  configure_file(input: 'cmake' / f + '.in', output: f, configuration: cmake_conf,
+    install_dir: get_option('libdir') / 'cmake' / 'tmk')
+endforeach
+
 if get_option('tests')
   subdir('tests')
+  subdir('tests/embed')
 endif
 if get_option('bench').allowed()
   subdir('bench')

@@ -1,1 +1,50 @@
+# bench/meson.build -- tmk_bench, the google-benchmark harness; peer loops built with their own flags.
+bench_opt = get_option('bench')
+if not add_languages('cpp', required: bench_opt, native: false)
+  subdir_done()
+endif
+benchmark_dep = dependency('benchmark', required: bench_opt)
+if not benchmark_dep.found()
+  subdir_done()
+endif
+cxx = meson.get_compiler('cpp')
+cpp17 = ['cpp_std=c++17']
 
+# Only the peers get -march flags: the harness and the library measure what they are built as.
+# -march=native describes the build machine, so a cross build leaves the native peers at the
+# host's default.
+native_args = meson.is_cross_build() ? [] : cxx.get_supported_arguments('-march=native')
+baseline_args = host_machine.cpu_family() == 'x86_64' ? ['-march=x86-64'] : []
+
+peer_libs = []
+foreach p : [['native', native_args], ['baseline', baseline_args]]
+  peer_libs += static_library('tmk_peer_naive_' + p[0], 'peer_naive.cpp',
+    cpp_args: ['-O3', '-DTMK_PEER_NAIVE=tmk_peer_naive_' + p[0]] + p[1],
+    override_options: cpp17)
+endforeach
+
+bench_args = []
+bench_deps = [tmk_dep, benchmark_dep]
+glm_dep = dependency('glm', required: false)
+if not glm_dep.found() and cxx.has_header('glm/gtx/spline.hpp')
+  glm_dep = declare_dependency()
+endif
+if glm_dep.found()
+  # The project builds C++ with -ffp-contract=off; glm's loop gets back what a user's plain
+  # `g++ -O3 -march=native` gives it: GCC's default for C++ in GNU mode (gnu++17, g++'s default)
+  # is -ffp-contract=fast, a*b+c fused into FMA wherever it likes. This target's -std=c++17 is ISO
+  # mode, whose default would be off, so say fast explicitly; it comes after the project's flag
+  # and wins.
+  peer_libs += static_library('tmk_peer_glm', 'peer_glm.cpp',
+    cpp_args: ['-O3', '-ffp-contract=fast'] + native_args,
+    dependencies: glm_dep,
+    override_options: cpp17)
+  bench_args += '-DTMK_BENCH_HAVE_GLM'
+  bench_deps += glm_dep
+endif
+
+tmk_bench = executable('tmk_bench', 'main.cpp', 'report.cpp', 'counts.cpp', 'limits.cpp',
+  cpp_args: bench_args,
+  dependencies: bench_deps,
+  link_with: peer_libs,
+  override_options: cpp17)

@@ -8,6 +8,7 @@
 
 #ifdef __cplusplus
 #define TMK_RESTRICT __restrict
+extern "C" {
 #else
 #define TMK_RESTRICT restrict
 #endif
@@ -109,5 +110,9 @@ tmk_kind tmk_call_kind(const tmk_basis *m, size_t n);
 /* basis.c: the basis rounded to float, row-major. */
 void tmk_basis_to_float(const tmk_basis *m, float mf[16]);
 void tmk_basis_to_double(const tmk_basis *m, double md[16]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* TMK_INTERNAL_H */

@@ -1,0 +1,164 @@
+// limits.cpp -- register-only FMA loops and a streaming kernel, with target attributes, no -m flags.
+#include "limits.hpp"
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define TB_X86 1
+#elif defined(__aarch64__)
+#include <arm_neon.h>
+#define TB_NEON 1
+#endif
+
+namespace tb {
+namespace {
+
+// The accumulators converge to 1 (a <- 0.999 a + 0.001): no overflow, no subnormals, whatever
+// the number of iterations.
+#define TB_FMA_LOOP(VEC, SET1, FMA, ADD, STORE, LANES, CHAINS)                                 \
+    VEC a[CHAINS];                                                                           \
+    const VEC m = SET1(0.999f), c = SET1(0.001f);                                           \
+    for (int k = 0; k < CHAINS; k++) a[k] = SET1(1.0f + (float)k * 0x1p-10f);                \
+    for (long i = 0; i < iters; i++) {                                                       \
+        _Pragma("GCC unroll 32") for (int k = 0; k < CHAINS; k++) a[k] = FMA(a[k], m, c);    \
+    }                                                                                        \
+    for (int k = 1; k < CHAINS; k++) a[0] = ADD(a[0], a[k]);                                 \
+    float lanes[LANES];                                                                      \
+    STORE(lanes, a[0]);                                                                      \
+    float s = 0;                                                                             \
+    for (int k = 0; k < LANES; k++) s += lanes[k];                                           \
+    return s;
+
+#if TB_X86
+// 12 chains leave room for the two constants in the 16 ymm registers; Zen 4/5 and recent Intel
+// cores need 8 in flight (4-cycle latency, 2 pipes). AVX-512 has 32 registers: 16 chains.
+__attribute__((target("avx2,fma"))) float fma256(long iters)
+{
+    TB_FMA_LOOP(__m256, _mm256_set1_ps, _mm256_fmadd_ps, _mm256_add_ps, _mm256_storeu_ps, 8, 12)
+}
+__attribute__((target("avx512f"))) float fma512(long iters)
+{
+    TB_FMA_LOOP(__m512, _mm512_set1_ps, _mm512_fmadd_ps, _mm512_add_ps, _mm512_storeu_ps, 16, 16)
+}
+
+// Vector stores may alias anything, so the one-channel loop (the direct call's bytes) keeps its
+// six pointers in locals the compiler holds in registers; with more channels each channel's
+// pointers are loaded once per block of four vectors, a few L1 hits. No per-call setup beyond that: at
+// n = 256 a call takes a few tens of nanoseconds.
+#define TB_STREAM_KERNEL(NAME, TARGET, W, VEC, LOAD, ADD, STORE, STREAM)                       \
+    template <bool NT>                                                                        \
+    TARGET size_t NAME(const float *t, const tmk_knots_f32 *ch, float *const *out, size_t nch, \
+                       size_t n)                                                              \
+    {                                                                                         \
+        size_t i = 0;                                                                         \
+        if (nch == 1) {                                                                       \
+            const float *k0 = ch[0].k[0], *k1 = ch[0].k[1], *k2 = ch[0].k[2], *k3 = ch[0].k[3]; \
+            float *o = out[0];                                                                \
+            for (; i + W <= n; i += W) {                                                      \
+                const VEC v = ADD(ADD(LOAD(t + i), LOAD(k0 + i)),                             \
+                                  ADD(ADD(LOAD(k1 + i), LOAD(k2 + i)), LOAD(k3 + i)));        \
+                if (NT)                                                                       \
+                    STREAM(o + i, v);                                                         \
+                else                                                                          \
+                    STORE(o + i, v);                                                          \
+            }                                                                                 \
+            return i;                                                                         \
+        }                                                                                     \
+        /* Four vectors a channel per block, as the batched kernel's widest unroll. */         \
+        for (; i + 4 * W <= n; i += 4 * W) {                                                  \
+            VEC tv[4];                                                                        \
+            for (int u = 0; u < 4; u++) tv[u] = LOAD(t + i + u * W);                          \
+            for (size_t c = 0; c < nch; c++) {                                                \
+                const float *k0 = ch[c].k[0] + i, *k1 = ch[c].k[1] + i, *k2 = ch[c].k[2] + i;   \
+                const float *k3 = ch[c].k[3] + i;                                             \
+                float *o = out[c] + i;                                                        \
+                for (int u = 0; u < 4; u++) {                                                 \
+                    const VEC v = ADD(ADD(tv[u], LOAD(k0 + u * W)),                           \
+                                      ADD(ADD(LOAD(k1 + u * W), LOAD(k2 + u * W)), LOAD(k3 + u * W))); \
+                    if (NT)                                                                   \
+                        STREAM(o + u * W, v);                                                 \
+                    else                                                                      \
+                        STORE(o + u * W, v);                                                  \
+                }                                                                             \
+            }                                                                                 \
+        }                                                                                     \
+        return i;                                                                             \
+    }
+TB_STREAM_KERNEL(stream512, __attribute__((target("avx512f"))), 16, __m512, _mm512_loadu_ps,
+                 _mm512_add_ps, _mm512_storeu_ps, _mm512_stream_ps)
+TB_STREAM_KERNEL(stream256, __attribute__((target("avx2"))), 8, __m256, _mm256_loadu_ps,
+                 _mm256_add_ps, _mm256_storeu_ps, _mm256_stream_ps)
+TB_STREAM_KERNEL(stream128, , 4, __m128, _mm_loadu_ps, _mm_add_ps, _mm_storeu_ps, _mm_stream_ps)
+
+typedef size_t (*stream_fn)(const float *, const tmk_knots_f32 *, float *const *, size_t, size_t);
+// The widest the CPU has, decided once.
+stream_fn widest(bool nt)
+{
+    static const int w = tmk_isa_available(TMK_ISA_AVX512) ? 2 : tmk_isa_available(TMK_ISA_AVX2) ? 1 : 0;
+    static const stream_fn fns[2][3] = {{stream128<false>, stream256<false>, stream512<false>},
+                                        {stream128<true>, stream256<true>, stream512<true>}};
+    return fns[nt][w];
+}
+#endif
+
+#if TB_NEON
+// a * m + c, in the operand order of the x86 intrinsics (vfmaq_f32 takes the addend first).
+inline float32x4_t fma_neon(float32x4_t a, float32x4_t m, float32x4_t c) { return vfmaq_f32(c, a, m); }
+// 24 chains: wide Arm cores run four 128-bit FMA pipes of 4-cycle latency.
+float fma128(long iters)
+{
+    TB_FMA_LOOP(float32x4_t, vdupq_n_f32, fma_neon, vaddq_f32, vst1q_f32, 4, 24)
+}
+#endif
+
+} // namespace
+
+std::vector<FmaPeak> available_fma_peaks()
+{
+    std::vector<FmaPeak> v;
+#if TB_X86
+    if (tmk_isa_available(TMK_ISA_AVX2)) v.push_back({"fma256", 256, 8, 12, TMK_ISA_AVX2, fma256});
+    if (tmk_isa_available(TMK_ISA_AVX512)) v.push_back({"fma512", 512, 16, 16, TMK_ISA_AVX512, fma512});
+#elif TB_NEON
+    if (tmk_isa_available(TMK_ISA_NEON)) v.push_back({"fma128", 128, 4, 24, TMK_ISA_NEON, fma128});
+#endif
+    return v;
+}
+
+void stream_channels(const float *t, const tmk_knots_f32 *ch, float *const *out, size_t nch,
+                     size_t n, bool nontemporal)
+{
+    size_t i = 0;
+#if TB_X86
+    i = widest(nontemporal)(t, ch, out, nch, n);
+    if (nontemporal) _mm_sfence();
+#else
+    (void)nontemporal;
+#endif
+    // The tail, and everything where no vector code is written here (the compiler vectorizes it).
+    for (; i < n; i++)
+        for (size_t c = 0; c < nch; c++) {
+            const float *const *k = ch[c].k;
+            out[c][i] = (t[i] + k[0][i]) + ((k[1][i] + k[2][i]) + k[3][i]);
+        }
+}
+
+bool stream_nontemporal_supported()
+{
+#if TB_X86
+    return true;
+#else
+    return false;
+#endif
+}
+
+const char *stream_isa_name()
+{
+#if TB_X86
+    return tmk_isa_available(TMK_ISA_AVX512) ? "avx512" : tmk_isa_available(TMK_ISA_AVX2) ? "avx2" : "sse2";
+#elif TB_NEON
+    return "neon";
+#else
+    return "scalar";
+#endif
+}
+
+} // namespace tb

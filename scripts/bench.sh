@@ -1,0 +1,52 @@
+#!/bin/bash
+# bench.sh -- the README bench command: installs what is missing, builds the harness, runs the report.
+#
+# Prints the summary (strategies x ISAs x sizes against the reference and the machine's limits, and
+# the lookup-table tradeoff: op counts, accuracy, time, verdict) and writes, in the build directory:
+#   tmk_bench.json (google-benchmark's JSON), tmk_report.json, summary.txt, tmk_tradeoff.png.
+#
+# Default run, a subset of the matrix that still answers every question (about a minute once built):
+#   every available ISA; n = 1024 (L1), 65536 (L2), 2^24 (memory); direct; batched with 1, 4 and 8
+#   channels; tables of 16, 64, 256, 1000, 4096 and 65536 entries; the reference; the peers (naive
+#   loop -march=native and baseline, glm::catmullRom); Bezier and B-spline at n = 1024; the machine
+#   limits (FMA peaks, streaming with ordinary and non-temporal stores); 0.1 s a row, 1 repetition.
+# Options (anything else goes to tmk_bench, e.g. --benchmark_filter=REGEX --benchmark_repetitions=N):
+#   --full          the whole matrix: n = 256, 1024, 4096, 65536, 2^22, 2^24; batched 1, 2, 3, 4, 8
+#   --long          steadier numbers: 0.2 s a row, 3 repetitions, medians (about 10 times longer)
+#   --isa=LIST      e.g. --isa=avx2,avx512         (or TMK_BENCH_ISA=avx2,avx512)
+#   --sizes=LIST    e.g. --sizes=512,1024,2^22     (or TMK_BENCH_SIZES=...)
+#   --channels=LIST, --entries=LIST, --max_gib=X   see tmk_bench --help
+# TMK_BENCH_BUILD picks the build directory (default build/bench). Peak memory stays under 4 GiB
+# (the largest default row, 8 channels at n = 2^24, holds 41 arrays of 64 MiB).
+set -euo pipefail
+. "$(dirname "$0")/lib.sh"
+cd "$TMK_ROOT"
+t_start=$(date +%s)
+
+need_pkgs gcc g++ meson ninja-build pkg-config libbenchmark-dev libglm-dev python3-matplotlib
+
+build=${TMK_BENCH_BUILD:-build/bench}
+setup_build "$build" -Dbench=enabled -Dtests=false
+
+args=(--benchmark_min_time=0.1)
+for a in "$@"; do
+  [ "$a" = "--long" ] && args=(--benchmark_min_time=0.2 --benchmark_repetitions=3)
+done
+[ -n "${TMK_BENCH_ISA:-}" ] && args+=("--isa=$TMK_BENCH_ISA")
+[ -n "${TMK_BENCH_SIZES:-}" ] && args+=("--sizes=$TMK_BENCH_SIZES")
+for a in "$@"; do
+  [ "$a" = "--long" ] || args+=("$a")   # after the defaults, so the caller's flags win
+done
+
+t_built=$(date +%s)
+report=$build/tmk_report.json json=$build/tmk_bench.json png=$build/tmk_tradeoff.png
+rm -f "$report" "$json" "$png"
+"$build/bench/tmk_bench" --report --report_out="$report" --benchmark_out="$json" \
+  --benchmark_out_format=json "${args[@]}" | tee "$build/summary.txt"
+# --help or --benchmark_list_tests run nothing, and leave nothing to plot.
+if [ -s "$report" ] && [ -s "$json" ]; then
+  /usr/bin/python3 bench/plot.py --bench "$json" --report "$report" -o "$png"
+  echo "summary: $build/summary.txt  JSON: $json $report  plot: $png"
+fi
+t_end=$(date +%s)
+echo "time: $((t_end - t_start)) s in all, $((t_end - t_built)) s running"
