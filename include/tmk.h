@@ -49,13 +49,19 @@ TMK_API const char *tmk_version(void);
  * A refused call writes nothing. Any alignment works; nothing is written outside out[0..n).
  * Evaluation calls never allocate, lock or print, and are safe to call from many threads at once.
  *
- * Accuracy contract (float32, every path but the table, every ISA), in the default floating-point
- * environment (round to nearest, no flush-to-zero), for inputs whose terms |t|^(3-r) |M_rj| |k_j|
- * all stay below FLT_MAX/64, where exact is the exact value for the given float inputs and the
- * double basis entries:
- *     |out - exact| <= 2^-20 * sum_j |k_j| sum_r |t|^(3-r) |M_rj| + 2^-140.
- * Table, for t in [0,1], with E = tmk_lut_weight_error(lut):
- *     |out - exact| <= E * sum_j |k_j| + 2^-19 * sum_j |k_j| sum_r |M_rj| + 2^-140.
+ * Accuracy contract (float32, every path but the table, every ISA and kernel kind), in the
+ * default floating-point environment (round to nearest, no flush-to-zero), for inputs whose terms
+ * |t|^(3-r) |M_rj| |k_j| all stay below FLT_MAX/64 and whose nonzero basis entries have
+ * magnitudes in [2^-100, 2^100] (so that rounding M to float is a relative error), where exact is
+ * the exact value for the given float inputs and the double basis entries:
+ *     |out - exact| <= 2^-20 * sum_j |k_j| sum_r |t|^(3-r) |M_rj| + U,
+ *     U = 2^-140 * (1 + |t|)^3 * (1 + sum_j |k_j| (1 + sum_r |M_rj|)).
+ * U is the underflow term: a subnormal intermediate carries an absolute rounding error of up to
+ * 2^-150 that the knots multiply (on every path, the reference included), and that the
+ * coefficient-form kinds multiply by powers of t outside [0,1]. Away from subnormals U is
+ * negligible and the first term is the whole bound.
+ * Table, for t in [0,1] and |k_j| sum_r |M_rj| < FLT_MAX/64, with E = tmk_lut_weight_error(lut):
+ *     |out - exact| <= E * sum_j |k_j| + 2^-19 * sum_j |k_j| sum_r |M_rj| + U.
  * Non-finite inputs: NaN in t, or in a knot whose column of M is not all zero, gives NaN on every
  * path. +-Inf inputs and inputs past the range above may give any value, +-Inf or NaN, but never a
  * crash, a trap or an access outside the arrays.
@@ -157,7 +163,8 @@ TMK_API tmk_status tmk_eval_batched_f32(const tmk_basis *m, const float *t,
 /* ---- Double precision ------------------------------------------------------------------------ */
 /* Every float32 entry point has a float64 twin with the same semantics and the accuracy contract
  * with 2^-49 in place of 2^-20, 2^-48 in place of 2^-19 and 2^-1060 in place of 2^-140 (terms
- * below DBL_MAX/64); the size limit is n <= PTRDIFF_MAX / sizeof(double). */
+ * below DBL_MAX/64, any finite basis entries: they are used as given); the size limit is
+ * n <= PTRDIFF_MAX / sizeof(double). */
 
 typedef struct tmk_knots_f64 { const double *k[4]; } tmk_knots_f64; /* k[j][i]: knot j of sample i */
 
@@ -220,7 +227,8 @@ TMK_API tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **
 TMK_API void tmk_lut_destroy(tmk_lut *lut);               /* NULL is fine */
 /* An upper bound E on |w_j(t) - w^_j(t)| over t in [0,1] and every j, where w^_j is the exact
  * linear interpolation between exact rows: the interpolation error alone (rounding is covered by
- * the accuracy contract). E <= h^2/8 * max_j max_t |w_j''(t)| with h = 1/(entries-1). NaN for NULL. */
+ * the accuracy contract): the classical h^2/8 * max_j max_t |w_j''(t)| with h = 1/(entries-1),
+ * rounded up, so E <= 1.5 * h^2/8 * max_j max_t |w_j''(t)|. NaN for NULL. */
 TMK_API double tmk_lut_weight_error(const tmk_lut *lut);  /* NaN for NULL */
 /* The number of entries lut was built with; 0 for NULL. */
 TMK_API size_t tmk_lut_entries(const tmk_lut *lut);

@@ -27,6 +27,9 @@ static double weight_error(const tmk_basis *m, size_t entries)
     return (double)(e * (1.0L + 0x1p-40L));
 }
 
+/* aligned_alloc wants a multiple of the alignment (a float row is 32 bytes). */
+static size_t round_up(size_t bytes) { return (bytes + TMK_LUT_ALIGN - 1) / TMK_LUT_ALIGN * TMK_LUT_ALIGN; }
+
 tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
 {
     if (lut) *lut = NULL;
@@ -38,9 +41,8 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
 
     tmk_lut *l = malloc(sizeof *l);
     if (!l) return TMK_ERR_NOMEM;
-    /* Both sizes are multiples of 64, as aligned_alloc wants. */
-    l->rows = aligned_alloc(TMK_LUT_ALIGN, entries * TMK_LUT_ROW_WIDTH * sizeof(float));
-    l->rows64 = aligned_alloc(TMK_LUT_ALIGN, entries * TMK_LUT_ROW_WIDTH * sizeof(double));
+    l->rows = aligned_alloc(TMK_LUT_ALIGN, round_up(entries * TMK_LUT_ROW_WIDTH * sizeof(float)));
+    l->rows64 = aligned_alloc(TMK_LUT_ALIGN, round_up(entries * TMK_LUT_ROW_WIDTH * sizeof(double)));
     if (!l->rows || !l->rows64) {
         free(l->rows);
         free(l->rows64);

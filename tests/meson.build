@@ -1,1 +1,59 @@
-# tests/meson.build -- filled in by the test suite
+# tests/meson.build -- the test programs: check (once per ISA), basis, errors, isa_env (per TMK_ISA value).
+# The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
+# this machine cannot run it.
+test_cpu = host_machine.cpu_family()
+if test_cpu == 'x86_64' or test_cpu == 'x86'
+  test_isas = ['scalar', 'sse2', 'avx2', 'avx512']
+elif test_cpu == 'aarch64'
+  test_isas = ['scalar', 'neon']
+else
+  test_isas = ['scalar']
+endif
+# The ISAs this build compiled in (fewer with -Ddispatch=native); the programs compare them, and
+# their own cpuid, with tmk_isa_available.
+test_built = ','.join(is_variable('isa_flags') ? isa_flags.keys() : test_isas)
+test_args = ['-DTMK_TEST_BUILT="' + test_built + '"']
+# A clean TMK_ISA for the tests that do not set it themselves.
+test_env = {'TMK_ISA': ''}
+
+check_exe = executable('check', 'check.c', c_args: test_args, dependencies: tmk_dep)
+foreach isa : test_isas
+  test('check-' + isa, check_exe, args: ['--isa', isa], env: test_env, timeout: 300,
+    suite: 'check', priority: isa == 'scalar' ? 10 : 5)
+endforeach
+
+basis_exe = executable('basis', 'basis.c', dependencies: tmk_dep)
+test('basis', basis_exe, env: test_env)
+
+errors_exe = executable('errors', 'errors.c', dependencies: tmk_dep)
+test('errors', errors_exe, env: test_env)
+
+# TMK_ISA: each name (available or not here), junk, empty and unset; isa_env computes what must
+# happen from --expect and its own cpuid, and checks that TMK_ISA really has the value given.
+isa_env_exe = executable('isa_env', 'isa_env.c', c_args: test_args, dependencies: tmk_dep)
+env_cases = []
+foreach name : ['scalar', 'sse2', 'avx2', 'avx512', 'neon']
+  env_cases += [[name, name, 'named:' + name, 'active']]
+endforeach
+env_cases += [
+  ['eval-first-' + test_isas[-1], test_isas[-1], 'named:' + test_isas[-1], 'eval'],
+  ['junk-bogus', 'bogus', 'unsupported', 'active'],
+  ['junk-bogus-eval-first', 'bogus', 'unsupported', 'eval'],
+  ['junk-upper-AVX2', 'AVX2', 'unsupported', 'active'],
+  ['junk-trailing-space', 'avx2 ', 'unsupported', 'eval'],
+  ['junk-leading-space', ' sse2', 'unsupported', 'active'],
+  ['junk-prefix-avx', 'avx', 'unsupported', 'active'],
+  ['junk-unknown', 'unknown', 'unsupported', 'eval'],
+  ['junk-select-first', 'bogus', 'unsupported', 'select'],
+  ['empty', '', 'best', 'active'],
+  ['empty-eval-first', '', 'best', 'eval'],
+]
+foreach c : env_cases
+  test('isa_env-' + c[0], isa_env_exe,
+    args: ['--env', c[1], '--expect', c[2], '--built', test_built, '--first', c[3]],
+    env: {'TMK_ISA': c[1]}, suite: 'isa_env')
+endforeach
+test('isa_env-unset', isa_env_exe, args: ['--unset', '--expect', 'best', '--built', test_built],
+  suite: 'isa_env')
+
+executable('isa_probe', 'isa_probe.c', dependencies: tmk_dep)

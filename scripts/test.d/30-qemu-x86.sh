@@ -1,0 +1,67 @@
+# 30-qemu-x86 -- the dispatcher's real CPU detection under qemu-x86_64 CPU models, and the suite on an AVX2-only CPU.
+# x86-64 hosts only. tests/isa_probe prints the ISA tmk picked: Nehalem must give sse2, Haswell
+# avx2, this machine what /proc/cpuinfo implies; TMK_ISA forces or (unknown/unavailable) refuses.
+if [ "$(uname -m)" != x86_64 ]; then
+  echo "not an x86-64 host: nothing to emulate"
+  return 0
+fi
+need_pkgs qemu-user
+failed=
+if [ -f build/test-native/build.ninja ]; then
+  ninja -C build/test-native | { grep -vE "^\[[0-9]+/[0-9]+\] |^ninja: (Entering|no work)" || true; }
+else
+  setup_build build/test-native --werror -Dbench=disabled
+fi
+probe=build/test-native/tests/isa_probe
+checkexe=build/test-native/tests/check
+
+# picks WANT CMD... -- CMD (the probe, maybe under qemu) prints WANT.
+picks() {
+  local want=$1 got; shift
+  got=$("$@" 2>/dev/null) || { echo "      exit status $? from: $*"; return 1; }
+  [ "$got" = "$want" ] || { echo "      got '$got', want '$want' from: $*"; return 1; }
+}
+# quiet CMD... -- run CMD, show its output (without qemu's TCG warnings) only when it fails.
+quiet() {
+  local log rc=0
+  log=$(mktemp)
+  "$@" >"$log" 2>&1 || rc=$?
+  [ "$rc" -eq 0 ] || grep -v "TCG doesn't support" "$log" | tail -25
+  rm -f "$log"
+  return "$rc"
+}
+# skips CMD... -- CMD exits 77 (the check program's "this ISA cannot run here").
+skips() { local rc=0; "$@" >/dev/null 2>&1 || rc=$?; [ "$rc" -eq 77 ] || { echo "      exit status $rc, want 77"; return 1; }; }
+
+flags=" $(grep -m1 '^flags' /proc/cpuinfo | cut -d: -f2) "
+has() { [[ "$flags" == *" $1 "* ]]; }
+if has avx512f && has avx512dq && has avx512vl && has avx2 && has fma; then native=avx512
+elif has avx2 && has fma; then native=avx2
+elif has sse2; then native=sse2
+else native=scalar
+fi
+
+check "natively picks $native (/proc/cpuinfo)" picks "$native" "$probe" || failed=1
+check "qemu -cpu Nehalem picks sse2" picks sse2 qemu-x86_64 -cpu Nehalem "$probe" || failed=1
+check "qemu -cpu Haswell picks avx2" picks avx2 qemu-x86_64 -cpu Haswell "$probe" || failed=1
+for isa in scalar sse2 avx2; do
+  check "qemu -cpu Haswell, TMK_ISA=$isa forces $isa" picks "$isa" env TMK_ISA=$isa qemu-x86_64 -cpu Haswell "$probe" || failed=1
+done
+check "qemu -cpu Haswell, TMK_ISA=avx512 (unavailable) refuses" picks unknown env TMK_ISA=avx512 qemu-x86_64 -cpu Haswell "$probe" || failed=1
+check "qemu -cpu Nehalem, TMK_ISA=avx2 (unavailable) refuses" picks unknown env TMK_ISA=avx2 qemu-x86_64 -cpu Nehalem "$probe" || failed=1
+check "qemu -cpu Nehalem, TMK_ISA=sse2 forces sse2" picks sse2 env TMK_ISA=sse2 qemu-x86_64 -cpu Nehalem "$probe" || failed=1
+for junk in bogus AVX2 "avx2 " neon unknown; do
+  check "qemu -cpu Haswell, TMK_ISA='$junk' refuses" picks unknown env TMK_ISA="$junk" qemu-x86_64 -cpu Haswell "$probe" || failed=1
+done
+check "qemu -cpu Haswell, TMK_ISA='' picks avx2" picks avx2 env TMK_ISA= qemu-x86_64 -cpu Haswell "$probe" || failed=1
+check "natively, TMK_ISA=sse2 forces sse2" picks sse2 env TMK_ISA=sse2 "$probe" || failed=1
+
+# The whole check program on an AVX2 machine, through the real detection path. qemu 7.2 faults on
+# masked-off lanes of vmaskmovps at a page end (hardware does not), so no guard-page layouts here.
+for isa in avx2 sse2 scalar; do
+  check "qemu -cpu Haswell: check --isa $isa" quiet env TMK_TEST_GUARD=0 qemu-x86_64 -cpu Haswell "$checkexe" --isa $isa || failed=1
+done
+check "qemu -cpu Haswell: check --isa avx512 skips" skips qemu-x86_64 -cpu Haswell "$checkexe" --isa avx512 || failed=1
+check "qemu -cpu Nehalem: check --isa avx2 skips" skips qemu-x86_64 -cpu Nehalem "$checkexe" --isa avx2 || failed=1
+# Every check above ran; the stage fails if any did.
+[ -z "${failed:-}" ]
