@@ -10,9 +10,9 @@ cc = meson.get_compiler('c')
 # mean FMA say so with intrinsics.
 add_project_arguments('-ffp-contract=off', language: 'c')
 if get_option('bench').allowed()
-  add_languages('cpp', required: get_option('bench'))
+  add_languages('cpp', required: get_option('bench'), native: false)
 endif
-if meson.get_compiler('c').get_id() != 'msvc' and add_languages('cpp', required: false)
+if meson.get_compiler('c').get_id() != 'msvc' and add_languages('cpp', required: false, native: false)
   add_project_arguments('-ffp-contract=off', language: 'cpp')
 endif
 

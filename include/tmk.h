@@ -68,7 +68,8 @@ TMK_API const char *tmk_version(void);
  *
  * Bit-for-bit agreement: every ISA of one fusedness runs the same operations in the same order,
  * so scalar and sse2 (separate multiply and add) agree with each other bit for bit, and avx2,
- * avx512 and neon (fused multiply-add) agree with each other bit for bit. Batched and spline
+ * avx512 and neon (fused multiply-add) agree with each other bit for bit -- NaN sign and payload
+ * aside (AArch64's fused multiply-subtract negates a NaN operand, x86's passes it through). Batched and spline
  * results equal direct results bit for bit on the same ISA when the call takes the same kernel
  * kind (see tmk_kind below: the kind depends on the basis, the call's size and tmk_specialize).
  */

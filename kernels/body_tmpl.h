@@ -216,6 +216,9 @@ static inline T_V T_FN(apply_bspline)(const T_FN(mat) *M, const T_FN(st) *st, T_
 /* Table: clamp t to [0,1] keeping NaN, find the row below, lerp each weight with the stored
  * difference to the next row, dot with the knots. The index is computed from a copy in which NaN
  * became 0, so no t can address outside the table; the fraction keeps NaN, so NaN t gives NaN. */
+#if defined(__GNUC__)
+__attribute__((always_inline)) /* GCC otherwise calls it out of line, with spills */
+#endif
 static inline T_V T_FN(lut1)(const T_S *TMK_RESTRICT rows, T_V e1, T_V e2, T_V t, T_V k0, T_V k1,
                              T_V k2, T_V k3)
 {

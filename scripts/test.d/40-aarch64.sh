@@ -1,0 +1,13 @@
+# 40-aarch64 -- the whole suite cross-built for AArch64 (scalar and neon) and run under qemu-aarch64, then under ASan+UBSan.
+# meson runs every test through the cross file's exe_wrapper (qemu-aarch64 -L /usr/aarch64-linux-gnu).
+# The sanitizer run happens even when the plain one failed: its findings often explain the failure.
+need_pkgs gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
+rc=0
+setup_build build/test-aarch64 --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled
+meson_test build/test-aarch64 || rc=1
+setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
+  -Dbuildtype=debugoptimized -Db_sanitize=address,undefined -Db_lundef=false
+# LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
+  meson_test build/test-aarch64-asan || rc=1
+[ "$rc" -eq 0 ]
