@@ -71,7 +71,8 @@ TMK_API const char *tmk_version(void);
  * avx512 and neon (fused multiply-add) agree with each other bit for bit -- NaN sign and payload
  * aside (AArch64's fused multiply-subtract negates a NaN operand, x86's passes it through). Batched and spline
  * results equal direct results bit for bit on the same ISA when the call takes the same kernel
- * kind (see tmk_kind below: the kind depends on the basis, the call's size and tmk_specialize).
+ * kind (see tmk_kind below: the kind depends on the basis, the call's size, the number of
+ * channels and tmk_specialize).
  */
 
 typedef enum tmk_status {
@@ -131,7 +132,11 @@ TMK_API tmk_kind tmk_basis_kind(const tmk_basis *m);
  * "unknown" for other values; never NULL. */
 TMK_API const char *tmk_kind_name(tmk_kind kind);
 /* Calls with fewer samples (batched: channel-samples) than this take the general kernel: below it,
- * recognising the basis costs more than the specialised kernel saves. */
+ * recognising the basis costs more than the specialised kernel saves. Batched calls with two or
+ * more channels share the per-sample weights among the channels, so for the coefficient-form
+ * kinds (cardinal, bspline, bezier, hermite) they take the general kernel, and for
+ * cardinal_derivative the quadratic one: 4 multiply-adds a channel-sample beat a formula per
+ * channel. Single-channel batched calls and every direct and spline call take the basis's kind. */
 #define TMK_SPECIALIZE_MIN_N 128
 /* Process-wide switch, for tests and benchmarks: 0 makes every call take the general kernel, 1
  * (the default) lets calls specialise, any other value only asks. Returns the previous setting.

@@ -16,7 +16,21 @@ typedef __m512 vf;
 /* 32 registers hold four vectors of weights beside the basis (measured: 4 beats 2 here). */
 #define VF_BATCH_UNROLL 4
 
-static inline vf vf_loadu(const float *p) { return _mm512_loadu_ps(p); }
+/* The empty asm pins each loaded vector in a register: otherwise GCC folds every use of an input
+ * into its own memory operand, and the specialised kernels, which use each knot several times,
+ * become bound by the two 512-bit loads a cycle (measured: 9-13 loads per vector instead of 5).
+ * With 16 registers (AVX2) the folding pays, so only this header does it. */
+#if defined(__GNUC__)
+#define VEC_PIN_(v) __asm__("" : "+v"(v))
+#else
+#define VEC_PIN_(v) ((void)0)
+#endif
+static inline vf vf_loadu(const float *p)
+{
+    vf v = _mm512_loadu_ps(p);
+    VEC_PIN_(v);
+    return v;
+}
 static inline void vf_storeu(float *p, vf v) { _mm512_storeu_ps(p, v); }
 /* Masked moves suppress faults on the lanes masked off, so a tail never touches memory past n. */
 static inline __mmask16 vf_mask_(size_t n) { return (__mmask16)((1u << n) - 1u); }
@@ -77,7 +91,12 @@ typedef __m512d vd;
 #define VD_LANES 8
 #define VD_HAS_STREAM 1
 
-static inline vd vd_loadu(const double *p) { return _mm512_loadu_pd(p); }
+static inline vd vd_loadu(const double *p)
+{
+    vd v = _mm512_loadu_pd(p);
+    VEC_PIN_(v);
+    return v;
+}
 static inline void vd_storeu(double *p, vd v) { _mm512_storeu_pd(p, v); }
 static inline __mmask8 vd_mask_(size_t n) { return (__mmask8)((1u << n) - 1u); }
 static inline vd vd_load_partial(const double *p, size_t n) { return _mm512_maskz_loadu_pd(vd_mask_(n), p); }

@@ -32,7 +32,7 @@ tmk_status T_API(eval)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    T_PART(kt)->direct[tmk_call_kind(m, n)](mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
+    T_PART(kt)->direct[tmk_call_kind(m, n, 1)](mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
     return TMK_OK;
 }
 
@@ -79,7 +79,7 @@ tmk_status T_API(eval_batched)(const tmk_basis *m, const T_S *t, const T_KNOTS *
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    T_PART(kt)->batched[tmk_call_kind(m, work(n, nchannels))](mf, t, channels, out, nchannels, n);
+    T_PART(kt)->batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, t, channels, out, nchannels, n);
     return TMK_OK;
 }
 
@@ -120,7 +120,7 @@ tmk_status T_API(spline_eval)(const tmk_basis *m, size_t step, const T_S *points
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    T_PART(kt)->spline[tmk_call_kind(m, n)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
+    T_PART(kt)->spline[tmk_call_kind(m, n, 1)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
     return TMK_OK;
 }
 
@@ -148,7 +148,7 @@ tmk_status T_API(spline_eval_batched)(const tmk_basis *m, size_t step, const T_S
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
     T_TO_S(m, mf);
-    T_PART(kt)->spline_batched[tmk_call_kind(m, work(n, nchannels))](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
+    T_PART(kt)->spline_batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
                             out, nchannels, n);
     return TMK_OK;
 }

@@ -103,9 +103,11 @@ const tmk_kernels *tmk_active_kernels(void);
 /* The kernel table of isa, or NULL when it is not available. */
 const tmk_kernels *tmk_kernels_for(tmk_isa isa);
 
-/* kind.c: the kernel kind for a call of n samples on basis m: tmk_basis_kind(m) when
- * specialisation is on and n is large enough to repay recognising it, else TMK_KIND_GENERAL. */
-tmk_kind tmk_call_kind(const tmk_basis *m, size_t n);
+/* kind.c: the kernel kind for a call of n samples (batched: channel-samples) over nchannels
+ * channels on basis m: tmk_basis_kind(m) when specialisation is on and n is large enough to repay
+ * recognising it (with several channels, the kind whose per-sample work they can share), else
+ * TMK_KIND_GENERAL. */
+tmk_kind tmk_call_kind(const tmk_basis *m, size_t n, size_t nchannels);
 
 /* basis.c: the basis rounded to float, row-major. */
 void tmk_basis_to_float(const tmk_basis *m, float mf[16]);

@@ -532,7 +532,13 @@ static void same_bits(const char *what, const case_t *cs, int c, const float *a,
     if ((unsigned)isa_for_count < TMK_ISA_COUNT) bitwise_compared[isa_for_count] += n;
 }
 
-static void check_outputs(tmk_isa isa, int spec, const case_t *cs, tmk_lut *const luts[NENT], const outs_t *o)
+/* general: the same case evaluated with specialisation off (NULL: not at hand). Batched calls with
+ * two or more channels share weights, so with specialisation on they take the general kernel
+ * for the coefficient-form kinds (tmk.h, TMK_SPECIALIZE_MIN_N): their bits are the general
+ * direct ones (quadratic and linear equal general for finite t), single-channel ones the
+ * specialised direct ones. */
+static void check_outputs(tmk_isa isa, int spec, const case_t *cs, tmk_lut *const luts[NENT],
+                          const outs_t *o, const outs_t *general)
 {
     const size_t n = cs->n;
     stat_t *st = stats[isa][spec];
@@ -548,8 +554,10 @@ static void check_outputs(tmk_isa isa, int spec, const case_t *cs, tmk_lut *cons
     for (int s = 0; s < NCHSETS; s++) {
         for (size_t c = 0; c < chsets[s]; c++) {
             char what[128];
-            snprintf(what, sizeof what, "batched %zu channels, channel %zu vs direct", chsets[s], c);
-            same_bits(what, cs, (int)c, o->bat[s][c], o->dir[c], n, TMK_ISA_COUNT);
+            const float *want = spec && chsets[s] > 1 ? (general ? general->dir[c] : NULL) : o->dir[c];
+            snprintf(what, sizeof what, "batched %zu channels, channel %zu vs direct%s", chsets[s], c,
+                     want && want != o->dir[c] ? " (general)" : "");
+            if (want) same_bits(what, cs, (int)c, o->bat[s][c], want, n, TMK_ISA_COUNT);
             for (size_t i = 0; i < n; i++)
                 check_value(&st[S_BATCHED], bname, cs, (int)c, i, o->bat[s][c][i], cs->ex[c][i],
                             cs->bd[c][i], cs->sl[c][i]);
@@ -690,7 +698,7 @@ static void test_lengths(tmk_isa isa, const basis_case *bc, tt_rng *r)
     for (int spec = 0; spec < 2; spec++) {
         tmk_specialize(spec);
         eval_all(&bc->b, &cs, luts, pool[spec]);
-        check_outputs(isa, spec, &cs, luts, pool[spec]);
+        check_outputs(isa, spec, &cs, luts, pool[spec], pool[0]);
     }
 
     /* 1 t + 4 knots x NB channels in guarded pages, NB guarded outputs, NB canaried outputs. */
@@ -977,7 +985,7 @@ static void test_large(tmk_isa isa, const basis_case *bc, tt_rng *r, int spec)
     outs_alloc(&o, np);
     tmk_lut *none[NENT] = {NULL};
     eval_all(&bc->b, &cs, none, &o);
-    check_outputs(isa, spec, &cs, none, &o);
+    check_outputs(isa, spec, &cs, none, &o, spec ? NULL : &o);
     float *t = xcalloc(n, sizeof(float)), *k[4], *buf = NULL;
     for (int j = 0; j < 4; j++) k[j] = xcalloc(n, sizeof(float));
     for (size_t i = 0; i < n; i++) {
@@ -1162,12 +1170,12 @@ int main(int argc, char **argv)
             EXPECT_OK(tmk_isa_select(isa));
             if (tmk_isa_active() != isa) fail("tmk_isa_active() = %d after selecting %d", (int)tmk_isa_active(), (int)isa);
             /* Everything with the general kernels, then with the basis's own kind (every call
-             * here is past TMK_SPECIALIZE_MIN_N, so direct and batched take the same kind). */
+             * here is past TMK_SPECIALIZE_MIN_N). */
             for (int spec = 0; spec < 2; spec++) {
                 tmk_specialize(spec);
                 cur_test = "the accuracy cases";
                 eval_all(&bc->b, &cs, luts, &o[spec]);
-                check_outputs(isa, spec, &cs, luts, &o[spec]);
+                check_outputs(isa, spec, &cs, luts, &o[spec], &o[0]);
                 /* The other ISAs of the same fusedness must give the same bits. */
                 for (int y = 0; y < TMK_ISA_COUNT; y++) {
                     if (y == (int)isa || !tmk_isa_available((tmk_isa)y) ||
