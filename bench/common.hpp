@@ -51,66 +51,82 @@ struct Rng {
     }
     float unit() { return (float)(next() >> 40) * 0x1p-24f; } // [0, 1), every value exact
     float sym() { return 2.0f * unit() - 1.0f; }              // [-1, 1)
+    double unit53() { return (double)(next() >> 11) * 0x1p-53; }
+    // The same ranges in the element type S, with all of S's bits random.
+    template <class S> S unit_as() { return sizeof(S) == 4 ? (S)unit() : (S)unit53(); }
+    template <class S> S sym_as() { return 2 * unit_as<S>() - 1; }
 };
 
-// 64-byte aligned float arrays. Array number `slot` starts slot * 64 * 17 bytes (mod 4 KiB) past
+// 64-byte aligned arrays. Array number `slot` (< 64) starts slot * 64 * 17 bytes (mod 4 KiB) past
 // a page boundary: large allocations are page-aligned, and the 21 arrays of a 4-channel batched
 // call would otherwise all map to the same cache sets, more ways than any L1 has, so the run
 // would measure that coincidence instead of the kernel.
 struct Buffer {
     void *base = nullptr;
-    float *data = nullptr;
-    Buffer() = default;
-    Buffer(size_t n, size_t slot)
+    char *data = nullptr;
+    Buffer(size_t bytes, size_t slot)
     {
-        const size_t offset = (slot * 64 * 17) % 4096, bytes = n * sizeof(float) + offset;
-        base = std::aligned_alloc(4096, (bytes + 4095) / 4096 * 4096);
+        const size_t offset = (slot * 64 * 17) % 4096;
+        base = std::aligned_alloc(4096, (bytes + offset + 4095) / 4096 * 4096);
         if (!base) std::abort();
-        data = reinterpret_cast<float *>(static_cast<char *>(base) + offset);
-    }
-    Buffer(Buffer &&o) noexcept : base(o.base), data(o.data) { o.base = nullptr, o.data = nullptr; }
-    Buffer &operator=(Buffer &&o) noexcept
-    {
-        std::swap(base, o.base);
-        std::swap(data, o.data);
-        return *this;
+        data = static_cast<char *>(base) + offset;
     }
     Buffer(const Buffer &) = delete;
     Buffer &operator=(const Buffer &) = delete;
     ~Buffer() { std::free(base); }
-    float *get() const { return data; }
-    explicit operator bool() const { return data != nullptr; }
+    template <class S> S *get() const { return reinterpret_cast<S *>(data); }
 };
 
+// Element precision of a row: float32 or float64 entry points.
+enum class Prec { f32, f64 };
+template <class S> constexpr Prec prec_of() { return sizeof(S) == 4 ? Prec::f32 : Prec::f64; }
+
+// tmk.h's accuracy constants for one precision: the direct-path factor and floor, the table's
+// rounding factor, and spline_sample's extra term for t = j * (1/per_segment).
+struct Contract {
+    double rel, floor, table_rel, sample_rel;
+};
+inline Contract contract(Prec p)
+{
+    return p == Prec::f64 ? Contract{0x1p-49, 0x1p-1060, 0x1p-48, 0x1p-50} : Contract{0x1p-20, 0x1p-140, 0x1p-19, 0x1p-21};
+}
+
 // tmk.h's accuracy contract for one sample, as a distance from the exact value.
-inline double direct_bound(const tmk_basis &m, double t, const double k[4])
+inline double direct_bound(const tmk_basis &m, double t, const double k[4], Prec p = Prec::f32)
 {
     double s = 0;
     for (int j = 0; j < 4; j++) {
-        double terms = 0, p = 1;
-        for (int r = 3; r >= 0; r--, p *= std::fabs(t)) terms += p * std::fabs(m.m[r][j]);
+        double terms = 0, q = 1;
+        for (int r = 3; r >= 0; r--, q *= std::fabs(t)) terms += q * std::fabs(m.m[r][j]);
         s += std::fabs(k[j]) * terms;
     }
-    return 0x1p-20 * s + 0x1p-140;
+    const Contract c = contract(p);
+    return c.rel * s + c.floor;
 }
-inline double table_bound(const tmk_basis &m, double e, const double k[4])
+// sum_j |k_j| sum_r |M_rj|: the scale of the table's and spline_sample's extra terms.
+inline double column_sum(const tmk_basis &m, const double k[4])
 {
-    double sk = 0, s = 0;
+    double s = 0;
     for (int j = 0; j < 4; j++) {
         double col = 0;
         for (int r = 0; r < 4; r++) col += std::fabs(m.m[r][j]);
-        sk += std::fabs(k[j]);
         s += std::fabs(k[j]) * col;
     }
-    return e * sk + 0x1p-19 * s + 0x1p-140;
+    return s;
 }
-// The exact value for float inputs and the double basis, in long double: its rounding error is
-// far below a float ulp of the terms.
-inline long double exact_value(const tmk_basis &m, float t, const float k[4])
+inline double table_bound(const tmk_basis &m, double e, const double k[4], Prec p = Prec::f32)
+{
+    const double sk = std::fabs(k[0]) + std::fabs(k[1]) + std::fabs(k[2]) + std::fabs(k[3]);
+    const Contract c = contract(p);
+    return e * sk + c.table_rel * column_sum(m, k) + c.floor;
+}
+// The exact value for the given inputs and the double basis, in long double: its rounding error
+// is far below an ulp of the terms, for float and (x86's 64-bit long double, or quad) for double.
+template <class S> long double exact_value(const tmk_basis &m, long double t, const S k[4])
 {
     long double v = 0;
     for (int j = 0; j < 4; j++) {
-        long double w = ((m.m[0][j] * (long double)t + m.m[1][j]) * t + m.m[2][j]) * t + m.m[3][j];
+        long double w = ((m.m[0][j] * t + m.m[1][j]) * t + m.m[2][j]) * t + m.m[3][j];
         v += w * k[j];
     }
     return v;

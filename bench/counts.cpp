@@ -68,18 +68,40 @@ OpCounts tally_delta(const CountTally &a, const CountTally &b, double per)
     return c;
 }
 
-// Counts of run(n) at two lengths, differenced: what one more sample costs, without the once-a-call
-// setup (the basis broadcast) and whatever the unrolled and tail loops do differently.
-template <class Run> OpCounts per_sample(Run run, double weight = 1.0)
+// Counts of run(x) at two sizes, differenced: what one more sample costs, without the once-a-call
+// setup (the basis broadcast) and whatever the unrolled and tail loops do differently. weight: the
+// items one unit of x stands for (channels, or outputs a segment).
+template <class Run> OpCounts per_sample(Run run, double weight = 1.0, size_t x1 = 64, size_t x2 = 128)
 {
-    const size_t n1 = 64, n2 = 128;
     count_tally = CountTally();
-    run(n1);
+    run(x1);
     const CountTally a = count_tally;
     count_tally = CountTally();
-    run(n2);
-    return tally_delta(a, count_tally, (double)(n2 - n1) * weight);
+    run(x2);
+    return tally_delta(a, count_tally, (double)(x2 - x1) * weight);
 }
+
+// A spline over nseg segments of step 3 (Bezier chains' step; the kernels take any), two channels:
+// control values in [-1,1), parameters u in [-1, nseg + 1] with every integer in range among
+// them, so clamping and segment ends are exercised.
+struct SplineInputs {
+    static const size_t step = 3, nseg = 13, npoints = 4 + step * (nseg - 1);
+    std::vector<float> pts[2], u, out[2];
+    const float *pts_of[2];
+    float *out_of[2];
+    explicit SplineInputs(size_t n, uint64_t seed = 3) : u(n)
+    {
+        Rng r(seed);
+        for (int c = 0; c < 2; c++) {
+            pts[c].resize(npoints);
+            for (auto &x : pts[c]) x = r.sym();
+            out[c].resize(n);
+            pts_of[c] = pts[c].data(), out_of[c] = out[c].data();
+        }
+        for (size_t i = 0; i < n; i++) u[i] = i % 5 == 0 ? (float)(i / 5 % (nseg + 1)) : r.unit() * (nseg + 2) - 1;
+    }
+    SplineInputs(const SplineInputs &) = delete;
+};
 
 const tmk_basis cr = tmk_basis_catmull_rom();
 
@@ -141,6 +163,42 @@ OpCounts count_table()
     });
     tmk_lut_destroy(lut);
     return c;
+}
+
+OpCounts count_spline(tmk_kind k)
+{
+    const std::vector<float> mf = basis_float(basis_of_kind(k));
+    SplineInputs in(128);
+    return per_sample([&](size_t n) {
+        counted.spline[k](mf.data(), in.step, in.pts_of[0], (float)in.nseg, (float)(in.nseg - 1), in.u.data(),
+                          in.out_of[0], n);
+    });
+}
+
+OpCounts count_spline_batched(tmk_kind k, size_t nch)
+{
+    const std::vector<float> mf = basis_float(basis_of_kind(k));
+    SplineInputs in(128);
+    // Every channel reads the same control values (the count does not depend on them).
+    const std::vector<const float *> pts(nch, in.pts_of[0]);
+    std::vector<std::vector<float>> outs(nch, std::vector<float>(128));
+    std::vector<float *> op;
+    for (auto &o : outs) op.push_back(o.data());
+    return per_sample(
+        [&](size_t n) {
+            counted.spline_batched[k](mf.data(), in.step, pts.data(), (float)in.nseg, (float)(in.nseg - 1),
+                                      in.u.data(), op.data(), nch, n);
+        },
+        (double)nch);
+}
+
+OpCounts count_sample(size_t per_segment)
+{
+    const std::vector<float> mf = basis_float(cr);
+    SplineInputs in(2 * per_segment + 1);
+    // One segment more: per_segment more outputs and one more set of coefficients.
+    return per_sample([&](size_t nseg) { counted.sample(mf.data(), in.step, in.pts_of[0], nseg, per_segment, in.out_of[0]); },
+                      (double)per_segment, 1, 2);
 }
 
 OpCounts count_batched(tmk_kind k, size_t nch)
@@ -240,7 +298,34 @@ std::string check_counted_code()
             i = first_difference(in2.out, lib2.out);
             if (i >= 0) bad += mismatch((what + ", batched").c_str(), name, i, in2.out[i], lib2.out[i]);
         }
+        // The spline loops of the same kinds, one channel and two, on the same parameters.
+        for (int general = 0; general < 2; general++) {
+            const tmk_kind k = general ? TMK_KIND_GENERAL : kind;
+            tmk_specialize(!general);
+            const std::string what = std::string("counted ") + tmk_kind_name(k) + " body vs scalar kernel";
+            SplineInputs sc(n), sl(n);
+            const size_t st = sc.step, np = sc.npoints;
+            const float ns = (float)sc.nseg, last = (float)(sc.nseg - 1);
+            counted.spline[k](mf.data(), st, sc.pts_of[0], ns, last, sc.u.data(), sc.out_of[0], n);
+            tmk_spline_eval_f32(&m, st, sl.pts_of[0], np, sl.u.data(), sl.out_of[0], n);
+            i = first_difference(sc.out[0], sl.out[0]);
+            if (i >= 0) bad += mismatch((what + ", spline_eval").c_str(), name, i, sc.out[0][i], sl.out[0][i]);
+            counted.spline_batched[k](mf.data(), st, sc.pts_of, ns, last, sc.u.data(), sc.out_of, 2, n);
+            tmk_spline_eval_batched_f32(&m, st, sl.pts_of, np, sl.u.data(), sl.out_of, 2, n);
+            i = first_difference(sc.out[1], sl.out[1]);
+            if (i >= 0) bad += mismatch((what + ", spline_eval_batched").c_str(), name, i, sc.out[1][i], sl.out[1][i]);
+        }
         tmk_specialize(1);
+
+        if (kind == TMK_KIND_GENERAL) {
+            // spline_sample has one kernel for every basis: coefficients, then Horner.
+            const size_t ps = 7, nout = SplineInputs::nseg * ps + 1;
+            SplineInputs sc(nout), sl(nout);
+            counted.sample(mf.data(), sc.step, sc.pts_of[0], sc.nseg, ps, sc.out_of[0]);
+            tmk_spline_sample_f32(&m, sl.step, sl.pts_of[0], sl.npoints, ps, sl.out_of[0], nout);
+            i = first_difference(sc.out[0], sl.out[0]);
+            if (i >= 0) bad += mismatch("counted sample body vs scalar kernel", name, i, sc.out[0][i], sl.out[0][i]);
+        }
 
         if (kind == TMK_KIND_GENERAL || kind == TMK_KIND_BEZIER) {
             tmk_lut *lut = nullptr;

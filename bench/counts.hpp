@@ -25,11 +25,15 @@ OpCounts count_reference();                     // src/reference.c's expression,
 OpCounts count_direct(tmk_kind k);              // kernels/body_*.h, direct strategy of kind k
 OpCounts count_batched(tmk_kind k, size_t nch); // ... batched, per channel-sample
 OpCounts count_table();                         // ... table strategy (clamp, index, lerp, dot)
+OpCounts count_spline(tmk_kind k);              // ... spline_eval of kind k (clamp, segment, fetch, kind)
+OpCounts count_spline_batched(tmk_kind k, size_t nch); // ... per channel-sample
+OpCounts count_sample(size_t per_segment);      // ... spline_sample, per output (coefficients shared)
 OpCounts count_glm();                           // glm::catmullRom's formula, as written
 
 // Checks that the counted code is the code the library runs: the reference template against
 // tmk_eval_reference_f32, and the counted body of every kind against the scalar ISA's kernels
-// (specialized and forced general), bit for bit on random inputs. Returns "" when every check
+// (specialized and forced general; direct, batched, spline_eval and its batched form; the table
+// and spline_sample), bit for bit on random inputs. Returns "" when every check
 // holds, else what drifted.
 std::string check_counted_code();
 

@@ -1,6 +1,5 @@
-// main.cpp -- tmk_bench: google-benchmark rows for strategy x ISA x size, checked, against the limits.
+// main.cpp -- tmk_bench: google-benchmark rows for strategy x ISA x size x precision, checked, against the limits.
 #include <benchmark/benchmark.h>
-#include <time.h>
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
@@ -11,9 +10,7 @@
 #include <set>
 #include <string>
 #include <vector>
-#include "../src/internal.h"
-#include "peers.hpp"
-#include "rows.hpp"
+#include "calls.hpp"
 
 namespace tb {
 
@@ -34,7 +31,13 @@ const char *kind_name(Kind k)
     case Kind::direct: return "direct";
     case Kind::direct_general: return "direct_general";
     case Kind::batched: return "batched";
+    case Kind::batched_general: return "batched_general";
     case Kind::table: return "table";
+    case Kind::spline_eval: return "spline_eval";
+    case Kind::spline_batched: return "spline_eval_batched";
+    case Kind::spline_sample: return "spline_sample";
+    case Kind::kernel: return "kernel";
+    case Kind::kernel_general: return "kernel_general";
     case Kind::naive_native: return "peer/naive_native";
     case Kind::naive_baseline: return "peer/naive_baseline";
     case Kind::glm: return "peer/glm";
@@ -43,32 +46,76 @@ const char *kind_name(Kind k)
 }
 
 // Names read as a path, so --benchmark_filter can pick any slice: "direct/avx2", "/n:1024$",
-// "table/.*/e:1000/", "^limit/".
+// "table/.*/e:1000/", "^limit/", "_f64/", "^spline_eval/.*/sorted/". float64 rows carry "_f64"
+// after the strategy, as the entry points do.
 std::string Row::name() const
 {
-    std::string s = kind_name(kind);
     if (kind == Kind::fma_peak) return std::string("limit/") + model.peaks[(size_t)peak].name;
+    std::string s = kind_name(kind);
+    if (prec == Prec::f64) s += "_f64";
     if (is_tmk()) s += std::string("/") + tmk_isa_name(isa);
     if (!is_limit()) s += std::string("/") + basis_name(basis);
-    if (kind == Kind::batched || kind == Kind::stream || kind == Kind::stream_nt) s += "/c:" + std::to_string(nch);
+    if (has_channels()) s += "/c:" + std::to_string(nch);
     if (kind == Kind::table) s += "/e:" + std::to_string(entries);
+    if (kind == Kind::spline_eval || kind == Kind::spline_batched)
+        s += "/p:" + std::to_string(npoints) + (sorted ? "/sorted" : "/random");
+    if (kind == Kind::spline_sample) s += "/seg:" + std::to_string(nseg()) + "/ps:" + std::to_string(per_segment);
     return s + "/n:" + std::to_string(n);
+}
+
+Row reference_of(const Row &r)
+{
+    Row ref{Kind::reference};
+    ref.basis = r.basis, ref.n = r.n, ref.prec = r.prec;
+    return ref;
+}
+
+Row direct_of_spline(const Row &r)
+{
+    Row d{Kind::direct};
+    d.isa = r.isa, d.basis = r.basis, d.prec = r.prec;
+    d.n = r.kind == Kind::spline_sample ? r.nseg() * r.per_segment : r.n;
+    return d;
+}
+
+tmk_isa Config::best() const
+{
+    // tmk_isa orders each architecture's ISAs narrowest first.
+    return isas.empty() ? TMK_ISA_SCALAR : *std::max_element(isas.begin(), isas.end());
 }
 
 tmk_kind Model::kind_of(const Row &r) const
 {
-    if (r.kind != Kind::direct && r.kind != Kind::batched) return TMK_KIND_GENERAL;
     const tmk_basis m = basis_of(r.basis);
-    return tmk_call_kind(&m, r.n * r.nch); // batched calls decide on their channel-samples
+    switch (r.kind) {
+    case Kind::direct:
+    case Kind::spline_eval: return tmk_call_kind(&m, r.n);
+    // Batched calls decide on their channel-samples.
+    case Kind::batched:
+    case Kind::spline_batched: return tmk_call_kind(&m, r.n * r.nch);
+    case Kind::kernel: return tmk_basis_kind(&m);
+    default: return TMK_KIND_GENERAL;
+    }
 }
 
 double Model::fma_ops(const Row &r) const
 {
+    auto at = [](const auto &map, const auto &key) {
+        auto it = map.find(key);
+        return it == map.end() ? NAN : it->second.fma_class();
+    };
+    const tmk_kind k = kind_of(r);
     switch (r.kind) {
     case Kind::direct:
-    case Kind::direct_general: return direct.at(kind_of(r)).fma_class();
+    case Kind::direct_general:
+    case Kind::kernel:
+    case Kind::kernel_general: return at(direct, k);
     case Kind::table: return table.fma_class();
-    case Kind::batched: return batched.at({kind_of(r), r.nch}).fma_class();
+    case Kind::batched:
+    case Kind::batched_general: return at(batched, std::make_pair(k, r.nch));
+    case Kind::spline_eval: return at(spline, k);
+    case Kind::spline_batched: return at(spline_batched, std::make_pair(k, r.nch));
+    case Kind::spline_sample: return at(sample, r.per_segment);
     default: return NAN;
     }
 }
@@ -80,6 +127,16 @@ int Model::peak_for(tmk_isa isa) const
     return peaks.empty() ? -1 : (int)peaks.size() - 1;
 }
 
+namespace {
+double median_of(std::vector<double> v)
+{
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const size_t h = v.size() / 2;
+    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+} // namespace
+
 double Results::median(const std::string &name) const
 {
     auto it = values.find(name);
@@ -89,10 +146,13 @@ double Results::median(const std::string &name) const
         auto q = quick.find(name);
         return q == quick.end() ? NAN : q->second;
     }
-    std::vector<double> v = it->second;
-    std::sort(v.begin(), v.end());
-    const size_t h = v.size() / 2;
-    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+    return median_of(it->second);
+}
+
+double Results::round_median(const std::string &name) const
+{
+    auto it = rounds.find(name);
+    return it == rounds.end() ? NAN : median_of(it->second);
 }
 
 double Results::lowest(const std::string &name) const
@@ -111,221 +171,7 @@ double Results::highest(const std::string &name) const
 
 namespace {
 
-// ---- Buffers -----------------------------------------------------------------------------------
-
-// The arrays of one n at a time, 64-byte aligned, inputs fixed random: rows run grouped by n, so
-// peak memory is one n's arrays (at most 1 + 5 * 8 of them), not the whole matrix's.
-class Pool {
-    size_t n_ = 0;
-    std::vector<Buffer> in_, out_;
-    void switch_to(size_t n)
-    {
-        if (n == n_) return;
-        in_.clear();
-        out_.clear();
-        n_ = n;
-    }
-
-  public:
-    // Input 0 is t in [0,1); input 1 + 4c + j is knot j of channel c, in [-1,1).
-    const float *input(size_t n, size_t idx)
-    {
-        switch_to(n);
-        if (in_.size() <= idx) in_.resize(idx + 1);
-        if (!in_[idx]) {
-            in_[idx] = Buffer(n, idx);
-            Rng r(1000 + idx);
-            float *p = in_[idx].get();
-            for (size_t i = 0; i < n; i++) p[i] = idx == 0 ? r.unit() : r.sym();
-        }
-        return in_[idx].get();
-    }
-    float *output(size_t n, size_t c)
-    {
-        switch_to(n);
-        if (out_.size() <= c) out_.resize(c + 1);
-        if (!out_[c]) {
-            out_[c] = Buffer(n, 40 + c); // past the 33 inputs of 8 channels: 64 distinct offsets
-            std::fill(out_[c].get(), out_[c].get() + n, 0.0f); // touch every page before timing
-        }
-        return out_[c].get();
-    }
-} pool;
-
-struct Io {
-    const float *t = nullptr;
-    std::vector<tmk_knots_f32> ch;
-    std::vector<float *> out;
-};
-
-Io io_for(const Row &r)
-{
-    Io io;
-    if (r.kind == Kind::fma_peak) return io;
-    io.t = pool.input(r.n, 0);
-    for (size_t c = 0; c < r.nch; c++) {
-        tmk_knots_f32 k;
-        for (int j = 0; j < 4; j++) k.k[j] = pool.input(r.n, 1 + 4 * c + (size_t)j);
-        io.ch.push_back(k);
-        io.out.push_back(pool.output(r.n, c));
-    }
-    return io;
-}
-
-std::map<std::pair<int, size_t>, tmk_lut *> luts; // by basis and entries, kept for the whole run
-
-const tmk_lut *lut_for(Basis b, size_t entries)
-{
-    tmk_lut *&l = luts[{(int)b, entries}];
-    if (!l) {
-        const tmk_basis m = basis_of(b);
-        if (tmk_lut_create(&m, entries, &l) != TMK_OK) {
-            std::fprintf(stderr, "tmk_bench: tmk_lut_create(%zu entries) failed\n", entries);
-            std::exit(2);
-        }
-    }
-    return l;
-}
-
-// ---- Calls -------------------------------------------------------------------------------------
-
-void expect_ok(tmk_status s, const Row &r)
-{
-    if (s == TMK_OK) return;
-    std::fprintf(stderr, "tmk_bench: %s returned %s\n", r.name().c_str(), tmk_status_string(s));
-    std::exit(2);
-}
-
-// Builds row r's call (returning its tmk_status) and hands it to visit, so that the timed loop,
-// the correctness check and a dependency's quick measurement all run exactly the same code,
-// inlined into each loop.
-template <class Visit> void with_call(const Row &r, const Io &io, Visit &&visit)
-{
-    const tmk_basis m = basis_of(r.basis);
-    float mf[16];
-    tmk_basis_to_float(&m, mf);
-    const size_t n = r.n;
-    const float *t = io.t;
-    const tmk_knots_f32 k = io.ch.empty() ? tmk_knots_f32{} : io.ch[0];
-    float *out = io.out.empty() ? nullptr : io.out[0];
-    switch (r.kind) {
-    case Kind::fma_peak: {
-        const FmaPeak p = model.peaks[(size_t)r.peak];
-        visit([p] {
-            benchmark::DoNotOptimize(p.run(1 << 12));
-            return TMK_OK;
-        });
-        break;
-    }
-    case Kind::stream:
-    case Kind::stream_nt: {
-        const bool nt = r.kind == Kind::stream_nt;
-        const size_t nch = r.nch;
-        visit([&, nt, nch] {
-            stream_channels(t, io.ch.data(), io.out.data(), nch, n, nt);
-            return TMK_OK;
-        });
-        break;
-    }
-    case Kind::reference: visit([&] { return tmk_eval_reference_f32(&m, t, k, out, n); }); break;
-    case Kind::direct: visit([&] { return tmk_eval_f32(&m, t, k, out, n); }); break;
-    case Kind::direct_general: {
-        const int was = tmk_specialize(0);
-        visit([&] { return tmk_eval_f32(&m, t, k, out, n); });
-        tmk_specialize(was);
-        break;
-    }
-    case Kind::batched: {
-        const size_t nch = r.nch;
-        visit([&, nch] { return tmk_eval_batched_f32(&m, t, io.ch.data(), io.out.data(), nch, n); });
-        break;
-    }
-    case Kind::table: {
-        const tmk_lut *lut = lut_for(r.basis, r.entries);
-        visit([&, lut] { return tmk_eval_lut_f32(lut, t, k, out, n); });
-        break;
-    }
-    case Kind::naive_native:
-        visit([&] {
-            tmk_peer_naive_native(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
-            return TMK_OK;
-        });
-        break;
-    case Kind::naive_baseline:
-        visit([&] {
-            tmk_peer_naive_baseline(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
-            return TMK_OK;
-        });
-        break;
-    case Kind::glm:
-#ifdef TMK_BENCH_HAVE_GLM
-        visit([&] {
-            tmk_peer_glm(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
-            return TMK_OK;
-        });
-#endif
-        break;
-    }
-}
-
-// ---- Correctness ---------------------------------------------------------------------------------
-
-[[noreturn]] void wrong(const Row &r, size_t c, size_t i, const float *t, const tmk_knots_f32 &k,
-                        double got, double want, double tol, const char *against)
-{
-    std::fprintf(stderr,
-                 "\ntmk_bench: %s is WRONG: channel %zu, sample %zu (t=%.9g, knots %.9g %.9g %.9g %.9g):\n"
-                 "  got %.9g, %s %.9g, distance %.3g > %.3g allowed by tmk.h's contract.\n"
-                 "  A benchmark of a wrong kernel is worthless: fix the kernel, then measure.\n",
-                 r.name().c_str(), c, i, (double)t[i], (double)k.k[0][i], (double)k.k[1][i],
-                 (double)k.k[2][i], (double)k.k[3][i], got, against, want, std::fabs(got - want), tol);
-    std::exit(3);
-}
-
-// One call on outputs poisoned with NaN (so a call that writes nothing cannot pass on what an
-// earlier row left there), then every output sample against the reference (the reference itself
-// against the exact value), within the distance tmk.h's contract allows both of them.
-void check_row(const Row &r, const Io &io)
-{
-    for (float *o : io.out) std::fill(o, o + r.n, NAN);
-    with_call(r, io, [&](auto &&call) { expect_ok(call(), r); });
-    const tmk_basis m = basis_of(r.basis);
-    const double e = r.kind == Kind::table ? tmk_lut_weight_error(lut_for(r.basis, r.entries)) : 0;
-    const size_t block = 4096;
-    std::vector<float> ref(block);
-    for (size_t c = 0; c < io.ch.size(); c++) {
-        const tmk_knots_f32 &k = io.ch[c];
-        for (size_t b = 0; b < r.n; b += block) {
-            const size_t len = std::min(block, r.n - b);
-            const tmk_knots_f32 kb = {{k.k[0] + b, k.k[1] + b, k.k[2] + b, k.k[3] + b}};
-            expect_ok(tmk_eval_reference_f32(&m, io.t + b, kb, ref.data(), len), r);
-            for (size_t i = b; i < b + len; i++) {
-                const double kd[4] = {k.k[0][i], k.k[1][i], k.k[2][i], k.k[3][i]};
-                const double got = io.out[c][i];
-                const double own = r.kind == Kind::table ? table_bound(m, e, kd) : direct_bound(m, io.t[i], kd);
-                if (r.kind == Kind::reference) {
-                    const float kf[4] = {k.k[0][i], k.k[1][i], k.k[2][i], k.k[3][i]};
-                    const double want = (double)exact_value(m, io.t[i], kf);
-                    if (!(std::fabs(got - want) <= own)) wrong(r, c, i, io.t, k, got, want, own, "exact value");
-                } else {
-                    const double tol = own + direct_bound(m, io.t[i], kd);
-                    if (!(std::fabs(got - ref[i - b]) <= tol)) wrong(r, c, i, io.t, k, got, ref[i - b], tol, "reference");
-                }
-            }
-        }
-    }
-}
-
 // ---- Timing ----------------------------------------------------------------------------------------
-
-// CPU time of the process, the clock google-benchmark's rates use by default: on a shared
-// machine it leaves out the time other jobs held the core.
-double cpu_seconds()
-{
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 double per_item_units(const Row &r)
 {
@@ -337,58 +183,60 @@ double per_item_units(const Row &r)
 std::map<std::string, double> latest_ns;
 
 // A dependency's time: the value its own row measured, or, when it has not run (filtered out, or
-// shuffled after this row), a short measurement of the same call here.
+// shuffled after this row, or a limit no row stands for), a short measurement of the same call
+// here, on the ISA the caller selected.
 double dependency_ns(const Row &dep)
 {
     const std::string name = dep.name();
     auto it = latest_ns.find(name);
     if (it != latest_ns.end()) return it->second;
     double best = INFINITY;
-    const Io io = io_for(dep);
-    with_call(dep, io, [&](auto &&call) {
-        // Batches of k calls, k doubled until a batch takes 5 ms, so that reading the clock
-        // (a system call) stays out of the measurement; then the best of three such batches.
-        auto batch = [&](long k) {
-            const double t0 = cpu_seconds();
-            for (long i = 0; i < k; i++) call();
-            return cpu_seconds() - t0;
-        };
-        long k = 1;
-        while (batch(k) < 0.005) k *= 2;
-        for (int rep = 0; rep < 3; rep++) best = std::min(best, batch(k) / (double)k);
+    by_prec(dep, [&](auto zero) {
+        typedef decltype(zero) S;
+        const Io<S> io = io_for<S>(dep);
+        with_call(model, dep, io, [&](auto &&call) {
+            // Batches of k calls, k doubled until a batch takes 5 ms, so that reading the clock
+            // (a system call) stays out of the measurement; then the best of three such batches.
+            auto batch = [&](long k) {
+                const double t0 = cpu_seconds();
+                for (long i = 0; i < k; i++) call();
+                return cpu_seconds() - t0;
+            };
+            long k = 1;
+            while (batch(k) < 0.005) k *= 2;
+            for (int rep = 0; rep < 3; rep++) best = std::min(best, batch(k) / (double)k);
+        });
     });
     return latest_ns[name] = best * 1e9 / per_item_units(dep);
 }
 
-// Which kernel served the call: its kind, as the library picks it.
+// Which kernel served the call: its kind, as the library picks it (spline_sample has one kernel,
+// coefficients per segment and Horner).
 std::string kernel_label(const Row &r)
 {
+    if (r.kind == Kind::spline_sample) return "horner";
     return r.is_tmk() && r.kind != Kind::table ? tmk_kind_name(model.kind_of(r)) : "";
 }
 
-std::set<std::string> checked;
-
-void run_row(benchmark::State &st, const Row &r)
+template <class S> void run_row_as(benchmark::State &st, const Row &r)
 {
     if (r.is_tmk() && tmk_isa_select(r.isa) != TMK_OK) {
         st.SkipWithError("ISA not available");
         return;
     }
-    const Io io = io_for(r);
-    if (!r.is_limit() && checked.insert(r.name()).second) check_row(r, io);
+    const Io<S> io = io_for<S>(r);
+    check_once(model, r, io);
 
-    double ref = NAN, bound = NAN;
+    double ref = NAN, bound = NAN, direct = NAN;
     std::string which;
     if (!r.is_limit()) {
-        Row ref_row{Kind::reference};
-        ref_row.basis = r.basis;
-        ref_row.n = r.n;
-        ref = r.kind == Kind::reference ? NAN : dependency_ns(ref_row);
+        ref = r.kind == Kind::reference ? NAN : dependency_ns(reference_of(r));
         bound = roofline_ns(model, r, dependency_ns, which);
+        if (r.is_spline()) direct = dependency_ns(direct_of_spline(r));
     }
 
     double t0 = 0, t1 = 0;
-    with_call(r, io, [&](auto &&call) {
+    with_call(model, r, io, [&](auto &&call) {
         t0 = cpu_seconds();
         for (auto _ : st) {
             call();
@@ -414,88 +262,220 @@ void run_row(benchmark::State &st, const Row &r)
     if (r.is_limit()) return;
     st.counters["speedup"] = r.kind == Kind::reference ? 1.0 : ref / ns;
     st.counters["limit_frac"] = bound / ns;
+    std::string label = "vs " + which;
     const std::string k = kernel_label(r);
-    st.SetLabel("vs " + which + (k.empty() ? "" : " " + k));
+    if (!k.empty()) label += " " + k;
+    if (r.is_spline()) {
+        // Direct's time per sample over this row's: the issue-6 ratio, as a counter and in the label.
+        st.counters["vs_direct"] = direct / ns;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, ", %.2fx direct's speed", direct / ns);
+        label += buf;
+    }
+    st.SetLabel(label);
+}
+
+void run_row(benchmark::State &st, const Row &r)
+{
+    by_prec(r, [&](auto zero) { run_row_as<decltype(zero)>(st, r); });
 }
 
 // ---- The matrix ----------------------------------------------------------------------------------
 
-void add(const Row &r)
-{
-    if (r.bytes() > cfg.max_bytes) {
-        std::fprintf(stderr, "tmk_bench: leaving out %s: its arrays need %.2f GiB (--max_gib)\n",
-                     r.name().c_str(), r.bytes() / (1ull << 30));
-        return;
+// Rows are collected first, each name once, then registered grouped by n and precision (the pool
+// holds one group), each group in the order its rows were wanted: limits, references, tmk rows
+// (a spline row after the direct row it quotes), peers; so a row finds what it quotes already
+// measured.
+class Matrix {
+    std::vector<Row> rows_;
+    std::set<std::string> names_;
+
+  public:
+    void want(const Row &r)
+    {
+        if (names_.insert(r.name()).second) rows_.push_back(r);
     }
-    benchmark::RegisterBenchmark(r.name().c_str(), [r](benchmark::State &st) { run_row(st, r); });
+    std::vector<Row> ordered() const
+    {
+        std::vector<Row> v = rows_;
+        std::stable_sort(v.begin(), v.end(), [](const Row &a, const Row &b) {
+            return a.n != b.n ? a.n < b.n : a.prec < b.prec;
+        });
+        return v;
+    }
+};
+
+Row mk(Kind k, size_t n, tmk_isa isa, Prec p = Prec::f32, Basis b = Basis::catmull_rom)
+{
+    Row r{k};
+    r.n = n, r.isa = isa, r.prec = p, r.basis = b;
+    return r;
 }
 
-// Grouped by n (the pool holds one n), each group in dependency order: limits, references, tmk,
-// peers; so a row finds what it quotes already measured.
-void register_rows()
+// Every strategy at one n and precision on the given ISAs; stream limits and the peers only for
+// float, the other bases only where asked.
+void strategies(Matrix &m, size_t n, Prec p, const std::vector<tmk_isa> &isas, const std::vector<size_t> &channels,
+                const std::vector<size_t> &entries, bool basis_rows, bool batched_general)
 {
-    for (size_t p = 0; p < model.peaks.size(); p++) {
-        Row r{Kind::fma_peak};
-        r.peak = (int)p;
-        add(r);
-    }
-    for (size_t n : cfg.sizes) {
-        const bool basis_rows = n == cfg.sizes.front();
-        std::set<size_t> stream_ch(cfg.nchannels.begin(), cfg.nchannels.end());
+    if (p == Prec::f32) {
+        std::set<size_t> stream_ch(channels.begin(), channels.end());
         stream_ch.insert(1);
         for (size_t c : stream_ch)
             for (Kind k : {Kind::stream, Kind::stream_nt}) {
                 if (k == Kind::stream_nt && !stream_nontemporal_supported()) continue;
-                Row r{k};
-                r.n = n;
+                Row r = mk(k, n, TMK_ISA_SCALAR);
                 r.nch = c;
-                add(r);
+                m.want(r);
             }
-        Row ref{Kind::reference};
-        ref.n = n;
-        add(ref);
-        if (basis_rows)
-            for (Basis b : other_bases) {
-                ref.basis = b;
-                add(ref);
-            }
-        for (tmk_isa isa : cfg.isas) {
-            // Each basis as the library serves it, then forced through the general kernel.
-            for (Kind k : {Kind::direct, Kind::direct_general}) {
-                Row r{k};
-                r.isa = isa;
-                r.n = n;
-                add(r);
-                if (basis_rows)
-                    for (Basis b : other_bases) {
-                        r.basis = b;
-                        add(r);
-                    }
-            }
-            Row r{Kind::batched};
-            r.isa = isa;
-            r.n = n;
-            for (size_t c : cfg.nchannels) {
+    }
+    std::vector<Basis> bases = {Basis::catmull_rom};
+    if (basis_rows) bases.insert(bases.end(), std::begin(other_bases), std::end(other_bases));
+    for (Basis b : bases) m.want(mk(Kind::reference, n, TMK_ISA_SCALAR, p, b));
+    for (tmk_isa isa : isas) {
+        // Each basis as the library serves it, then forced through the general kernel.
+        for (Kind k : {Kind::direct, Kind::direct_general})
+            for (Basis b : bases) m.want(mk(k, n, isa, p, b));
+        for (Kind k : {Kind::batched, Kind::batched_general}) {
+            if (k == Kind::batched_general && !batched_general) continue;
+            Row r = mk(k, n, isa, p);
+            for (size_t c : channels) {
                 r.nch = c;
-                add(r);
-            }
-            r.kind = Kind::table;
-            r.nch = 1;
-            for (size_t e : cfg.entries) {
-                r.entries = e;
-                add(r);
+                m.want(r);
             }
         }
-        Kind peers[] = {Kind::naive_native, Kind::naive_baseline, Kind::glm};
-        for (Kind k : peers) {
+        Row r = mk(Kind::table, n, isa, p);
+        for (size_t e : entries) {
+            r.entries = e;
+            m.want(r);
+        }
+    }
+    if (p == Prec::f32)
+        for (Kind k : {Kind::naive_native, Kind::naive_baseline, Kind::glm}) {
 #ifndef TMK_BENCH_HAVE_GLM
             if (k == Kind::glm) continue;
 #endif
-            Row r{k};
-            r.n = n;
-            add(r);
+            m.want(mk(k, n, TMK_ISA_SCALAR));
+        }
+}
+
+// Issue 6's spline rows on one ISA and precision: spline_eval with random and sorted u at 10^6
+// parameters over 10^3 and 10^6 control values (Catmull-Rom, one channel and three; a Bezier
+// step-3 chain), spline_sample over 4096 segments; each after the direct row it is compared with.
+// sorted_only: the rows the targets name (sorted u; sampling at 256 per segment).
+void splines(Matrix &m, tmk_isa isa, Prec p, bool sorted_only, bool batched)
+{
+    auto want = [&](const Row &r) {
+        m.want(direct_of_spline(r));
+        m.want(r);
+    };
+    const size_t n = 1000000;
+    for (size_t np : {(size_t)1000, (size_t)1000000})
+        for (bool sorted : {true, false}) {
+            if (sorted_only && !sorted) continue;
+            Row r = mk(Kind::spline_eval, n, isa, p);
+            r.npoints = np, r.sorted = sorted;
+            want(r);
+            if (!batched) continue;
+            r.kind = Kind::spline_batched;
+            r.nch = 3;
+            want(r);
+        }
+    if (!sorted_only) {
+        Row r = mk(Kind::spline_eval, n, isa, p, Basis::bezier);
+        r.npoints = 1000, r.sorted = true; // 333 segments of step 3
+        want(r);
+    }
+    for (size_t ps : {(size_t)16, (size_t)256}) {
+        if (sorted_only && ps != 256) continue;
+        Row r = mk(Kind::spline_sample, 4096 * ps + 1, isa, p);
+        r.npoints = 4096 + 3, r.per_segment = ps;
+        want(r);
+    }
+}
+
+// The default run: the strategy matrix over cfg.sizes on every ISA, plus on the best ISA only the
+// rows that answer a target question (issue 3: direct and batched 4 channels at n = 512 and
+// 4096; issue 6: f64 direct at L1, the sorted-u spline rows, spline_sample at 256 per segment,
+// and the direct rows they are compared with). --full: all of it on every ISA, float64 beside
+// float32 at cfg.f64_sizes, every spline row, and direct on and off at n = 1, 4, 16.
+std::vector<Row> wanted_rows()
+{
+    Matrix m;
+    for (size_t p = 0; p < model.peaks.size(); p++) {
+        Row r{Kind::fma_peak};
+        r.peak = (int)p;
+        m.want(r);
+    }
+    for (size_t n : cfg.sizes)
+        strategies(m, n, Prec::f32, cfg.isas, cfg.nchannels, cfg.entries, n == cfg.sizes.front(), cfg.full);
+    const tmk_isa best = cfg.best();
+    const std::vector<tmk_isa> extra = cfg.full ? cfg.isas : std::vector<tmk_isa>{best};
+    // Issue 3's batched targets, as served and (what issue 3 wrote them for) forced general.
+    for (tmk_isa isa : extra)
+        for (size_t n : {(size_t)512, (size_t)4096})
+            for (Kind k : {Kind::direct, Kind::direct_general, Kind::batched, Kind::batched_general}) {
+                Row r = mk(k, n, isa);
+                if (r.has_channels()) r.nch = 4;
+                m.want(r);
+            }
+    for (size_t n : cfg.f64_sizes) {
+        if (cfg.full) {
+            strategies(m, n, Prec::f64, cfg.isas, cfg.f64_channels, cfg.f64_entries, false, false);
+        } else {
+            m.want(mk(Kind::reference, n, TMK_ISA_SCALAR, Prec::f64));
+            m.want(mk(Kind::direct, n, best, Prec::f64));
         }
     }
+    for (tmk_isa isa : extra) {
+        splines(m, isa, Prec::f32, !cfg.full, true);
+        if (cfg.full) splines(m, isa, Prec::f64, false, false);
+    }
+    if (cfg.full)
+        for (size_t n : {(size_t)1, (size_t)4, (size_t)16})
+            for (tmk_isa isa : cfg.isas)
+                for (Kind k : {Kind::direct, Kind::direct_general}) m.want(mk(k, n, isa));
+    return m.ordered();
+}
+
+// The counts the registered rows' FMA bounds need.
+void count_for(const std::vector<Row> &rows)
+{
+    model.reference = count_reference();
+    model.table = count_table();
+    model.glm = count_glm();
+    for (int k = 0; k < TMK_KIND_COUNT; k++) {
+        const tmk_kind kind = (tmk_kind)k;
+        model.direct[kind] = count_direct(kind);
+        model.spline[kind] = count_spline(kind);
+        for (const Row &r : rows) {
+            if (r.has_channels() && !r.is_limit() && !r.is_spline() && !model.batched.count({kind, r.nch}))
+                model.batched[{kind, r.nch}] = count_batched(kind, r.nch);
+            if (r.kind == Kind::spline_batched && !model.spline_batched.count({kind, r.nch}))
+                model.spline_batched[{kind, r.nch}] = count_spline_batched(kind, r.nch);
+        }
+    }
+    for (const Row &r : rows)
+        if (r.kind == Kind::spline_sample && !model.sample.count(r.per_segment))
+            model.sample[r.per_segment] = count_sample(r.per_segment);
+}
+
+std::vector<Row> register_rows(const std::vector<Row> &rows)
+{
+    std::vector<Row> added;
+    for (const Row &r : rows) {
+        if (r.bytes() > cfg.max_bytes) {
+            std::fprintf(stderr, "tmk_bench: leaving out %s: its arrays need %.2f GiB (--max_gib)\n",
+                         r.name().c_str(), r.bytes() / (1ull << 30));
+            continue;
+        }
+        benchmark::RegisterBenchmark(r.name().c_str(), [r](benchmark::State &st) { run_row(st, r); });
+        added.push_back(r);
+        const bool matrix = !r.is_limit() && !r.is_spline();
+        if (matrix && std::find(cfg.matrix_sizes.begin(), cfg.matrix_sizes.end(), r.n) == cfg.matrix_sizes.end())
+            cfg.matrix_sizes.push_back(r.n);
+    }
+    std::sort(cfg.matrix_sizes.begin(), cfg.matrix_sizes.end());
+    return added;
 }
 
 // ---- Display -------------------------------------------------------------------------------------
@@ -558,13 +538,21 @@ void usage(const char *argv0)
         "  --report_out=FILE   also write the report as JSON (for plot.py)\n"
         "  --full              the whole matrix (default: the documented subset, see below)\n"
         "  --isa=LIST          tmk ISAs to time, e.g. avx2,avx512 (default: every available one)\n"
-        "  --sizes=LIST        n values, e.g. 1024,2^22 (default 1024,65536,2^24; full: 256,1024,\n"
-        "                      4096,65536,2^22,2^24); the other bases' rows use the smallest\n"
+        "  --sizes=LIST        n values of the strategy matrix, e.g. 1024,2^22 (default 1024,65536,\n"
+        "                      2^24; full: 256,512,1024,4096,65536,2^22,2^24); other bases at the smallest\n"
         "  --channels=LIST     batched channel counts (default 1,4,8; full: 1,2,3,4,8)\n"
         "  --entries=LIST      table sizes (default and full: 16,64,256,1000,4096,65536)\n"
+        "  --f64_sizes=LIST    n of the float64 rows (default 512,1024: direct on the best ISA; full:\n"
+        "                      512,1024,2^22: direct, batched 1 and 4 channels, tables 1000 and 65536)\n"
+        "  --rounds=R          interleaved rounds of the target comparisons (default 31, 0: none)\n"
+        "  --round_ms=X        CPU milliseconds of one variant's batch of calls in a round (default 2)\n"
         "  --accuracy_samples=N t values for the accuracy table (default 2^20)\n"
         "  --max_gib=X         leave out rows whose arrays exceed X GiB (default 3.5)\n"
         "  --rows=compact|full how to show rows (default: compact with --report, else full)\n"
+        "Besides the matrix, the default run times on the best ISA only the rows a target names\n"
+        "(spline_eval with sorted u, spline_sample at 256 per segment, f64 direct at n = 512 and 1024,\n"
+        "direct and batched, served and forced general, at n = 512 and 4096); --full times every row\n"
+        "on every ISA.\n"
         "google-benchmark flags work as usual: --benchmark_filter, --benchmark_repetitions,\n"
         "--benchmark_min_time (1.7.1: seconds, no suffix), --benchmark_out, --benchmark_out_format.\n"
         "Rows are grouped by n; a shuffled order (--benchmark_enable_random_interleaving) works but\n"
@@ -663,7 +651,7 @@ int main(int argc, char **argv)
     benchmark::Initialize(&argc, argv);
 
     bool report = false;
-    std::string rows_mode, isas, sizes, channels, entries;
+    std::string rows_mode, isas, sizes, channels, entries, f64_sizes;
     for (int i = 1; i < argc; i++) {
         const std::string a = argv[i];
         std::string v;
@@ -681,6 +669,14 @@ int main(int argc, char **argv)
             channels = v;
         } else if (value_of(a, "--entries", v)) {
             entries = v;
+        } else if (value_of(a, "--f64_sizes", v)) {
+            f64_sizes = v;
+        } else if (value_of(a, "--rounds", v)) {
+            cfg.rounds = std::atoi(v.c_str());
+            if (cfg.rounds < 0) bad_arg(a, "a count of rounds");
+        } else if (value_of(a, "--round_ms", v)) {
+            cfg.round_ms = std::atof(v.c_str());
+            if (!(cfg.round_ms > 0)) bad_arg(a, "a positive time");
         } else if (value_of(a, "--accuracy_samples", v)) {
             cfg.accuracy_samples = parse_count(v, a);
         } else if (value_of(a, "--max_gib", v)) {
@@ -697,11 +693,13 @@ int main(int argc, char **argv)
     } else {
         cfg.isas = parse_isas(isas, "--isa");
     }
-    cfg.sizes = parse_counts(!sizes.empty() ? sizes : cfg.full ? "256,1024,4096,65536,2^22,2^24" : "1024,65536,2^24", "--sizes");
+    cfg.sizes = parse_counts(!sizes.empty() ? sizes : cfg.full ? "256,512,1024,4096,65536,2^22,2^24" : "1024,65536,2^24", "--sizes");
     cfg.nchannels = parse_counts(!channels.empty() ? channels : cfg.full ? "1,2,3,4,8" : "1,4,8", "--channels");
     cfg.entries = parse_counts(!entries.empty() ? entries : "16,64,256,1000,4096,65536", "--entries");
+    cfg.f64_sizes = parse_counts(!f64_sizes.empty() ? f64_sizes : cfg.full ? "512,1024,2^22" : "512,1024", "--f64_sizes");
     for (size_t e : cfg.entries)
         if (e < 2 || e > TMK_LUT_MAX_ENTRIES) bad_arg("--entries", "a table has 2 .. 2^20 entries");
+    cfg.contest_isas = cfg.full ? cfg.isas : std::vector<tmk_isa>{cfg.best()};
 
     // The counts must come from the code the library runs: refuse to go on if they drifted.
     const std::string drift = check_counted_code();
@@ -709,16 +707,10 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "tmk_bench: the counted code no longer matches the library:\n%s", drift.c_str());
         return 2;
     }
-    model.reference = count_reference();
-    model.table = count_table();
-    model.glm = count_glm();
-    for (int k = 0; k < TMK_KIND_COUNT; k++) {
-        model.direct[(tmk_kind)k] = count_direct((tmk_kind)k);
-        for (size_t c : cfg.nchannels) model.batched[{(tmk_kind)k, c}] = count_batched((tmk_kind)k, c);
-    }
     model.peaks = available_fma_peaks();
-
-    register_rows();
+    const std::vector<Row> wanted = wanted_rows();
+    count_for(wanted);
+    const std::vector<Row> rows = register_rows(wanted);
     const bool compact = !listing && (rows_mode.empty() ? report : rows_mode == "compact");
     Recorder rec(compact, isatty(1) ? benchmark::ConsoleReporter::OO_ColorTabular
                                     : benchmark::ConsoleReporter::OO_Tabular);
@@ -727,7 +719,11 @@ int main(int argc, char **argv)
     for (const auto &kv : latest_ns)
         if (!rec.results.values.count(kv.first) && !rec.results.medians.count(kv.first))
             rec.results.quick[kv.first] = kv.first.rfind("limit/fma", 0) == 0 ? 1.0 / kv.second : kv.second;
-    if (report && !listing) print_report(cfg, model, rec.results);
+    if (report && !listing) {
+        pool.clear(); // the last group's arrays: up to 2.7 GiB the rounds do not need
+        run_interleaved(cfg, model, rows, rec.results);
+        print_report(cfg, model, rows, rec.results);
+    }
     benchmark::Shutdown();
     for (auto &l : luts) tmk_lut_destroy(l.second);
     return 0;

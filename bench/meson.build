@@ -43,7 +43,7 @@ if glm_dep.found()
   bench_deps += glm_dep
 endif
 
-tmk_bench = executable('tmk_bench', 'main.cpp', 'report.cpp', 'counts.cpp', 'limits.cpp',
+tmk_bench = executable('tmk_bench', 'main.cpp', 'report.cpp', 'counts.cpp', 'limits.cpp', 'interleave.cpp',
   cpp_args: bench_args,
   dependencies: bench_deps,
   link_with: peer_libs,

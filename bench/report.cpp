@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 #include "rows.hpp"
@@ -62,16 +63,27 @@ std::string where(double bytes)
 }
 
 Row mk(Kind k, size_t n, tmk_isa isa = TMK_ISA_SCALAR, size_t nch = 1, size_t entries = 0,
-       Basis b = Basis::catmull_rom)
+       Basis b = Basis::catmull_rom, Prec p = Prec::f32)
 {
     Row r{k};
-    r.n = n, r.isa = isa, r.nch = nch, r.entries = entries, r.basis = b;
+    r.n = n, r.isa = isa, r.nch = nch, r.entries = entries, r.basis = b, r.prec = p;
     return r;
+}
+
+// "10^6" for powers of ten and "2^22" for powers of two past 1000, else the number.
+std::string count_str(size_t n)
+{
+    int e = 0;
+    for (size_t x = n; x >= 10 && x % 10 == 0; x /= 10) e++;
+    if (n >= 1000 && std::pow(10.0, e) == (double)n) return fmt("10^%d", e);
+    if (n >= 65536 && (n & (n - 1)) == 0) return fmt("2^%d", (int)std::log2((double)n));
+    return fmt("%zu", n);
 }
 
 struct View {
     const Config &cfg;
     const Model &model;
+    const std::vector<Row> &rows;
     const Results &res;
 
     // Medians over repetitions; for a limit its best (fma rows hold lane-FMAs per ns).
@@ -80,10 +92,15 @@ struct View {
         if (r.kind == Kind::fma_peak) return 1.0 / res.highest(r.name());
         return r.is_limit() ? res.lowest(r.name()) : res.median(r.name());
     }
-    double speedup(const Row &r) const
+    // The interleaved rounds' median (limits included: every variant is treated alike), or when
+    // the rounds did not run, the row's own value.
+    double nsi(const Row &r) const
     {
-        return ns(mk(Kind::reference, r.n, TMK_ISA_SCALAR, 1, 0, r.basis)) / ns(r);
+        const double m = res.round_median(r.name());
+        return std::isfinite(m) ? m : ns(r);
     }
+    bool interleaved() const { return !res.rounds.empty(); }
+    double speedup(const Row &r) const { return ns(reference_of(r)) / ns(r); }
     double limit_frac(const Row &r, std::string &which) const
     {
         return roofline_ns(model, r, [this](const Row &x) { return ns(x); }, which) / ns(r);
@@ -150,7 +167,7 @@ void print_matrix(const View &v)
                 "for the same bytes, or * the FMA\npeak of the ISA's width: avx2 fma256, avx512 fma512, "
                 "narrower ISAs the widest peak)\n");
     const int w = 22;
-    for (size_t n : v.cfg.sizes) {
+    for (size_t n : v.cfg.matrix_sizes) {
         if (!v.any_row_at(n)) continue;
         std::printf("\nn = %zu (%s)\n  %-30s", n, where(24.0 * (double)n).c_str(), "strategy");
         for (tmk_isa isa : v.cfg.isas) std::printf("%-*s", w, tmk_isa_name(isa));
@@ -190,16 +207,278 @@ void print_matrix(const View &v)
         };
         bases(Basis::catmull_rom);
         ratio("  gain vs glm", [&](tmk_isa i) { return v.ns(mk(Kind::glm, n)) / v.ns(mk(Kind::direct, n, i)); });
-        for (size_t c : v.cfg.nchannels)
+        for (size_t c : v.cfg.nchannels) {
             line(fmt("batched %zu ch", c), [&](tmk_isa i) { return mk(Kind::batched, n, i, c); });
+            line("  forced general", [&](tmk_isa i) { return mk(Kind::batched_general, n, i, c); });
+        }
         for (size_t e : v.cfg.entries)
             line(fmt("table %zu", e), [&](tmk_isa i) { return mk(Kind::table, n, i, 1, e); });
+        // float64 beside float32: the same lines with the f64 entry points.
+        const Prec d = Prec::f64;
+        single("reference f64", mk(Kind::reference, n, TMK_ISA_SCALAR, 1, 0, Basis::catmull_rom, d));
+        line("direct f64", [&](tmk_isa i) { return mk(Kind::direct, n, i, 1, 0, Basis::catmull_rom, d); });
+        ratio("  f64/f32 samples per s", [&](tmk_isa i) {
+            return v.ns(mk(Kind::direct, n, i)) / v.ns(mk(Kind::direct, n, i, 1, 0, Basis::catmull_rom, d));
+        });
+        for (size_t c : v.cfg.f64_channels)
+            line(fmt("batched f64 %zu ch", c), [&](tmk_isa i) { return mk(Kind::batched, n, i, c, 0, Basis::catmull_rom, d); });
+        for (size_t e : v.cfg.f64_entries)
+            line(fmt("table f64 %zu", e), [&](tmk_isa i) { return mk(Kind::table, n, i, 1, e, Basis::catmull_rom, d); });
         if (n == v.cfg.sizes.front())
             for (Basis b : other_bases) bases(b);
         single("peer naive -march=native", mk(Kind::naive_native, n));
         single("peer naive baseline", mk(Kind::naive_baseline, n));
         single("peer glm::catmullRom", mk(Kind::glm, n));
     }
+}
+
+// ---- Whole splines ---------------------------------------------------------------------------
+
+std::string spline_label(const Row &r)
+{
+    const char *b = r.basis == Basis::catmull_rom ? "" : r.basis == Basis::bezier ? " bezier" : basis_name(r.basis);
+    const char *d = r.prec == Prec::f64 ? " f64" : "";
+    if (r.kind == Kind::spline_sample) return fmt("sample%s%s %zu seg x %zu", d, b, r.nseg(), r.per_segment);
+    const std::string ch = r.kind == Kind::spline_batched ? fmt(" %zu ch", r.nch) : "";
+    return fmt("eval%s%s%s %s p=%s", d, ch.c_str(), b, r.sorted ? "sorted" : "random", count_str(r.npoints).c_str());
+}
+
+void print_splines(const View &v)
+{
+    // One line per configuration, in the order the rows were registered, ISAs as columns.
+    std::vector<Row> configs;
+    std::set<std::string> seen;
+    for (const Row &r : v.rows) {
+        if (!r.is_spline()) continue;
+        Row c = r;
+        c.isa = TMK_ISA_SCALAR;
+        if (seen.insert(c.name()).second) configs.push_back(c);
+    }
+    if (configs.empty()) return;
+    std::printf("\nWhole splines, Catmull-Rom unless named (p = control values; eval: 10^6 parameters u): ns per\n"
+                "sample (batched: per channel-sample), speed-up vs the reference per sample at the same n, %% of the\n"
+                "binding limit (bandwidth of the same bytes, or * the FMA peak); below, direct's time per sample at\n"
+                "the same n over this row's (spline_sample: at n = segments x per_segment; interleaved medians where\n"
+                "the rounds ran): above 1, faster than direct\n");
+    const int w = 22;
+    std::printf("  %-30s", "");
+    for (tmk_isa isa : v.cfg.isas) std::printf("%-*s", w, tmk_isa_name(isa));
+    std::printf("\n");
+    for (const Row &c : configs) {
+        auto at = [&](tmk_isa isa) {
+            Row r = c;
+            r.isa = isa;
+            return r;
+        };
+        std::printf("  %-30s", spline_label(c).c_str());
+        for (tmk_isa isa : v.cfg.isas) std::printf("%-*s", w, v.cell(at(isa)).c_str());
+        std::printf("\n  %-30s", "  x direct's speed");
+        for (tmk_isa isa : v.cfg.isas) {
+            const double r = v.nsi(direct_of_spline(at(isa))) / v.nsi(at(isa));
+            std::printf("%-*s", w, std::isfinite(r) ? fmt("%.2fx", r).c_str() : "-");
+        }
+        std::printf("\n");
+    }
+}
+
+// ---- Basis-aware kernels, interleaved -------------------------------------------------------------
+
+const Basis all_bases[] = {Basis::catmull_rom, Basis::bezier, Basis::bspline, Basis::hermite, Basis::catmull_rom_deriv};
+
+void print_interleaved(const View &v)
+{
+    if (!v.interleaved()) return;
+    std::printf("\nBasis-aware kernels through the public entry points (argument checks and recognition "
+                "included):\nmedians of %d interleaved rounds, each timing every variant of one n in turn for "
+                "about %.1f ms of\nCPU time, the order rotated every round. ns per sample; gain = forced "
+                "general's time / served's.\n",
+                v.cfg.rounds, v.cfg.round_ms);
+    const size_t big = (size_t)1 << 24;
+    for (tmk_isa isa : v.cfg.contest_isas) {
+        std::printf("  %s, n = 1024      %10s %10s %7s | kernels alone: %7s %7s %7s | %s\n", tmk_isa_name(isa),
+                    "served", "general", "gain", "served", "general", "gain", "kernel");
+        for (Basis b : all_bases) {
+            auto at = [&](Kind k) { return v.nsi(mk(k, 1024, isa, 1, 0, b)); };
+            const double d = at(Kind::direct), g = at(Kind::direct_general), kd = at(Kind::kernel), kg = at(Kind::kernel_general);
+            std::printf("    %-20s %10s %10s %6.2fx |                %7s %7s %6.2fx | %s\n", basis_name(b), ns_str(d).c_str(),
+                        ns_str(g).c_str(), g / d, ns_str(kd).c_str(), ns_str(kg).c_str(), kg / kd,
+                        tmk_kind_name(v.model.kind_of(mk(Kind::direct, 1024, isa, 1, 0, b))));
+        }
+        // The entry point's cost: a served call's time over its kernel's, per call.
+        std::printf("    entry point cost per call at n = 1024 (served call - its kernel alone), ns:");
+        for (Basis b : all_bases)
+            std::printf(" %s %.1f", basis_name(b),
+                        1024 * (v.nsi(mk(Kind::direct, 1024, isa, 1, 0, b)) - v.nsi(mk(Kind::kernel, 1024, isa, 1, 0, b))));
+        std::printf("\n");
+        const double glm = v.nsi(mk(Kind::glm, 1024));
+        if (std::isfinite(glm))
+            std::printf("    glm::catmullRom loop %10s: Catmull-Rom served is %.2fx as fast\n", ns_str(glm).c_str(),
+                        glm / v.nsi(mk(Kind::direct, 1024, isa)));
+        std::printf("    n <= 16 (both general: below TMK_SPECIALIZE_MIN_N = %d), ns per call, on / off:", TMK_SPECIALIZE_MIN_N);
+        for (size_t n : {(size_t)1, (size_t)4, (size_t)16}) {
+            const double on = v.nsi(mk(Kind::direct, n, isa)) * (double)n, off = v.nsi(mk(Kind::direct_general, n, isa)) * (double)n;
+            std::printf("  n=%zu %s/%s", n, ns_str(on).c_str(), ns_str(off).c_str());
+        }
+        const double d = v.nsi(mk(Kind::direct, big, isa)), o = v.nsi(mk(Kind::stream, big)), nt = v.nsi(mk(Kind::stream_nt, big));
+        std::printf("\n    n = 2^24: direct %s, streaming the same bytes %s (ordinary) %s (non-temporal): %.0f%% of the best\n",
+                    ns_str(d).c_str(), ns_str(o).c_str(), ns_str(nt).c_str(), 100 * std::min(o, nt) / d);
+    }
+}
+
+// ---- Targets ------------------------------------------------------------------------------------
+
+// Within this factor either way, two timings on a shared machine are called a tie.
+const double tie = 1.05;
+
+enum class Unit { ratio, times, percent, ns };
+
+struct Target {
+    std::string issue, what;
+    double value, goal;
+    bool at_most; // value <= goal passes; else value >= goal
+    Unit unit;
+    const char *source; // "rounds": interleaved medians; "rows": the google-benchmark rows
+    bool measured() const { return std::isfinite(value); }
+    bool pass() const { return at_most ? value <= goal : value >= goal; }
+};
+
+std::string unit_str(double x, Unit u)
+{
+    if (!std::isfinite(x)) return "-";
+    switch (u) {
+    case Unit::times: return fmt("%.2fx", x);
+    case Unit::percent: return fmt("%.0f%%", 100 * x);
+    case Unit::ns: return fmt("%.3f ns", x);
+    default: return fmt("%.2f", x);
+    }
+}
+
+// Every target of issues 3, 6 and 8, computed from this run's measurements. The issue-8 ratios
+// (and the n = 2^24 bandwidth share) come from the interleaved rounds when they ran.
+std::vector<Target> targets(const View &v)
+{
+    std::vector<Target> t;
+    const tmk_isa best = v.cfg.best();
+    const std::string b = tmk_isa_name(best);
+    // Lines computed with nsi() name the rows they compare, so the table can say where the values
+    // came from; the others read the google-benchmark rows.
+    std::vector<Row> used;
+    auto add = [&](const char *issue, const std::string &what, double value, double goal, bool at_most, Unit u) {
+        bool rounds = !used.empty();
+        for (const Row &r : used) rounds = rounds && v.res.rounds.count(r.name());
+        t.push_back({issue, what, value, goal, at_most, u, rounds ? "rounds" : "rows"});
+        used.clear();
+    };
+    auto nsi = [&](const Row &r) {
+        used.push_back(r);
+        return v.nsi(r);
+    };
+    auto has = [&](tmk_isa isa) { return std::find(v.cfg.isas.begin(), v.cfg.isas.end(), isa) != v.cfg.isas.end(); };
+    const Row ref = mk(Kind::reference, 1024);
+
+    // Issue 3: the general-matrix kernel (tmk_specialize(0)) against the FMA peak of its width
+    // and the reference; the served kernels against bandwidth and each other.
+    auto fma_share = [&](tmk_isa isa) {
+        const int p = v.model.peak_for(isa);
+        if (p < 0) return (double)NAN;
+        Row f{Kind::fma_peak};
+        f.peak = p;
+        return v.model.direct.at(TMK_KIND_GENERAL).fma_class() * v.ns(f) / v.ns(mk(Kind::direct_general, 1024, isa));
+    };
+    auto peak_name = [&](tmk_isa isa) {
+        const int p = v.model.peak_for(isa);
+        return p < 0 ? std::string("FMA") : std::string(v.model.peaks[(size_t)p].name);
+    };
+    std::vector<tmk_isa> fma_isas = {best};
+    if (best != TMK_ISA_AVX2 && has(TMK_ISA_AVX2)) fma_isas.push_back(TMK_ISA_AVX2);
+    for (tmk_isa isa : fma_isas) {
+        add("3", fmt("direct forced general, %s, n=1024: share of the %s bound (general formula)", tmk_isa_name(isa),
+                     peak_name(isa).c_str()),
+            fma_share(isa), 0.85, false, Unit::percent);
+    }
+    add("3", fmt("direct forced general, %s, n=1024: speed-up vs the reference", b.c_str()),
+        v.ns(ref) / v.ns(mk(Kind::direct_general, 1024, best)), 40, false, Unit::times);
+    if (has(TMK_ISA_SSE2))
+        add("3", "direct forced general, sse2, n=1024: speed-up vs the reference",
+            v.ns(ref) / v.ns(mk(Kind::direct_general, 1024, TMK_ISA_SSE2)), 3, false, Unit::times);
+    const size_t big = (size_t)1 << 24;
+    const double stream_best = std::min(nsi(mk(Kind::stream, big)), nsi(mk(Kind::stream_nt, big)));
+    add("3,8", fmt("direct Catmull-Rom as served, %s, n=2^24: share of the streaming limit (same bytes)", b.c_str()),
+        stream_best / nsi(mk(Kind::direct, big, best)), 0.9, false, Unit::percent);
+    // Per channel-sample against direct per sample: as served, and as issue 3 wrote it, for the
+    // general kernel (forced general, where the batched call shares the weights t*M).
+    for (bool general : {false, true})
+        for (size_t n : v.cfg.matrix_sizes) {
+            if (n != 512 && n < 4096) continue;
+            const Row bt = mk(general ? Kind::batched_general : Kind::batched, n, best, 4);
+            const Row dr = mk(general ? Kind::direct_general : Kind::direct, n, best);
+            used.clear();
+            const double r = nsi(bt) / nsi(dr);
+            if (!std::isfinite(r) && (general || n != 512)) continue;
+            const std::string how = general ? "forced general" : "as served";
+            if (n == 512)
+                add("3", fmt("batched 4 ch %s, %s, n=512: time per channel-sample / direct's", how.c_str(), b.c_str()), r,
+                    0.6, true, Unit::ratio);
+            else
+                add("3", fmt("batched 4 ch %s, %s, n=%s: time per channel-sample / direct's (not slower; %.0f%% tie)",
+                             how.c_str(), b.c_str(), count_str(n).c_str(), 100 * (tie - 1)),
+                    r, tie, true, Unit::ratio);
+        }
+    add("3", fmt("table 1000 entries, %s, n=1024: time per sample", b.c_str()), v.ns(mk(Kind::table, 1024, best, 1, 1000)),
+        0.7, true, Unit::ns);
+
+    // Issue 6: splines against direct SoA per sample, f64 against f32.
+    for (const Row &r : v.rows) {
+        if (!r.is_spline() || r.isa != best || r.prec != Prec::f32 || r.basis != Basis::catmull_rom) continue;
+        used.clear();
+        const double d = nsi(direct_of_spline(r)), s = nsi(r);
+        if (r.kind != Kind::spline_sample && r.sorted)
+            add("6", fmt("spline_eval%s sorted u, %s points, %s: throughput / direct's at n=%s",
+                         r.kind == Kind::spline_batched ? fmt(" %zu ch", r.nch).c_str() : "", count_str(r.npoints).c_str(),
+                         b.c_str(), count_str(r.n).c_str()),
+                d / s, 0.5, false, Unit::ratio);
+        if (r.kind == Kind::spline_sample && r.per_segment == 256)
+            add("6", fmt("spline_sample 256 per segment, %zu segments, %s: time per output / direct's at n=%s", r.nseg(),
+                         b.c_str(), count_str(direct_of_spline(r).n).c_str()),
+                s / d, 0.25, true, Unit::ratio);
+    }
+    // "At L1": n = 512 fits both precisions' arrays (12 and 24 KiB); n = 1024's f64 arrays are 48 KiB.
+    for (size_t n : v.cfg.f64_sizes) {
+        if (n > 1024) continue;
+        const Row d64 = mk(Kind::direct, n, best, 1, 0, Basis::catmull_rom, Prec::f64);
+        add("6", fmt("direct f64, %s, n=%zu (%s of f64 arrays): samples per second / f32's", b.c_str(), n,
+                     bytes_str(d64.bytes()).c_str()),
+            nsi(mk(Kind::direct, n, best)) / nsi(d64), 0.45, false, Unit::ratio);
+    }
+
+    // Issue 8: served kernels against the same call forced general, and glm.
+    for (Basis bs : all_bases) {
+        const Row d = mk(Kind::direct, 1024, best, 1, 0, bs), g = mk(Kind::direct_general, 1024, best, 1, 0, bs);
+        add("8", fmt("%s as served (%s) / forced general, %s, n=1024: speed", basis_name(bs),
+                     tmk_kind_name(v.model.kind_of(d)), b.c_str()),
+            nsi(g) / nsi(d), bs == Basis::catmull_rom ? 1.6 : 1.3, false, Unit::times);
+    }
+    add("8", fmt("catmull_rom as served / glm::catmullRom loop, %s, n=1024: speed", b.c_str()),
+        nsi(mk(Kind::glm, 1024)) / nsi(mk(Kind::direct, 1024, best)), 1.2, false, Unit::times);
+    for (size_t n : {(size_t)1, (size_t)4, (size_t)16})
+        add("8", fmt("n=%zu, %s: time with specialisation on / off (not slower; %.0f%% tie)", n, b.c_str(), 100 * (tie - 1)),
+            nsi(mk(Kind::direct, n, best)) / nsi(mk(Kind::direct_general, n, best)), tie, true, Unit::ratio);
+    return t;
+}
+
+void print_targets(const std::vector<Target> &ts, const View &v)
+{
+    std::printf("\n==== Targets (issues 3, 6, 8), computed from this run (rounds: medians of the %d interleaved rounds;\n"
+                "rows: the google-benchmark rows above)\n",
+                v.cfg.rounds);
+    size_t pass = 0, miss = 0;
+    for (const Target &t : ts) {
+        const char *verdict = !t.measured() ? "not measured" : t.pass() ? "PASS" : "MISS";
+        if (t.measured()) (t.pass() ? pass : miss)++;
+        std::printf("  [%-3s] %-96s %9s  %s %-8s %-6s %s\n", t.issue.c_str(), t.what.c_str(), unit_str(t.value, t.unit).c_str(),
+                    t.at_most ? "<=" : ">=", unit_str(t.goal, t.unit).c_str(), t.source, verdict);
+    }
+    std::printf("  %zu PASS, %zu MISS, %zu not measured\n", pass, miss, ts.size() - pass - miss);
 }
 
 // ---- Operation counts ----------------------------------------------------------------------
@@ -229,7 +508,7 @@ void print_counts(const View &v)
     std::printf("  %-36s %5s %7s %5s %7s %5s %5s %6s | %11s | %-14s %s\n", "", "mul", "add/sub", "fma",
                 "min/max", "cvt", "loads", "stores", "as mul+add", "article", "");
     auto row = [&](const char *label, const OpCounts &c, const Claim *a) {
-        std::printf("  %-36s %5g %7g %5g %7g %5g %5g %6g | %4g + %-4g | ", label, c.mul, c.addsub, c.fma,
+        std::printf("  %-36s %5.4g %7.4g %5.4g %7.4g %5.4g %5.4g %6.4g | %4.4g + %-4.4g | ", label, c.mul, c.addsub, c.fma,
                     c.minmax, c.cvt, c.load, c.store, c.split_mul(), c.split_add());
         if (a)
             std::printf("%3g mul %3g add %s\n", a->mul, a->add, agreement(c, *a).c_str());
@@ -244,6 +523,12 @@ void print_counts(const View &v)
         if (b.first.first == TMK_KIND_GENERAL || b.first.first == TMK_KIND_CARDINAL)
             row(fmt("batched %s, %zu ch", tmk_kind_name(b.first.first), b.first.second).c_str(), b.second, nullptr);
     if (v.model.glm.load > 0) row("glm::catmullRom, as written", v.model.glm, nullptr);
+    for (tmk_kind k : {TMK_KIND_GENERAL, TMK_KIND_CARDINAL})
+        row(fmt("spline_eval, %s kernel", tmk_kind_name(k)).c_str(), v.model.spline.at(k), nullptr);
+    for (const auto &b : v.model.spline_batched)
+        if (b.first.first == TMK_KIND_CARDINAL)
+            row(fmt("spline_eval batched cardinal, %zu ch", b.first.second).c_str(), b.second, nullptr);
+    for (const auto &p : v.model.sample) row(fmt("spline_sample, %zu per segment", p.first).c_str(), p.second, nullptr);
     std::printf("  The reference is counted as written: a compiler may drop its multiplies by the constant 1 "
                 "and share t*t.\n  The FMA bound charges mul + fma (%g general direct, %g table per sample): adds, "
                 "min/max and conversions\n  issue to other pipes. The table also pays %g loads per sample from "
@@ -386,9 +671,6 @@ void print_time(const View &v)
     }
 }
 
-// Within this factor either way, two timings on a shared machine are called a tie.
-const double tie = 1.05;
-
 struct Case {
     tmk_isa isa;
     size_t n, entries;
@@ -502,7 +784,7 @@ std::string jerr(const Err &e)
 }
 
 void write_json(const View &v, const Accuracy &acc, const std::vector<std::string> &ver,
-                const std::string &date)
+                const std::vector<Target> &ts, const std::string &date)
 {
     std::ofstream f(v.cfg.report_out);
     if (!f) {
@@ -530,16 +812,28 @@ void write_json(const View &v, const Accuracy &acc, const std::vector<std::strin
         f << (first ? "" : ",") << "\n    " << jstr(kv.first) << ": " << jnum(kv.second);
         first = false;
     }
-    f << "},\n  \"verdict\": [";
+    f << "},\n  \"interleaved_median_ns\": {";
+    first = true;
+    for (const auto &kv : v.res.rounds) {
+        f << (first ? "" : ",") << "\n    " << jstr(kv.first) << ": " << jnum(v.res.round_median(kv.first));
+        first = false;
+    }
+    f << "},\n  \"targets\": [";
+    for (size_t i = 0; i < ts.size(); i++)
+        f << (i ? "," : "") << "\n    {\"issue\": " << jstr(ts[i].issue) << ", \"what\": " << jstr(ts[i].what)
+          << ", \"source\": " << jstr(ts[i].source) << ", \"value\": " << jnum(ts[i].value) << ", \"goal\": " << jnum(ts[i].goal) << ", \"at_most\": "
+          << (ts[i].at_most ? "true" : "false") << ", \"result\": "
+          << jstr(!ts[i].measured() ? "not measured" : ts[i].pass() ? "PASS" : "MISS") << "}";
+    f << "],\n  \"verdict\": [";
     for (size_t i = 0; i < ver.size(); i++) f << (i ? "," : "") << "\n    " << jstr(ver[i]);
     f << "]\n}\n";
 }
 
 } // namespace
 
-void print_report(const Config &cfg, const Model &model, const Results &res)
+void print_report(const Config &cfg, const Model &model, const std::vector<Row> &rows, const Results &res)
 {
-    const View v{cfg, model, res};
+    const View v{cfg, model, rows, res};
     char date[64];
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -558,6 +852,8 @@ void print_report(const Config &cfg, const Model &model, const Results &res)
     if (busy) std::printf("%s\n", noise.c_str());
     print_limits(v);
     print_matrix(v);
+    print_splines(v);
+    print_interleaved(v);
 
     std::printf("\n==== The lookup-table tradeoff: is a precomputed t*M table worth it?\n");
     print_counts(v);
@@ -565,10 +861,15 @@ void print_report(const Config &cfg, const Model &model, const Results &res)
     print_accuracy(cfg, acc);
     print_time(v);
     std::vector<std::string> ver = verdict(v, acc);
-    if (busy) ver.push_back(noise);
     std::printf("\n");
     for (const std::string &s : ver) std::printf("%s\n", s.c_str());
-    if (!cfg.report_out.empty()) write_json(v, acc, ver, date);
+    const std::vector<Target> ts = targets(v);
+    print_targets(ts, v);
+    if (busy) {
+        std::printf("%s\n", noise.c_str());
+        ver.push_back(noise);
+    }
+    if (!cfg.report_out.empty()) write_json(v, acc, ver, ts, date);
     std::fflush(stdout);
 }
 

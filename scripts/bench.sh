@@ -1,21 +1,35 @@
 #!/bin/bash
 # bench.sh -- the README bench command: installs what is missing, builds the harness, runs the report.
 #
-# Prints the summary (strategies x ISAs x sizes against the reference and the machine's limits, and
-# the lookup-table tradeoff: op counts, accuracy, time, verdict) and writes, in the build directory:
+# Prints the summary (strategies x ISAs x sizes against the reference and the machine's limits, f64
+# beside f32, whole splines, the basis-aware kernels in interleaved rounds, the lookup-table
+# tradeoff: op counts, accuracy, time, verdict; then every target of issues 3, 6 and 8 with PASS or
+# MISS, computed) and writes, in the build directory:
 #   tmk_bench.json (google-benchmark's JSON), tmk_report.json, summary.txt, tmk_tradeoff.png.
 #
-# Default run, a subset of the matrix that still answers every question (about a minute once built):
+# Default run, a subset of the matrix that still answers every question (about 1.5 minutes on a
+# quiet machine once built; more on a busy one):
 #   every available ISA; n = 1024 (L1), 65536 (L2), 2^24 (memory); direct; batched with 1, 4 and 8
 #   channels; tables of 16, 64, 256, 1000, 4096 and 65536 entries; the reference; the peers (naive
-#   loop -march=native and baseline, glm::catmullRom); Bezier and B-spline at n = 1024; the machine
-#   limits (FMA peaks, streaming with ordinary and non-temporal stores); 0.1 s a row, 1 repetition.
+#   loop -march=native and baseline, glm::catmullRom); the other bases (Bezier, B-spline, Hermite,
+#   Catmull-Rom's derivative) as served and forced general at n = 1024; the machine limits (FMA
+#   peaks, streaming with ordinary and non-temporal stores); 0.1 s a row, 1 repetition.
+#   On the best ISA only, the rows a target names: direct and batched 4 channels at n = 512 and
+#   4096; f64 direct at n = 1024; spline_eval with sorted u, 10^6 parameters over 10^3 and 10^6
+#   control values, one channel and three; spline_sample at 256 per segment over 4096 segments;
+#   direct at n = 10^6 and 2^20 (what those are compared with). Then 31 interleaved rounds of the
+#   basis-aware comparison (served vs forced general vs glm at n = 1024; n = 1, 4, 16; n = 2^24
+#   against the streaming limits).
 # Options (anything else goes to tmk_bench, e.g. --benchmark_filter=REGEX --benchmark_repetitions=N):
-#   --full          the whole matrix: n = 256, 1024, 4096, 65536, 2^22, 2^24; batched 1, 2, 3, 4, 8
-#   --long          steadier numbers: 0.2 s a row, 3 repetitions, medians (about 10 times longer)
+#   --full          everything on every ISA: n = 256, 512, 1024, 4096, 65536, 2^22, 2^24; batched
+#                   1, 2, 3, 4, 8; f64 direct, batched 1 and 4, tables 1000 and 65536 at n = 1024
+#                   and 2^22; every spline row (random u too, a Bezier step-3 chain, 16 per
+#                   segment, f64); n = 1, 4, 16 rows; the interleaved rounds on every ISA
+#   --long          steadier numbers: 0.2 s a row, 3 repetitions, 61 rounds (about 5 times longer)
 #   --isa=LIST      e.g. --isa=avx2,avx512         (or TMK_BENCH_ISA=avx2,avx512)
 #   --sizes=LIST    e.g. --sizes=512,1024,2^22     (or TMK_BENCH_SIZES=...)
-#   --channels=LIST, --entries=LIST, --max_gib=X   see tmk_bench --help
+#   --channels=LIST, --entries=LIST, --f64_sizes=LIST, --rounds=R, --round_ms=X, --max_gib=X
+#                   see tmk_bench --help
 # TMK_BENCH_BUILD picks the build directory (default build/bench). Peak memory stays under 4 GiB
 # (the largest default row, 8 channels at n = 2^24, holds 41 arrays of 64 MiB).
 set -euo pipefail
@@ -30,7 +44,7 @@ setup_build "$build" -Dbench=enabled -Dtests=false
 
 args=(--benchmark_min_time=0.1)
 for a in "$@"; do
-  [ "$a" = "--long" ] && args=(--benchmark_min_time=0.2 --benchmark_repetitions=3)
+  [ "$a" = "--long" ] && args=(--benchmark_min_time=0.2 --benchmark_repetitions=3 --rounds=61)
 done
 [ -n "${TMK_BENCH_ISA:-}" ] && args+=("--isa=$TMK_BENCH_ISA")
 [ -n "${TMK_BENCH_SIZES:-}" ] && args+=("--sizes=$TMK_BENCH_SIZES")

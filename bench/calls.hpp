@@ -1,0 +1,405 @@
+// calls.hpp -- a row's inputs, its call, and its one correctness check, shared by the rows and the interleaved rounds.
+#ifndef TMK_BENCH_CALLS_HPP
+#define TMK_BENCH_CALLS_HPP
+#include <benchmark/benchmark.h>
+#include <time.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <vector>
+#include "../src/internal.h"
+#include "peers.hpp"
+#include "rows.hpp"
+
+namespace tb {
+
+// The entry points of one element type, so that every call below is written once.
+template <class S> struct Api;
+template <> struct Api<float> {
+    typedef tmk_knots_f32 Knots;
+    static constexpr auto reference = tmk_eval_reference_f32;
+    static constexpr auto eval = tmk_eval_f32;
+    static constexpr auto batched = tmk_eval_batched_f32;
+    static constexpr auto lut = tmk_eval_lut_f32;
+    static constexpr auto spline_eval = tmk_spline_eval_f32;
+    static constexpr auto spline_batched = tmk_spline_eval_batched_f32;
+    static constexpr auto spline_sample = tmk_spline_sample_f32;
+    static constexpr auto to_s = tmk_basis_to_float;
+    static const tmk_kernels_f32_part *part(const tmk_kernels *k) { return k->f32; }
+};
+template <> struct Api<double> {
+    typedef tmk_knots_f64 Knots;
+    static constexpr auto reference = tmk_eval_reference_f64;
+    static constexpr auto eval = tmk_eval_f64;
+    static constexpr auto batched = tmk_eval_batched_f64;
+    static constexpr auto lut = tmk_eval_lut_f64;
+    static constexpr auto spline_eval = tmk_spline_eval_f64;
+    static constexpr auto spline_batched = tmk_spline_eval_batched_f64;
+    static constexpr auto spline_sample = tmk_spline_sample_f64;
+    static constexpr auto to_s = tmk_basis_to_double;
+    static const tmk_kernels_f64_part *part(const tmk_kernels *k) { return k->f64; }
+};
+
+// Calls f with a value of the row's element type, so generic code picks its instantiation.
+template <class F> void by_prec(const Row &r, F &&f)
+{
+    if (r.prec == Prec::f64)
+        f(0.0);
+    else
+        f(0.0f);
+}
+
+// ---- Inputs -------------------------------------------------------------------------------------
+
+// The arrays of one (n, element type) at a time, 64-byte aligned, inputs fixed random: rows run
+// grouped by n, so peak memory is one group's arrays (at most 1 + 5 * 8 of them), not the whole
+// matrix's. A row holds its arrays while it runs, so a dependency measured at another n (which
+// switches the pool) cannot free them under it.
+class Pool {
+    size_t n_ = 0, es_ = 0;
+    std::map<std::array<size_t, 4>, std::shared_ptr<Buffer>> bufs_;
+
+    template <class S, class Fill>
+    std::shared_ptr<Buffer> get(size_t n, std::array<size_t, 4> key, size_t len, size_t slot, Fill fill)
+    {
+        if (n != n_ || sizeof(S) != es_) {
+            bufs_.clear();
+            n_ = n, es_ = sizeof(S);
+        }
+        std::shared_ptr<Buffer> &b = bufs_[key];
+        if (!b) {
+            b = std::make_shared<Buffer>(len * sizeof(S), slot);
+            fill(b->get<S>(), len); // also touches every page before timing
+        }
+        return b;
+    }
+
+  public:
+    // Input 0 is t in [0,1); input 1 + 4c + j is knot j of channel c, in [-1,1).
+    template <class S> std::shared_ptr<Buffer> input(size_t n, size_t idx)
+    {
+        return get<S>(n, {0, idx, 0, 0}, n, idx, [idx](S *p, size_t len) {
+            Rng r(1000 + idx);
+            for (size_t i = 0; i < len; i++) p[i] = idx == 0 ? r.unit_as<S>() : r.sym_as<S>();
+        });
+    }
+    template <class S> std::shared_ptr<Buffer> output(size_t n, size_t c)
+    {
+        // Past the 33 inputs of 8 channels: 64 distinct offsets.
+        return get<S>(n, {1, c, 0, 0}, n, 40 + c, [](S *p, size_t len) { std::fill(p, p + len, S(0)); });
+    }
+    // Spline parameters: n values u in [0, nseg], random, or the same values sorted.
+    template <class S> std::shared_ptr<Buffer> spline_u(size_t n, size_t nseg, bool sorted)
+    {
+        return get<S>(n, {2, nseg, sorted, 0}, n, 60 + sorted, [nseg, sorted](S *p, size_t len) {
+            Rng r(3000);
+            for (size_t i = 0; i < len; i++) p[i] = (S)(r.unit53() * (double)nseg);
+            if (sorted) std::sort(p, p + len);
+        });
+    }
+    // Control values of channel c, in [-1,1).
+    template <class S> std::shared_ptr<Buffer> points(size_t n, size_t npoints, size_t c)
+    {
+        return get<S>(n, {3, npoints, c, 0}, npoints, 50 + c, [c](S *p, size_t len) {
+            Rng r(2000 + c);
+            for (size_t i = 0; i < len; i++) p[i] = r.sym_as<S>();
+        });
+    }
+    void clear() { bufs_.clear(), n_ = 0; }
+};
+inline Pool pool;
+
+// One row's arrays: t and the knots (or u and the control values), and the outputs.
+template <class S> struct Io {
+    const S *t = nullptr; // t, or the spline's u
+    std::vector<typename Api<S>::Knots> ch;
+    std::vector<const S *> pts; // spline control values, one array per channel
+    std::vector<S *> out;
+    std::vector<std::shared_ptr<Buffer>> keep;
+};
+
+template <class S> Io<S> io_for(const Row &r)
+{
+    Io<S> io;
+    if (r.kind == Kind::fma_peak) return io;
+    auto hold = [&](std::shared_ptr<Buffer> b) {
+        io.keep.push_back(b);
+        return b->get<S>();
+    };
+    if (r.is_spline()) {
+        if (r.kind != Kind::spline_sample) io.t = hold(pool.spline_u<S>(r.n, r.nseg(), r.sorted));
+        for (size_t c = 0; c < r.nch; c++) {
+            io.pts.push_back(hold(pool.points<S>(r.n, r.npoints, c)));
+            io.out.push_back(hold(pool.output<S>(r.n, c)));
+        }
+        return io;
+    }
+    io.t = hold(pool.input<S>(r.n, 0));
+    for (size_t c = 0; c < r.nch; c++) {
+        typename Api<S>::Knots k;
+        for (int j = 0; j < 4; j++) k.k[j] = hold(pool.input<S>(r.n, 1 + 4 * c + (size_t)j));
+        io.ch.push_back(k);
+        io.out.push_back(hold(pool.output<S>(r.n, c)));
+    }
+    return io;
+}
+
+inline std::map<std::pair<int, size_t>, tmk_lut *> luts; // by basis and entries, kept for the whole run
+
+inline const tmk_lut *lut_for(Basis b, size_t entries)
+{
+    tmk_lut *&l = luts[{(int)b, entries}];
+    if (!l) {
+        const tmk_basis m = basis_of(b);
+        if (tmk_lut_create(&m, entries, &l) != TMK_OK) {
+            std::fprintf(stderr, "tmk_bench: tmk_lut_create(%zu entries) failed\n", entries);
+            std::exit(2);
+        }
+    }
+    return l;
+}
+
+// ---- Calls -------------------------------------------------------------------------------------
+
+inline void expect_ok(tmk_status s, const Row &r)
+{
+    if (s == TMK_OK) return;
+    std::fprintf(stderr, "tmk_bench: %s returned %s\n", r.name().c_str(), tmk_status_string(s));
+    std::exit(2);
+}
+
+// CPU time of the process, the clock google-benchmark's rates use by default: on a shared
+// machine it leaves out the time other jobs held the core.
+inline double cpu_seconds()
+{
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+// Builds row r's call (returning its tmk_status) and hands it to visit, so that the timed loop,
+// the correctness check, a dependency's quick measurement and the interleaved rounds all run
+// exactly the same code, inlined into each loop.
+template <class S, class Visit> void with_call(const Model &model, const Row &r, const Io<S> &io, Visit &&visit)
+{
+    typedef Api<S> A;
+    const tmk_basis m = basis_of(r.basis);
+    const size_t n = r.n;
+    const S *t = io.t;
+    // The knots go by value from the Io's own copy in memory: holding them in a local let GCC
+    // rebuild the 32-byte argument every call from 8-byte stores and reload it in 16-byte halves,
+    // a store-forwarding stall (about 8 ns) in some instantiations of the timed loop and not in
+    // others, which made n = 1 calls look 1.8x slower in one row than in the next.
+    static const typename A::Knots none{};
+    const typename A::Knots &k = io.ch.empty() ? none : io.ch[0];
+    S *out = io.out.empty() ? nullptr : io.out[0];
+    switch (r.kind) {
+    case Kind::reference: visit([&] { return A::reference(&m, t, k, out, n); }); return;
+    case Kind::direct: visit([&] { return A::eval(&m, t, k, out, n); }); return;
+    case Kind::direct_general:
+    case Kind::batched_general: {
+        // The served call with specialisation off.
+        Row served = r;
+        served.kind = r.kind == Kind::direct_general ? Kind::direct : Kind::batched;
+        const int was = tmk_specialize(0);
+        with_call(model, served, io, visit);
+        tmk_specialize(was);
+        return;
+    }
+    case Kind::batched: {
+        const size_t nch = r.nch;
+        visit([&, nch] { return A::batched(&m, t, io.ch.data(), io.out.data(), nch, n); });
+        return;
+    }
+    case Kind::table: {
+        const tmk_lut *lut = lut_for(r.basis, r.entries);
+        visit([&, lut] { return A::lut(lut, t, k, out, n); });
+        return;
+    }
+    case Kind::kernel:
+    case Kind::kernel_general: {
+        // What the entry point adds is the difference to the direct rows.
+        const tmk_kernels *kt = tmk_kernels_for(r.isa);
+        const tmk_kind kind = r.kind == Kind::kernel ? tmk_basis_kind(&m) : TMK_KIND_GENERAL;
+        S mf[16];
+        A::to_s(&m, mf);
+        const auto f = A::part(kt)->direct[kind];
+        visit([&, f] {
+            f(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
+            return TMK_OK;
+        });
+        return;
+    }
+    case Kind::spline_eval: {
+        const size_t step = r.step(), np = r.npoints;
+        const S *p = io.pts[0];
+        visit([&, step, np, p] { return A::spline_eval(&m, step, p, np, t, out, n); });
+        return;
+    }
+    case Kind::spline_batched: {
+        const size_t step = r.step(), np = r.npoints, nch = r.nch;
+        visit([&, step, np, nch] { return A::spline_batched(&m, step, io.pts.data(), np, t, io.out.data(), nch, n); });
+        return;
+    }
+    case Kind::spline_sample: {
+        const size_t step = r.step(), np = r.npoints, ps = r.per_segment;
+        const S *p = io.pts[0];
+        visit([&, step, np, ps, p] { return A::spline_sample(&m, step, p, np, ps, out, n); });
+        return;
+    }
+    default: break;
+    }
+    // The limits and the peers exist in float only.
+    if constexpr (std::is_same<S, float>::value) {
+        float mf[16];
+        tmk_basis_to_float(&m, mf);
+        switch (r.kind) {
+        case Kind::fma_peak: {
+            const FmaPeak p = model.peaks[(size_t)r.peak];
+            visit([p] {
+                benchmark::DoNotOptimize(p.run(1 << 12));
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::stream:
+        case Kind::stream_nt: {
+            const bool nt = r.kind == Kind::stream_nt;
+            const size_t nch = r.nch;
+            visit([&, nt, nch] {
+                stream_channels(t, io.ch.data(), io.out.data(), nch, n, nt);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::naive_native:
+            visit([&] {
+                tmk_peer_naive_native(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
+                return TMK_OK;
+            });
+            break;
+        case Kind::naive_baseline:
+            visit([&] {
+                tmk_peer_naive_baseline(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
+                return TMK_OK;
+            });
+            break;
+        case Kind::glm:
+#ifdef TMK_BENCH_HAVE_GLM
+            visit([&] {
+                tmk_peer_glm(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
+                return TMK_OK;
+            });
+#endif
+            break;
+        default: break;
+        }
+    }
+}
+
+// ---- Correctness ---------------------------------------------------------------------------------
+
+[[noreturn]] inline void wrong(const Row &r, size_t c, size_t i, const std::string &inputs, double got,
+                               double want, double tol, const char *against)
+{
+    std::fprintf(stderr,
+                 "\ntmk_bench: %s is WRONG: channel %zu, sample %zu (%s):\n"
+                 "  got %.17g, %s %.17g, distance %.3g > %.3g allowed by tmk.h's contract.\n"
+                 "  A benchmark of a wrong kernel is worthless: fix the kernel, then measure.\n",
+                 r.name().c_str(), c, i, inputs.c_str(), got, against, want, std::fabs(got - want), tol);
+    std::exit(3);
+}
+
+inline std::string describe(const char *what, long double x, const double k[4])
+{
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s=%.17Lg, knots %.17g %.17g %.17g %.17g", what, x, k[0], k[1], k[2], k[3]);
+    return buf;
+}
+
+// Spline rows against an independent long double evaluation of the formula: u clamped to
+// [0, nseg], segment s = min(floor(u), nseg - 1), t = u - s (spline_sample: sample s*ps + j at the
+// real t = j/ps, the last one the end), within the segment contract (sample: plus its extra term).
+template <class S> void check_spline(const Row &r, const Io<S> &io)
+{
+    const tmk_basis m = basis_of(r.basis);
+    const size_t nseg = r.nseg(), step = r.step(), ps = r.per_segment;
+    const Contract cc = contract(r.prec);
+    for (size_t c = 0; c < r.nch; c++)
+        for (size_t i = 0; i < r.n; i++) {
+            size_t s;
+            long double t;
+            double extra = 0;
+            if (r.kind == Kind::spline_sample) {
+                const bool end = i == r.n - 1;
+                s = end ? nseg - 1 : i / ps;
+                t = end ? 1.0L : (long double)(i % ps) / (long double)ps;
+            } else {
+                const long double u = std::min<long double>(std::max<long double>(io.t[i], 0), (long double)nseg);
+                s = std::min((size_t)std::floor(u), nseg - 1);
+                t = u - (long double)s;
+            }
+            const S *p = io.pts[c] + s * step;
+            const double kd[4] = {(double)p[0], (double)p[1], (double)p[2], (double)p[3]};
+            if (r.kind == Kind::spline_sample) extra = cc.sample_rel * column_sum(m, kd);
+            const long double want = exact_value(m, t, p);
+            const double got = io.out[c][i], tol = direct_bound(m, (double)t, kd, r.prec) + extra;
+            if (!(std::fabs((long double)got - want) <= tol))
+                wrong(r, c, i, describe(r.kind == Kind::spline_sample ? "t" : "u", r.kind == Kind::spline_sample ? t : io.t[i], kd),
+                      got, (double)want, tol, "exact value");
+        }
+}
+
+// One call on outputs poisoned with NaN (so a call that writes nothing cannot pass on what an
+// earlier row left there), then every output sample: splines and the reference against the exact
+// value, the other strategies against the reference (the reference itself checked against the
+// exact value), within the distance tmk.h's contract allows both of them.
+template <class S> void check_row(const Model &model, const Row &r, const Io<S> &io)
+{
+    for (S *o : io.out) std::fill(o, o + r.n, (S)NAN);
+    with_call(model, r, io, [&](auto &&call) { expect_ok(call(), r); });
+    if (r.is_spline()) return check_spline(r, io);
+    const tmk_basis m = basis_of(r.basis);
+    const double e = r.kind == Kind::table ? tmk_lut_weight_error(lut_for(r.basis, r.entries)) : 0;
+    const size_t block = 4096;
+    std::vector<S> ref(block);
+    for (size_t c = 0; c < io.ch.size(); c++) {
+        const typename Api<S>::Knots &k = io.ch[c];
+        for (size_t b = 0; b < r.n; b += block) {
+            const size_t len = std::min(block, r.n - b);
+            const typename Api<S>::Knots kb = {{k.k[0] + b, k.k[1] + b, k.k[2] + b, k.k[3] + b}};
+            expect_ok(Api<S>::reference(&m, io.t + b, kb, ref.data(), len), r);
+            for (size_t i = b; i < b + len; i++) {
+                const double kd[4] = {(double)k.k[0][i], (double)k.k[1][i], (double)k.k[2][i], (double)k.k[3][i]};
+                const double got = io.out[c][i];
+                const double own = r.kind == Kind::table ? table_bound(m, e, kd, r.prec) : direct_bound(m, io.t[i], kd, r.prec);
+                if (r.kind == Kind::reference) {
+                    const S ks[4] = {k.k[0][i], k.k[1][i], k.k[2][i], k.k[3][i]};
+                    const double want = (double)exact_value(m, io.t[i], ks);
+                    if (!(std::fabs(got - want) <= own)) wrong(r, c, i, describe("t", io.t[i], kd), got, want, own, "exact value");
+                } else {
+                    const double tol = own + direct_bound(m, io.t[i], kd, r.prec);
+                    if (!(std::fabs(got - ref[i - b]) <= tol))
+                        wrong(r, c, i, describe("t", io.t[i], kd), got, ref[i - b], tol, "reference");
+                }
+            }
+        }
+    }
+}
+
+inline std::set<std::string> checked; // rows checked in this process
+
+// Checks r once per process (limits compute nothing to check).
+template <class S> void check_once(const Model &model, const Row &r, const Io<S> &io)
+{
+    if (!r.is_limit() && checked.insert(r.name()).second) check_row(model, r, io);
+}
+
+} // namespace tb
+#endif
