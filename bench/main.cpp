@@ -89,10 +89,10 @@ tmk_kind Model::kind_of(const Row &r) const
     const tmk_basis m = basis_of(r.basis);
     switch (r.kind) {
     case Kind::direct:
-    case Kind::spline_eval: return tmk_call_kind(&m, r.n);
-    // Batched calls decide on their channel-samples.
+    case Kind::spline_eval: return tmk_call_kind(&m, r.n, 1);
+    // Batched calls decide on their channel-samples, and share weights with several channels.
     case Kind::batched:
-    case Kind::spline_batched: return tmk_call_kind(&m, r.n * r.nch);
+    case Kind::spline_batched: return tmk_call_kind(&m, r.n * r.nch, r.nch);
     case Kind::kernel: return tmk_basis_kind(&m);
     default: return TMK_KIND_GENERAL;
     }
