@@ -1,4 +1,4 @@
-/* basis.c -- the built-in bases against their definitions and analytic invariants, in long double. */
+/* basis.c -- the built-in bases against their definitions and analytic invariants, in long double; their kernel kinds. */
 /*
  * Matrices are compared with the issue's literal entries; curve properties (partition of unity,
  * interpolation, tangents, continuity between segments, derivatives) are checked on the matrices
@@ -316,6 +316,112 @@ static void test_derivative(tt_rng *r)
     }
 }
 
+
+/* ---- kernel kinds: what tmk_basis_kind reports, and the tmk_specialize switch ---------------- */
+
+/* The structural kind of a matrix that is no exact built-in: general unless its first row (and
+ * second) is zero, as tmk.h defines the quadratic and linear kinds. */
+static tmk_kind structural_kind(const tmk_basis *m)
+{
+    int z0 = 1, z1 = 1;
+    for (int j = 0; j < 4; j++) {
+        z0 &= m->m[0][j] == 0.0;
+        z1 &= m->m[1][j] == 0.0;
+    }
+    return !z0 ? TMK_KIND_GENERAL : !z1 ? TMK_KIND_QUADRATIC : TMK_KIND_LINEAR;
+}
+
+static void test_kinds(void)
+{
+    static const char *const names[TMK_KIND_COUNT] = {"general", "quadratic", "linear", "cardinal",
+                                                      "cardinal_derivative", "bspline", "bezier", "hermite"};
+    CHECK(TMK_KIND_COUNT == 8 && TMK_KIND_GENERAL == 0, "kind values");
+    for (int k = 0; k < TMK_KIND_COUNT; k++)
+        CHECK(strcmp(tmk_kind_name((tmk_kind)k), names[k]) == 0, "tmk_kind_name(%d) = %s", k, tmk_kind_name((tmk_kind)k));
+    static const int bad[] = {TMK_KIND_COUNT, 9, -1, 1000, 0x7fffffff, -0x7fffffff - 1};
+    for (size_t q = 0; q < sizeof bad / sizeof bad[0]; q++) {
+        const char *s = tmk_kind_name((tmk_kind)bad[q]);
+        CHECK(s && strcmp(s, "unknown") == 0, "tmk_kind_name(%d) = %s", bad[q], s ? s : "(null)");
+    }
+    CHECK(tmk_basis_kind(NULL) == TMK_KIND_GENERAL, "tmk_basis_kind(NULL)");
+
+    /* Each built-in and the kind tmk.h documents for it. */
+    struct { const char *name; tmk_basis b; tmk_kind want; } c[40];
+    int n = 0, ndn = 0;
+    static char dnames[40][64];
+#define ADD(nm, bb, k) (c[n].name = (nm), c[n].b = (bb), c[n].want = (k), n++)
+    const tmk_basis bz = tmk_basis_bezier(), cr = tmk_basis_catmull_rom(), bs = tmk_basis_bspline(), he = tmk_basis_hermite();
+    ADD("bezier", bz, TMK_KIND_BEZIER);
+    ADD("catmull_rom", cr, TMK_KIND_CARDINAL);
+    ADD("bspline", bs, TMK_KIND_BSPLINE);
+    ADD("hermite", he, TMK_KIND_HERMITE);
+    static const double cards[] = {0.0, 0.25, 0.5, -0.5, 1.0, -1.0, 0.3, 1e-300};
+    static const char *const cnames[] = {"cardinal(0)", "cardinal(0.25)", "cardinal(0.5)", "cardinal(-0.5)",
+                                         "cardinal(1)", "cardinal(-1)", "cardinal(0.3)", "cardinal(1e-300)"};
+    for (int i = 0; i < 8; i++) ADD(cnames[i], tmk_basis_cardinal(cards[i]), TMK_KIND_CARDINAL);
+    ADD("cardinal(1.5)", tmk_basis_cardinal(1.5), TMK_KIND_GENERAL);
+    ADD("cardinal(-1.0000000000000002)", tmk_basis_cardinal(-1.0000000000000002), TMK_KIND_GENERAL);
+    ADD("cardinal(1.0000000000000002)", tmk_basis_cardinal(1.0000000000000002), TMK_KIND_GENERAL);
+    ADD("cardinal(NaN)", tmk_basis_cardinal(NAN), TMK_KIND_GENERAL);
+    ADD("cardinal(Inf)", tmk_basis_cardinal(INFINITY), TMK_KIND_GENERAL);
+    const int nexact = n;
+    for (int i = 0; i < nexact; i++) {
+        if (c[i].want == TMK_KIND_GENERAL) continue;
+        char *nm = dnames[ndn++];
+        snprintf(nm, 64, "d/%s", c[i].name);
+        const tmk_kind dk = c[i].want == TMK_KIND_CARDINAL ? TMK_KIND_CARDINAL_DERIVATIVE : TMK_KIND_QUADRATIC;
+        const tmk_basis d = tmk_basis_derivative(&c[i].b);
+        if (n < 38 && i < 6) {
+            ADD(nm, d, dk);
+            char *nm2 = dnames[ndn++];
+            snprintf(nm2, 64, "d2/%s", c[i].name);
+            ADD(nm2, tmk_basis_derivative(&d), TMK_KIND_LINEAR);
+        } else {
+            CHECK(tmk_basis_kind(&d) == dk, "%s: kind %s, want %s", nm, tmk_kind_name(tmk_basis_kind(&d)), tmk_kind_name(dk));
+        }
+    }
+    {
+        tmk_basis d = tmk_basis_derivative(&bz);
+        d = tmk_basis_derivative(&d);
+        d = tmk_basis_derivative(&d);
+        ADD("d3/bezier", d, TMK_KIND_LINEAR);
+        tmk_basis z;
+        memset(&z, 0, sizeof z);
+        ADD("zero", z, TMK_KIND_LINEAR);
+    }
+    for (int i = 0; i < n; i++) {
+        const tmk_kind got = tmk_basis_kind(&c[i].b);
+        CHECK(got == c[i].want, "tmk_basis_kind(%s) = %s, want %s", c[i].name, tmk_kind_name(got), tmk_kind_name(c[i].want));
+        /* One ulp off, each entry in turn, both ways: never the built-in's own kind. */
+        if (c[i].want == TMK_KIND_GENERAL || c[i].want == TMK_KIND_LINEAR || !strcmp(c[i].name, "cardinal(1e-300)")) continue;
+        for (int e = 0; e < 16; e++)
+            for (int dir = 0; dir < 2; dir++) {
+                tmk_basis m = c[i].b;
+                double *x = &m.m[e / 4][e % 4];
+                *x = nextafter(*x, dir ? INFINITY : -INFINITY);
+                const tmk_kind k = tmk_basis_kind(&m), w = structural_kind(&m);
+                CHECK(k == w, "%s with entry [%d][%d] one ulp %s: kind %s, want %s", c[i].name, e / 4, e % 4,
+                      dir ? "up" : "down", tmk_kind_name(k), tmk_kind_name(w));
+            }
+    }
+#undef ADD
+
+    /* The switch: 1 by default, -1 (or any other value) only asks, 0/1 set; each returns the
+     * previous setting. */
+    CHECK(tmk_specialize(-1) == 1, "default setting");
+    CHECK(tmk_specialize(0) == 1, "tmk_specialize(0) returns the previous 1");
+    CHECK(tmk_specialize(-1) == 0, "query after 0");
+    CHECK(tmk_specialize(7) == 0, "7 only asks");
+    CHECK(tmk_specialize(-1) == 0, "7 changed the setting");
+    CHECK(tmk_specialize(1) == 0, "tmk_specialize(1) returns the previous 0");
+    CHECK(tmk_specialize(1) == 1, "tmk_specialize(1) twice");
+    CHECK(tmk_specialize(-1) == 1, "query after 1");
+    CHECK(tmk_basis_kind(&cr) == TMK_KIND_CARDINAL, "tmk_basis_kind does not depend on the switch");
+    tmk_specialize(0);
+    CHECK(tmk_basis_kind(&cr) == TMK_KIND_CARDINAL, "tmk_basis_kind with the switch off");
+    tmk_specialize(1);
+}
+
 int main(int argc, char **argv)
 {
     const uint64_t seed = tt_seed(argc, argv);
@@ -325,6 +431,7 @@ int main(int argc, char **argv)
     test_exact_matrices();
     test_named(&r);
     test_derivative(&r);
+    test_kinds();
     if (failures) {
         printf("basis: %d failures (seed %llu)\n", failures, (unsigned long long)seed);
         return 1;

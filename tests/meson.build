@@ -1,4 +1,4 @@
-# tests/meson.build -- the test programs: check (once per ISA), basis, errors, isa_env (per TMK_ISA value).
+# tests/meson.build -- the test programs: check and curves (once per ISA), basis, errors (+ its bad-input table), isa_env.
 # The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
 # this machine cannot run it.
 test_cpu = host_machine.cpu_family()
@@ -22,11 +22,26 @@ foreach isa : test_isas
     suite: 'check', priority: isa == 'scalar' ? 10 : 5)
 endforeach
 
+# The float64 entry points and whole splines (f32 and f64), per ISA like check.
+curves_exe = executable('curves', 'curves.c', dependencies: tmk_dep)
+foreach isa : test_isas
+  test('curves-' + isa, curves_exe, args: ['--isa', isa], env: test_env, timeout: 300,
+    suite: 'curves', priority: isa == 'scalar' ? 10 : 5)
+endforeach
+
+# The fused ISAs against the body run over libm's fmaf/fma (vec_model.h), bit for bit: on AArch64
+# neon is the only fused ISA, and nothing else would show that it really fuses.
+fused_model_exe = executable('fused_model', 'fused_model.c', dependencies: tmk_dep)
+test('fused_model', fused_model_exe, env: test_env)
+
 basis_exe = executable('basis', 'basis.c', dependencies: tmk_dep)
 test('basis', basis_exe, env: test_env)
 
 errors_exe = executable('errors', 'errors.c', dependencies: tmk_dep)
 test('errors', errors_exe, env: test_env)
+# docs/bad-inputs.md is errors' own case list (errors --table); this fails when they drift apart.
+test('bad-inputs-table', errors_exe, args: ['--check-table', meson.project_source_root() / 'docs' / 'bad-inputs.md'],
+  env: test_env)
 
 # TMK_ISA: each name (available or not here), junk, empty and unset; isa_env computes what must
 # happen from --expect and its own cpuid, and checks that TMK_ISA really has the value given.
