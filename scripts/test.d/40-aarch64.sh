@@ -4,10 +4,10 @@
 need_pkgs gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
 rc=0
 setup_build build/test-aarch64 --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled
-meson_test build/test-aarch64 || rc=1
+meson_test build/test-aarch64 --timeout-multiplier 4 || rc=1
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
   -Dbuildtype=debugoptimized -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
-  meson_test build/test-aarch64-asan || rc=1
+  meson_test build/test-aarch64-asan --timeout-multiplier 4 || rc=1
 [ "$rc" -eq 0 ]
