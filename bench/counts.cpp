@@ -293,7 +293,9 @@ std::string check_counted_code()
             Inputs in2(n, 8), lib2(n, 8);
             const tmk_knots_f32 kc[2] = {in.knots(), in2.knots()}, kl[2] = {lib.knots(), lib2.knots()};
             float *oc[2] = {in.out.data(), in2.out.data()}, *ol[2] = {lib.out.data(), lib2.out.data()};
-            counted.batched[k](mf.data(), in.t.data(), kc, oc, 2, n);
+            // Two channels share weights: the library takes the kind tmk_call_kind picks for that.
+            const tmk_kind kb = general ? TMK_KIND_GENERAL : tmk_call_kind(&m, 2 * n, 2);
+            counted.batched[kb](mf.data(), in.t.data(), kc, oc, 2, n);
             tmk_eval_batched_f32(&m, lib.t.data(), kl, ol, 2, n);
             i = first_difference(in2.out, lib2.out);
             if (i >= 0) bad += mismatch((what + ", batched").c_str(), name, i, in2.out[i], lib2.out[i]);
@@ -310,7 +312,8 @@ std::string check_counted_code()
             tmk_spline_eval_f32(&m, st, sl.pts_of[0], np, sl.u.data(), sl.out_of[0], n);
             i = first_difference(sc.out[0], sl.out[0]);
             if (i >= 0) bad += mismatch((what + ", spline_eval").c_str(), name, i, sc.out[0][i], sl.out[0][i]);
-            counted.spline_batched[k](mf.data(), st, sc.pts_of, ns, last, sc.u.data(), sc.out_of, 2, n);
+            const tmk_kind kb = general ? TMK_KIND_GENERAL : tmk_call_kind(&m, 2 * n, 2);
+            counted.spline_batched[kb](mf.data(), st, sc.pts_of, ns, last, sc.u.data(), sc.out_of, 2, n);
             tmk_spline_eval_batched_f32(&m, st, sl.pts_of, np, sl.u.data(), sl.out_of, 2, n);
             i = first_difference(sc.out[1], sl.out[1]);
             if (i >= 0) bad += mismatch((what + ", spline_eval_batched").c_str(), name, i, sc.out[1][i], sl.out[1][i]);
