@@ -6,18 +6,8 @@
  * Usage: basis [--seed N]   (env: TMK_SEED)
  */
 #define _POSIX_C_SOURCE 200809L
+#define TT_WANT_CHECK
 #include "testutil.h"
-
-static int failures;
-#define CHECK(cond, ...)                                                 \
-    do {                                                                 \
-        if (!(cond)) {                                                   \
-            failures++;                                                  \
-            fprintf(stderr, "FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond); \
-            fprintf(stderr, __VA_ARGS__);                                \
-            fputc('\n', stderr);                                         \
-        }                                                                \
-    } while (0)
 
 /* Tolerance for sums of basis entries that are each within 2^-53 relative of exact. */
 #define TOL(scale) (0x1p-50L * (scale))

@@ -5,9 +5,8 @@
 #include <stddef.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#define TT_WANT_CHECK
 #include "testutil.h"
-
-static int failures, checks;
 
 #if defined(__SANITIZE_ADDRESS__)
 #define TT_ASAN 1
@@ -34,16 +33,6 @@ static const char *const status_names[] = {"TMK_OK", "TMK_ERR_NULL", "TMK_ERR_SI
             fprintf(stderr, "FAIL %s:%d: status %d (%s), want %d (%s): %s\n", __FILE__, __LINE__, \
                     (int)g_, tmk_status_string(g_), (int)w_, tmk_status_string(w_), d_);    \
         }                                                                                   \
-    } while (0)
-#define CHECK(cond, ...)                                                  \
-    do {                                                                  \
-        checks++;                                                         \
-        if (!(cond)) {                                                    \
-            failures++;                                                   \
-            fprintf(stderr, "FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond); \
-            fprintf(stderr, __VA_ARGS__);                                 \
-            fputc('\n', stderr);                                          \
-        }                                                                 \
     } while (0)
 
 /* One arena holds every array, so overlaps of any shape are pointers into it; it is filled with

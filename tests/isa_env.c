@@ -10,18 +10,8 @@
  * means tmk_isa_select(scalar) comes first and wins over TMK_ISA).
  */
 #define _POSIX_C_SOURCE 200809L
+#define TT_WANT_CHECK
 #include "testutil.h"
-
-static int failures;
-#define CHECK(cond, ...)                                                  \
-    do {                                                                  \
-        if (!(cond)) {                                                    \
-            failures++;                                                   \
-            fprintf(stderr, "FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond); \
-            fprintf(stderr, __VA_ARGS__);                                 \
-            fputc('\n', stderr);                                          \
-        }                                                                 \
-    } while (0)
 
 enum { N = 37 };
 static float t[N], k[4][N], out[N], out2[N];

@@ -171,4 +171,19 @@ static inline int tt_in_list(const char *list, tmk_isa isa)
     return 0;
 }
 
+/* ---- CHECK: count a check, and print and count a failure (for programs that define TT_WANT_CHECK) */
+#ifdef TT_WANT_CHECK
+static int failures, checks;
+#define CHECK(cond, ...)                                                                       \
+    do {                                                                                       \
+        checks++;                                                                              \
+        if (!(cond)) {                                                                         \
+            failures++;                                                                        \
+            fprintf(stderr, "FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond);                    \
+            fprintf(stderr, __VA_ARGS__);                                                      \
+            fputc('\n', stderr);                                                               \
+        }                                                                                      \
+    } while (0)
+#endif
+
 #endif /* TMK_TESTUTIL_H */
