@@ -1068,10 +1068,23 @@ static void run_overlap(const fz_case *c, const void *head)
     tear_down(c, &L);
 }
 
-/* The kernel kind a call of this size takes (tmk.h: the basis, the size, tmk_specialize). */
-static tmk_kind kind_for(const fz_case *c, size_t size)
+/* The kernel kind a call takes (tmk.h: the basis, the size -- batched: channel-samples --, the
+ * number of channels and tmk_specialize). Batched calls with two or more channels share the
+ * weights: coefficient-form kinds take the general kernel there, cardinal_derivative the
+ * quadratic one. */
+static tmk_kind kind_for(const fz_case *c, size_t size, size_t nch)
 {
-    return c->spec && size >= TMK_SPECIALIZE_MIN_N ? tmk_basis_kind(&c->m) : TMK_KIND_GENERAL;
+    if (!c->spec || size < TMK_SPECIALIZE_MIN_N) return TMK_KIND_GENERAL;
+    const tmk_kind k = tmk_basis_kind(&c->m);
+    if (nch < 2) return k;
+    switch (k) {
+    case TMK_KIND_CARDINAL:
+    case TMK_KIND_BSPLINE:
+    case TMK_KIND_BEZIER:
+    case TMK_KIND_HERMITE: return TMK_KIND_GENERAL;
+    case TMK_KIND_CARDINAL_DERIVATIVE: return TMK_KIND_QUADRATIC;
+    default: return k;
+    }
 }
 
 static size_t call_size(const fz_case *c)
@@ -1388,7 +1401,7 @@ static void run_spline_case(const fz_case *c)
             /* Batched channel = single-channel spline call; spline = direct on the gathered
              * segments: bit for bit, when the kernel kinds agree. */
             const size_t size = batched ? c->n * c->nch : c->n;
-            if (batched && kind_for(c, size) == kind_for(c, c->n)) {
+            if (batched && kind_for(c, size, c->nch) == kind_for(c, c->n, 1)) {
                 fz_case d = *c;
                 d.nch = 1;
                 d.pts[0] = c->pts[ch];
@@ -1403,7 +1416,7 @@ static void run_spline_case(const fz_case *c)
                     fz_fail("batched spline channel %zu sample %zu = %La, single-channel %La", ch,
                             i, p->get(res[isa][ch], i), p->get(twin, i));
             }
-            if (kind_for(c, size) == kind_for(c, c->n)) {
+            if (kind_for(c, size, batched ? c->nch : 1) == kind_for(c, c->n, 1)) {
                 sp_twin(c, ch, twin);
                 const size_t i = first_difference(p, res[isa][ch], twin, c->n);
                 if (i < c->n)
@@ -1603,19 +1616,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         run_valid(&c, head, &L, res[isa]);
         for (size_t ch = 0; ch < c.nch; ch++) check_results(&c, ch, ex[ch], res[isa][ch], canary_possible);
         /* Batched equals direct bit for bit when both calls take the same kernel kind. */
-        if (c.e->kind == FZ_BATCHED && kind_for(&c, call_size(&c)) == kind_for(&c, c.n)) {
+        if (c.e->kind == FZ_BATCHED && kind_for(&c, call_size(&c), c.nch) == kind_for(&c, c.n, 1)) {
             void *twin = malloc(bytes);
             for (size_t ch = 0; ch < c.nch; ch++) {
                 run_twin(&c, head, ch, twin);
                 const size_t i = first_difference(p, res[isa][ch], twin, c.n);
                 if (i < c.n)
-                        fz_fail("batched channel %zu sample %zu = %La, direct gives %La", ch, i,
-                                p->get(res[isa][ch], i), p->get(twin, i));
+                    fz_fail("batched channel %zu sample %zu = %La, direct gives %La (t %La, knots "
+                            "%La %La %La %La)", ch, i, p->get(res[isa][ch], i), p->get(twin, i),
+                            p->get(c.t, i), p->get(c.k[ch][0], i), p->get(c.k[ch][1], i),
+                            p->get(c.k[ch][2], i), p->get(c.k[ch][3], i));
             }
             free(twin);
         }
         /* The quadratic and linear kinds equal the general kernel bit for bit for finite t. */
-        const tmk_kind kind = c.e->kind == FZ_TABLE ? TMK_KIND_GENERAL : kind_for(&c, call_size(&c));
+        const tmk_kind kind =
+            c.e->kind == FZ_TABLE ? TMK_KIND_GENERAL : kind_for(&c, call_size(&c), c.nch);
         if (c.e->kind != FZ_REFERENCE && !big &&
             (kind == TMK_KIND_QUADRATIC || kind == TMK_KIND_LINEAR)) {
             void *gen[FZ_MAX_CH];
