@@ -50,17 +50,20 @@ TMK_API const char *tmk_version(void);
  * Evaluation calls never allocate, lock or print, and are safe to call from many threads at once.
  *
  * Accuracy contract (float32, every path but the table, every ISA and kernel kind), in the
- * default floating-point environment (round to nearest, no flush-to-zero), for inputs whose terms
- * |t|^(3-r) |M_rj| |k_j| all stay below FLT_MAX/64 and whose nonzero basis entries have
- * magnitudes in [2^-100, 2^100] (so that rounding M to float is a relative error), where exact is
- * the exact value for the given float inputs and the double basis entries:
+ * default floating-point environment (round to nearest, no flush-to-zero), for finite inputs
+ * whose knots |k_j| and terms max(1,|t|)^(3-r) |M_rj| max(1,|k_j|) all stay below FLT_MAX/64
+ * (so that no intermediate -- a weight, a knot difference -- can overflow), whose nonzero basis
+ * entries have magnitudes in [2^-100, 2^100] (so that rounding M to float is a relative error),
+ * and, for tmk_eval_reference_f32 (which forms t^3 first, as written), |t|^3 < FLT_MAX/64, where
+ * exact is the exact value for the given float inputs and the double basis entries:
  *     |out - exact| <= 2^-20 * sum_j |k_j| sum_r |t|^(3-r) |M_rj| + U,
  *     U = 2^-140 * (1 + |t|)^3 * (1 + sum_j |k_j| (1 + sum_r |M_rj|)).
  * U is the underflow term: a subnormal intermediate carries an absolute rounding error of up to
  * 2^-150 that the knots multiply (on every path, the reference included), and that the
  * coefficient-form kinds multiply by powers of t outside [0,1]. Away from subnormals U is
  * negligible and the first term is the whole bound.
- * Table, for t in [0,1] and |k_j| sum_r |M_rj| < FLT_MAX/64, with E = tmk_lut_weight_error(lut):
+ * Table, for t in [0,1] and |k_j|, max(1,|k_j|) sum_r |M_rj| < FLT_MAX/64, with
+ * E = tmk_lut_weight_error(lut):
  *     |out - exact| <= E * sum_j |k_j| + 2^-19 * sum_j |k_j| sum_r |M_rj| + U.
  * Non-finite inputs: NaN in t, or in a knot whose column of M is not all zero, gives NaN on every
  * path. +-Inf inputs and inputs past the range above may give any value, +-Inf or NaN, but never a
@@ -168,8 +171,8 @@ TMK_API tmk_status tmk_eval_batched_f32(const tmk_basis *m, const float *t,
 
 /* ---- Double precision ------------------------------------------------------------------------ */
 /* Every float32 entry point has a float64 twin with the same semantics and the accuracy contract
- * with 2^-49 in place of 2^-20, 2^-48 in place of 2^-19 and 2^-1060 in place of 2^-140 (terms
- * below DBL_MAX/64, any finite basis entries: they are used as given); the size limit is
+ * with 2^-49 in place of 2^-20, 2^-48 in place of 2^-19 and 2^-1060 in place of 2^-140 (DBL_MAX/64
+ * in place of FLT_MAX/64, any finite basis entries: they are used as given); the size limit is
  * n <= PTRDIFF_MAX / sizeof(double). */
 
 typedef struct tmk_knots_f64 { const double *k[4]; } tmk_knots_f64; /* k[j][i]: knot j of sample i */
