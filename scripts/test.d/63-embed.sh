@@ -1,6 +1,6 @@
 # 63-embed -- tmk as users embed it: exports, soname and version; a meson subproject, CMake find_package and a C++17 program, each built and run in a temporary directory.
 # (The pkg-config C consumer is 50-install's.)
-need_pkgs gcc g++ cmake binutils
+need_pkgs gcc g++ cmake make binutils  # cmake's default generator needs make
 failed=
 emb=$(mktemp -d)
 trap 'rm -rf "$emb"' EXIT
