@@ -108,12 +108,13 @@ cmake_conf = configuration_data({
   'TMK_PREFIX': get_option('prefix'),
   'TMK_LIBDIR': get_option('libdir'),
   'TMK_INCLUDEDIR': get_option('includedir'),
+  'TMK_DATADIR': get_option('datadir'),
   'TMK_STATIC_DEPS': m_dep.found() ? 'm' : '',
   'TMK_SIZEOF_VOID_P': cc.sizeof('void*'),
 })
 foreach f : ['tmkConfig.cmake', 'tmkConfigVersion.cmake']
   configure_file(input: 'cmake' / f + '.in', output: f, configuration: cmake_conf,
-    install_dir: get_option('libdir') / 'cmake' / 'tmk')
+    install_dir: get_option('datadir') / 'cmake' / 'tmk')
 endforeach
 
 if get_option('tests')
