@@ -1314,11 +1314,16 @@ static void sp_run_overlap(const fz_case *c)
     case 0: if (batched && (c->ov_j & 1)) shift = 0; break;         /* u */
     case 1: tg = (fz_target){TG_KNOT, batched ? w : 0, 0};          /* points */
             if (c->ov_j & 1) shift = 0;
-            if (shift >= (long)c->npts || -shift >= (long)c->npts) shift = (long)(c->npts / 2);
             break;
     case 2: tg = (fz_target){TG_OUT, w, 0}; shift = 0; break;       /* out[w] exactly */
     default: tg = (fz_target){TG_OUT, w, 0}; break;                 /* out[w] partially */
     }
+    /* ov_shift was drawn against the n decoded before decode_spline, which may shrink n (a sample
+     * call's n is its nout): keep |shift| below both the output's and the target's length, or the
+     * "overlap" misses and the accepted call writes into the guard region before the target. */
+    const long lim = (long)(tg.what == TG_KNOT && c->npts < c->n ? c->npts : c->n);
+    if (shift >= lim) shift = lim - 1;
+    if (-shift >= lim) shift = 1 - lim;
     sp_layout L;
     sp_lay_out(c, &L, &tg);
     const unsigned char *target = tg.what == TG_T      ? L.up

@@ -1,7 +1,10 @@
-# 60-fuzz -- the libFuzzer target (clang, ASan+UBSan) over every evaluation entry point, for a bounded time.
-# TMK_FUZZ_SECONDS (default 50) sets the time. Each run starts from the seeds in fuzz/corpus (libFuzzer
-# replays a whole corpus before its clock starts, so a grown one would eat the budget); new inputs go
-# to build/fuzz/corpus, crashes to build/fuzz/crash-*. fuzz/README.md says how to fuzz longer.
+# 60-fuzz -- the libFuzzer target (clang, ASan+UBSan) over every evaluation entry point.
+# By default a reproducible run: a fixed seed (TMK_FUZZ_SEED, default 1) and a fixed number of inputs
+# (TMK_FUZZ_RUNS, default 2500) from the seeds in fuzz/corpus, so a test run gives the same verdict on
+# every machine of a kind and a red stage is a finding, not luck. TMK_FUZZ_SECONDS=N instead explores
+# for N seconds from a random seed (how to fuzz longer: fuzz/README.md). libFuzzer replays a whole
+# corpus before it starts mutating, so each run starts from the seeds; new inputs go to
+# build/fuzz/corpus, crashes to build/fuzz/crash-*.
 need_pkgs clang libclang-rt-14-dev
 fuzz_dir=build/fuzz
 # The library with coverage for the fuzzer (fuzzer-no-link) and UB that aborts instead of printing.
@@ -15,8 +18,17 @@ rm -rf "$fuzz_dir/corpus"
 mkdir -p "$fuzz_dir/corpus"
 fuzz_log="$fuzz_dir/fuzz.log"
 fuzz_rc=0
-ASAN_OPTIONS=detect_leaks=1 "$fuzz_dir/fuzz_eval" -max_total_time="${TMK_FUZZ_SECONDS:-50}" \
-  -timeout=60 -entropic_scale_per_exec_time=1 -print_final_stats=1 -artifact_prefix="$fuzz_dir/" \
+if [ -n "${TMK_FUZZ_SECONDS:-}" ]; then
+  # Exploration: time-boxed, random seed, faster inputs favoured (scheduling then depends on timing).
+  fuzz_mode="${TMK_FUZZ_SECONDS}s"
+  fuzz_args=(-max_total_time="$TMK_FUZZ_SECONDS" -entropic_scale_per_exec_time=1)
+else
+  # Reproducible: nothing here depends on the clock, except a generous cap against a hung machine.
+  fuzz_mode="seed ${TMK_FUZZ_SEED:-1}, ${TMK_FUZZ_RUNS:-2500} inputs"
+  fuzz_args=(-seed="${TMK_FUZZ_SEED:-1}" -runs="${TMK_FUZZ_RUNS:-2500}" -max_total_time=600)
+fi
+ASAN_OPTIONS=detect_leaks=1 "$fuzz_dir/fuzz_eval" "${fuzz_args[@]}" \
+  -timeout=60 -print_final_stats=1 -artifact_prefix="$fuzz_dir/" \
   "$fuzz_dir/corpus" fuzz/corpus > "$fuzz_log" 2>&1 || fuzz_rc=$?
 fuzz_execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$fuzz_log")
 fuzz_rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$fuzz_log")
@@ -25,4 +37,4 @@ if [ "$fuzz_rc" -ne 0 ]; then
   grep -E -A12 'tmk fuzz FAILURE|ERROR: (Address|Undefined|libFuzzer)|runtime error' "$fuzz_log" | head -40
   grep -E "Test unit written to" "$fuzz_log" || true
 fi
-check "fuzz_eval ${TMK_FUZZ_SECONDS:-50}s" [ "$fuzz_rc" -eq 0 ]
+check "fuzz_eval ($fuzz_mode)" [ "$fuzz_rc" -eq 0 ]
