@@ -30,6 +30,7 @@ typedef Counted vf;
 #define VF_ISA TMK_ISA_COUNT
 
 static inline vf vf_loadu(const float *p) { count_tally.load++; return Counted(*p); }
+static inline vf vf_load1(const float *p) { return vf_loadu(p); }
 static inline void vf_storeu(float *p, vf v) { count_tally.store++; *p = v.v; }
 static inline vf vf_load_partial(const float *p, size_t n)
 {

@@ -1,6 +1,7 @@
 /* body_kind.h -- the direct, batched and spline loops of one kernel kind; body_tmpl.h includes it once per kind. */
 /* Parameters: K_NAME the kind's name, K_PREP(M, t, st) the per-sample work every channel shares
- * (weights, or just t), K_APPLY(M, st, k0, k1, k2, k3) the per-channel result. Direct is
+ * (weights, or just t), K_APPLY(M, st, k0, k1, k2, k3) the per-channel result, K_LOADK the
+ * knots' full-vector load (load1 where each knot feeds one instruction, so it may fold). Direct is
  * K_APPLY(K_PREP(t)), so batched and spline results equal direct ones bit for bit. */
 
 #define K_CAT_(a, b) a##_##b
@@ -15,8 +16,8 @@ static inline T_V K_FN(one)(const T_FN(mat) *M, T_V t, T_V k0, T_V k1, T_V k2, T
 }
 
 #define K_AT(i)                                                                               \
-    K_FN(one)(&M, T_O(loadu)(t + (i)), T_O(loadu)(k0 + (i)), T_O(loadu)(k1 + (i)),             \
-              T_O(loadu)(k2 + (i)), T_O(loadu)(k3 + (i)))
+    K_FN(one)(&M, T_O(loadu)(t + (i)), K_LOADK(k0 + (i)), K_LOADK(k1 + (i)), K_LOADK(k2 + (i)), \
+              K_LOADK(k3 + (i)))
 
 /* The partial vector at the start of the arrays (rem < T_L samples): masked or buffered, never
  * past rem. */
@@ -80,8 +81,8 @@ static TMK_BATCHED_SIG(K_FN(batched), T_S, T_KNOTS)
             T_V r[U];
             for (int u = 0; u < U; u++) {
                 const size_t j = i + u * T_L;
-                r[u] = K_APPLY(&M, &st[u], T_O(loadu)(k[0] + j), T_O(loadu)(k[1] + j),
-                               T_O(loadu)(k[2] + j), T_O(loadu)(k[3] + j));
+                r[u] = K_APPLY(&M, &st[u], K_LOADK(k[0] + j), K_LOADK(k[1] + j),
+                               K_LOADK(k[2] + j), K_LOADK(k[3] + j));
             }
             for (int u = 0; u < U; u++) T_O(storeu)(o + i + u * T_L, r[u]);
         }

@@ -157,59 +157,75 @@ static inline T_V T_FN(apply_bspline)(const T_FN(mat) *M, const T_FN(st) *st, T_
 }
 
 #define K_NAME general
+#define K_LOADK T_O(load1) /* each knot feeds one fma */
 #define K_PREP T_FN(prep_general)
 #define K_APPLY T_FN(apply_weights)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME quadratic
+#define K_LOADK T_O(load1) /* each knot feeds one fma */
 #define K_PREP T_FN(prep_quadratic)
 #define K_APPLY T_FN(apply_weights)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME linear
+#define K_LOADK T_O(load1) /* each knot feeds one fma */
 #define K_PREP T_FN(prep_linear)
 #define K_APPLY T_FN(apply_weights)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME cardinal
+#define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_cardinal)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME dcardinal
+#define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_dcardinal)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME bspline
+#define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_bspline)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME bezier
+#define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_bezier)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 #define K_NAME hermite
+#define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_hermite)
 #include "body_kind.h"
 #undef K_NAME
+#undef K_LOADK
 #undef K_PREP
 #undef K_APPLY
 

@@ -15,6 +15,7 @@ typedef __m256 vf;
 #define VF_ISA TMK_ISA_AVX2
 
 static inline vf vf_loadu(const float *p) { return _mm256_loadu_ps(p); }
+static inline vf vf_load1(const float *p) { return vf_loadu(p); }
 static inline void vf_storeu(float *p, vf v) { _mm256_storeu_ps(p, v); }
 /* Lanes below n; maskload/maskstore never touch (nor fault on) the lanes masked off. */
 static inline __m256i vf_mask_(size_t n)
@@ -70,6 +71,7 @@ typedef __m256d vd;
 #define VD_HAS_STREAM 1
 
 static inline vd vd_loadu(const double *p) { return _mm256_loadu_pd(p); }
+static inline vd vd_load1(const double *p) { return vd_loadu(p); }
 static inline void vd_storeu(double *p, vd v) { _mm256_storeu_pd(p, v); }
 static inline __m256i vd_mask_(size_t n)
 {

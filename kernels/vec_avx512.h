@@ -31,6 +31,8 @@ static inline vf vf_loadu(const float *p)
     VEC_PIN_(v);
     return v;
 }
+/* A load whose value feeds one instruction (the weights kinds' knots): left free to fold. */
+static inline vf vf_load1(const float *p) { return _mm512_loadu_ps(p); }
 static inline void vf_storeu(float *p, vf v) { _mm512_storeu_ps(p, v); }
 /* Masked moves suppress faults on the lanes masked off, so a tail never touches memory past n. */
 static inline __mmask16 vf_mask_(size_t n) { return (__mmask16)((1u << n) - 1u); }
@@ -97,6 +99,7 @@ static inline vd vd_loadu(const double *p)
     VEC_PIN_(v);
     return v;
 }
+static inline vd vd_load1(const double *p) { return _mm512_loadu_pd(p); }
 static inline void vd_storeu(double *p, vd v) { _mm512_storeu_pd(p, v); }
 static inline __mmask8 vd_mask_(size_t n) { return (__mmask8)((1u << n) - 1u); }
 static inline vd vd_load_partial(const double *p, size_t n) { return _mm512_maskz_loadu_pd(vd_mask_(n), p); }

@@ -27,6 +27,7 @@ typedef float32x4_t vf;
 #define VF_ISA TMK_ISA_NEON
 
 static inline vf vf_loadu(const float *p) { return vld1q_f32(p); }
+static inline vf vf_load1(const float *p) { return vf_loadu(p); }
 static inline void vf_storeu(float *p, vf v) { vst1q_f32(p, v); }
 /* NEON has no masked moves: 64-bit and single-lane moves touch only the n floats that exist, and
  * lanes past n read as zero. n <= VF_LANES (the batched and table tails pass VF_LANES too). */
@@ -124,6 +125,7 @@ typedef float64x2_t vd;
 #define VD_HAS_STREAM 0
 
 static inline vd vd_loadu(const double *p) { return vld1q_f64(p); }
+static inline vd vd_load1(const double *p) { return vd_loadu(p); }
 static inline void vd_storeu(double *p, vd v) { vst1q_f64(p, v); }
 /* n <= VD_LANES; the lane past n reads as zero and is never written. */
 static inline vd vd_load_partial(const double *p, size_t n)

@@ -11,6 +11,7 @@ typedef float vf;
 #define VF_ISA TMK_ISA_SCALAR
 
 static inline vf vf_loadu(const float *p) { return *p; }
+static inline vf vf_load1(const float *p) { return vf_loadu(p); }
 static inline void vf_storeu(float *p, vf v) { *p = v; }
 /* With one lane a partial vector is never needed; defined for the body's tail code. */
 static inline vf vf_load_partial(const float *p, size_t n) { return n ? *p : 0.0f; }
@@ -39,6 +40,7 @@ typedef double vd;
 #define VD_HAS_STREAM 0
 
 static inline vd vd_loadu(const double *p) { return *p; }
+static inline vd vd_load1(const double *p) { return vd_loadu(p); }
 static inline void vd_storeu(double *p, vd v) { *p = v; }
 static inline vd vd_load_partial(const double *p, size_t n) { return n ? *p : 0.0; }
 static inline void vd_store_partial(double *p, vd v, size_t n) { if (n) *p = v; }

@@ -16,6 +16,7 @@ typedef __m128 vf;
 #define VF_ISA TMK_ISA_SSE2
 
 static inline vf vf_loadu(const float *p) { return _mm_loadu_ps(p); }
+static inline vf vf_load1(const float *p) { return vf_loadu(p); }
 static inline void vf_storeu(float *p, vf v) { _mm_storeu_ps(p, v); }
 /* SSE2 has no masked moves: go through a buffer, touching only the n floats that exist. */
 static inline vf vf_load_partial(const float *p, size_t n)
@@ -69,6 +70,7 @@ typedef __m128d vd;
 #define VD_HAS_STREAM 1
 
 static inline vd vd_loadu(const double *p) { return _mm_loadu_pd(p); }
+static inline vd vd_load1(const double *p) { return vd_loadu(p); }
 static inline void vd_storeu(double *p, vd v) { _mm_storeu_pd(p, v); }
 static inline vd vd_load_partial(const double *p, size_t n)
 {

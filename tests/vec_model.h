@@ -16,6 +16,7 @@ typedef double vd;
 
 #define TMK_MODEL_OPS(V, S, P, FMA)                                                            \
     static inline V P##loadu(const S *p) { return *p; }                                         \
+    static inline V P##load1(const S *p) { return *p; }                                         \
     static inline void P##storeu(S *p, V v) { *p = v; }                                         \
     static inline V P##load_partial(const S *p, size_t n) { return n ? *p : (S)0; }             \
     static inline void P##store_partial(S *p, V v, size_t n) { if (n) *p = v; }                 \
