@@ -85,6 +85,7 @@ static long double colabs(const tmk_basis *m, int j)
     return s;
 }
 static long double ld_slack;
+static int f64_values = 1; /* main clears it where long double cannot resolve the f64 bound */
 
 /* Arrays that end (or start) at an inaccessible page; TMK_TEST_GUARD=0 keeps them away from it. */
 typedef struct guard_t { char *map; size_t len; char *begin, *end; } guard_t;
@@ -140,6 +141,7 @@ static void group_record(const char *key, const void *data, size_t bytes)
 #define R_SMP 0x1p-21L
 #define R_UND 0x1p-140L
 #define R_MINSUB 0x1p-149
+#define R_VALUES 1 /* any long double (>= 53 bits) resolves 2^-20 */
 #define C_NEXT nextafterf
 #include "curves_tmpl.h"
 #undef R
@@ -150,6 +152,7 @@ static void group_record(const char *key, const void *data, size_t bytes)
 #undef R_SMP
 #undef R_UND
 #undef R_MINSUB
+#undef R_VALUES
 #undef C_NEXT
 #define R double
 #define SFX f64
@@ -159,6 +162,7 @@ static void group_record(const char *key, const void *data, size_t bytes)
 #define R_SMP 0x1p-50L
 #define R_UND 0x1p-1060L
 #define R_MINSUB 0x1p-1074
+#define R_VALUES f64_values
 #define C_NEXT nextafter
 #include "curves_tmpl.h"
 
@@ -220,8 +224,11 @@ int main(int argc, char **argv)
     printf("curves: seed %llu (repeat with TMK_SEED=%llu), scale %g\n", (unsigned long long)seed,
            (unsigned long long)seed, scale);
     if (tt_ld_epsilon() > 0x1p-60L) {
-        fprintf(stderr, "curves: long double has too few bits here for the f64 bound\n");
-        return 1;
+        /* valgrind runs x87 long double in 64 bits: keep every other check (bits between paths
+         * and ISAs, NaN rules, guards, writes, statuses) so memcheck still sees every f64 path. */
+        f64_values = 0;
+        printf("curves: long double has %d bits here, too few for the f64 bound: f64 values are not "
+               "compared with the exact ones in this run\n", -ilogbl(tt_ld_epsilon()) + 1);
     }
 
     tmk_isa run[TMK_ISA_COUNT];

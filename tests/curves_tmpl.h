@@ -5,6 +5,7 @@
  *   RK       tmk_knots_f32 / _f64       R_EPS 0x1p-20L / 0x1p-49L (the segment contract)
  *   R_LUT    0x1p-19L / 0x1p-48L        R_SMP 0x1p-21L / 0x1p-50L (sampling's extra term)
  *   R_UND    0x1p-140L / 0x1p-1060L     R_MINSUB the smallest subnormal R
+ *   R_VALUES whether long double resolves this type's bound (values compared with the exact ones)
  */
 #define C_CAT_(a, b) a##_##b
 #define C_CAT(a, b) C_CAT_(a, b)
@@ -46,6 +47,7 @@ static void F(check)(const char *what, size_t i, R got, long double exact, long 
                      double *worst)
 {
     const long double err = fabsl((long double)got - exact);
+    if (!R_VALUES) return;
     if (!(err <= bound + slack)) {
         fail("%s [%zu]: got %a exact %La |err| %Lg bound %Lg", what, i, (double)got, exact, err, bound);
         return;
@@ -381,6 +383,7 @@ static void F(spline_suite)(const tmk_basis *m, size_t step, size_t npoints, tt_
         if (isnan(ex)) {
             if (!isnan(o[i])) fail("%s: u=NaN gave %a", what, (double)o[i]);
         } else {
+            if (!R_VALUES) continue;
             if (!(fabsl((long double)o[i] - ex) <= b + sl))
                 fail("%s: u=%a out=%a exact=%La |err|=%Lg bound=%Lg", what, (double)u[i], (double)o[i], ex,
                      fabsl((long double)o[i] - ex), b);
@@ -502,6 +505,7 @@ static void F(sample_suite)(const tmk_basis *m, size_t step, size_t nseg, size_t
         }
         const long double b = F(bound)(m, t, k, &ex, &sl) + R_SMP * A;
         const long double err = fabsl((long double)o[i] - ex);
+        if (!R_VALUES) continue;
         if (!(err <= b + sl)) {
             fail("%s: out[%zu] (segment %zu, t=%Lg) = %a exact %La |err| %Lg bound %Lg", what, i, s, t, (double)o[i], ex, err, b);
             break;
