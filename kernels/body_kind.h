@@ -108,7 +108,7 @@ static TMK_SPLINE_SIG(K_FN(spline), T_S)
     for (size_t i = 0; i < n; i += T_L) {
         const size_t rem = n - i < T_L ? n - i : T_L;
         size_t off[T_L];
-        T_V t = T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off);
+        T_V t = T_FN(spline_t)(T_FN(load_u)(u + i, rem), useg, ulast, step, off);
         T_V k[4];
         T_O(fetch4)(points, off, k);
         T_V r = K_FN(one)(&M, t, k[0], k[1], k[2], k[3]);
@@ -125,7 +125,7 @@ static TMK_SPLINE_BATCHED_SIG(K_FN(spline_batched), T_S)
         const size_t rem = n - i < T_L ? n - i : T_L;
         size_t off[T_L];
         T_FN(st) st;
-        K_PREP(&M, T_FN(spline_t)(T_O(load_partial)(u + i, rem), useg, ulast, step, off), &st);
+        K_PREP(&M, T_FN(spline_t)(T_FN(load_u)(u + i, rem), useg, ulast, step, off), &st);
         for (size_t c = 0; c < nchannels; c++) {
             T_V k[4];
             T_O(fetch4)(points[c], off, k);

@@ -32,6 +32,13 @@ static inline T_V T_FN(dot)(const T_V w[4], T_V k0, T_V k1, T_V k2, T_V k3)
     return T_O(fma)(w[3], k3, T_O(fma)(w[2], k2, T_O(fma)(w[1], k1, T_O(mul)(w[0], k0))));
 }
 
+/* u for the spline loops: a plain load for a whole vector, since partial loads can be slow (SSE2
+ * goes through a buffer, which cost it 1.5x the scalar kernel's time when every vector did). */
+static inline T_V T_FN(load_u)(const T_S *u, size_t rem)
+{
+    return rem == T_L ? T_O(loadu)(u) : T_O(load_partial)(u, rem);
+}
+
 /* Splines: u is clamped to [0, nseg] keeping NaN; the segment s = min(trunc(u), nseg - 1) comes
  * from a copy in which NaN became 0 (so no u can address outside points), and t = u - s is exact
  * because u and s are close. useg = nseg and ulast = nseg - 1, both rounded down to T_S by the
