@@ -7,7 +7,9 @@
  *   either is NaN), vf_min_sel (a < b ? a : b), vf_lut_fetch (a table row a lane, transposed),
  *   vf_iota ({0, 1, 2, ...}), vf_trunc_offsets (off[i] = trunc(x_i) * step, returning trunc(x)),
  *   vf_fetch4 (lane i loads base[off[i] + 0..3], transposed), VF_HAS_STREAM with vf_stream and
- *   vf_stream_fence, and optionally VF_BATCH_UNROLL;
+ *   vf_stream_fence, vf_load1 (vf_loadu for a value that feeds one instruction), and optionally
+ *   VF_BATCH_UNROLL and vf_trunc_offsets_shared (vf_trunc_offsets for offsets that every channel
+ *   of a batched spline call reuses; VF_HAS_TRUNC_SHARED says the header has it);
  * and the same for double with vd_ / VD_ prefixes (VD_LANES, VD_HAS_STREAM, ...). The body also
  * compiles as C++, so that the benchmark harness can instantiate it with a counting number type
  * (defining TMK_BODY_NO_TABLE, and the vd_ ops only if it wants the double kernels). Tails run the
@@ -18,6 +20,12 @@
 
 #ifndef VF_BATCH_UNROLL
 #define VF_BATCH_UNROLL 2
+#endif
+#ifndef VF_HAS_TRUNC_SHARED
+#define vf_trunc_offsets_shared vf_trunc_offsets
+#endif
+#ifndef VD_HAS_TRUNC_SHARED
+#define vd_trunc_offsets_shared vd_trunc_offsets
 #endif
 
 #define T_S float

@@ -125,7 +125,7 @@ static TMK_SPLINE_BATCHED_SIG(K_FN(spline_batched), T_S)
         const size_t rem = n - i < T_L ? n - i : T_L;
         size_t off[T_L];
         T_FN(st) st;
-        K_PREP(&M, T_FN(spline_t)(T_FN(load_u)(u + i, rem), useg, ulast, step, off), &st);
+        K_PREP(&M, T_FN(spline_t_shared)(T_FN(load_u)(u + i, rem), useg, ulast, step, off), &st);
         for (size_t c = 0; c < nchannels; c++) {
             T_V k[4];
             T_O(fetch4)(points[c], off, k);

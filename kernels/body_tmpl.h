@@ -43,13 +43,17 @@ static inline T_V T_FN(load_u)(const T_S *u, size_t rem)
  * from a copy in which NaN became 0 (so no u can address outside points), and t = u - s is exact
  * because u and s are close. useg = nseg and ulast = nseg - 1, both rounded down to T_S by the
  * caller. */
-static inline T_V T_FN(spline_t)(T_V u, T_V useg, T_V ulast, size_t step, size_t off[T_L])
-{
-    const T_V zero = T_O(set1)(0);
-    T_V uc = T_O(min_sel)(useg, T_O(max_sel)(zero, u));  /* NaN stays NaN */
-    T_V us = T_O(min_sel)(T_O(max_sel)(uc, zero), ulast); /* NaN becomes 0 */
-    return T_O(sub)(uc, T_O(trunc_offsets)(us, step, off));
-}
+#define T_SPLINE_T(name, trunc)                                                                 \
+    static inline T_V T_FN(name)(T_V u, T_V useg, T_V ulast, size_t step, size_t off[T_L])     \
+    {                                                                                          \
+        const T_V zero = T_O(set1)(0);                                                         \
+        T_V uc = T_O(min_sel)(useg, T_O(max_sel)(zero, u));  /* NaN stays NaN */               \
+        T_V us = T_O(min_sel)(T_O(max_sel)(uc, zero), ulast); /* NaN becomes 0 */              \
+        return T_O(sub)(uc, T_O(trunc)(us, step, off));                                        \
+    }
+T_SPLINE_T(spline_t, trunc_offsets)
+T_SPLINE_T(spline_t_shared, trunc_offsets_shared) /* the batched loop's: every channel reuses off */
+#undef T_SPLINE_T
 
 /* ---- Kernel kinds ------------------------------------------------------------------------
  * Each kind is a per-sample part every channel shares (K_PREP: weights, or just t) and a

@@ -152,6 +152,21 @@ static inline vf vf_trunc_offsets(vf x, size_t step, size_t off[16])
     for (int i = 0; i < 16; i++) off[i] = (size_t)idx[i] * step;
     return _mm512_cvtepi32_ps(iv);
 }
+/* For the batched spline loop, whose channels all reuse the offsets: two vector multiplies
+ * (vpmuludq; index < 2^31, step < 2^32) and a store, so the sixteen offsets wait in memory. Kept in
+ * registers, as vf_trunc_offsets leaves them, they pushed that loop's vectors onto the stack
+ * (measured: 1.19 vs 1.88 ms for 3 channels at 10^6 u); the single-channel loop is faster with
+ * vf_trunc_offsets (0.45 vs 0.53 ms). */
+#define VF_HAS_TRUNC_SHARED 1
+_Static_assert(sizeof(size_t) == 8, "vf_trunc_offsets_shared stores 64-bit lanes as size_t");
+static inline vf vf_trunc_offsets_shared(vf x, size_t step, size_t off[16])
+{
+    const __m512i iv = _mm512_cvttps_epi32(x), sv = _mm512_set1_epi64((long long)step);
+    _mm512_storeu_si512((void *)off, _mm512_mul_epu32(_mm512_cvtepu32_epi64(_mm512_castsi512_si256(iv)), sv));
+    _mm512_storeu_si512((void *)(off + 8),
+                        _mm512_mul_epu32(_mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64(iv, 1)), sv));
+    return _mm512_cvtepi32_ps(iv);
+}
 static inline void vf_fetch4(const float *base, const size_t off[16], vf k[4])
 {
     for (int i = 0; i < 4; i++) {
