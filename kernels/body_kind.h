@@ -66,39 +66,75 @@ static TMK_DIRECT_SIG(K_FN(direct), T_S)
 #undef K_AT
 
 /* Batched: the shared work of T_BATCH_UNROLL vectors of samples stays in registers while every
- * channel uses it (the ISA header picks the unroll its register file affords). */
+ * channel uses it (the ISA header picks the unroll its register file affords). One pass covers
+ * samples i .. i + U T_L; `nt` (a constant where inlined) picks non-temporal stores. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void K_FN(batched_pass)(const T_FN(mat) *M, const T_S *t, const T_KNOTS *channels,
+                                      T_S *const *out, size_t nchannels, size_t i, int nt)
+{
+    enum { U = T_BATCH_UNROLL };
+    T_FN(st) st[U];
+    for (int u = 0; u < U; u++) K_PREP(M, T_O(loadu)(t + i + u * T_L), &st[u]);
+    for (size_t c = 0; c < nchannels; c++) {
+        const T_S *const *k = channels[c].k;
+        T_S *o = out[c];
+        T_V r[U];
+        for (int u = 0; u < U; u++) {
+            const size_t j = i + u * T_L;
+            r[u] = K_APPLY(M, &st[u], K_LOADK(k[0] + j), K_LOADK(k[1] + j), K_LOADK(k[2] + j),
+                           K_LOADK(k[3] + j));
+        }
+#if T_STREAM
+        if (nt) {
+            for (int u = 0; u < U; u++) T_O(stream)(o + i + u * T_L, r[u]);
+            continue;
+        }
+#endif
+        for (int u = 0; u < U; u++) T_O(storeu)(o + i + u * T_L, r[u]);
+    }
+    (void)nt;
+}
+
+/* Samples i .. i + rem (rem <= T_L) of every channel, never touching memory past them. */
+static inline void K_FN(batched_part)(const T_FN(mat) *M, const T_S *t, const T_KNOTS *channels,
+                                      T_S *const *out, size_t nchannels, size_t i, size_t rem)
+{
+    T_FN(st) st;
+    K_PREP(M, T_O(load_partial)(t + i, rem), &st);
+    for (size_t c = 0; c < nchannels; c++) {
+        const T_S *const *k = channels[c].k;
+        T_V r = K_APPLY(M, &st, T_O(load_partial)(k[0] + i, rem), T_O(load_partial)(k[1] + i, rem),
+                        T_O(load_partial)(k[2] + i, rem), T_O(load_partial)(k[3] + i, rem));
+        T_O(store_partial)(out[c] + i, r, rem);
+    }
+}
+
 static TMK_BATCHED_SIG(K_FN(batched), T_S, T_KNOTS)
 {
     enum { U = T_BATCH_UNROLL };
     const T_FN(mat) M = T_FN(load_mat)(mf);
     size_t i = 0;
-    for (; i + U * T_L <= n; i += U * T_L) {
-        T_FN(st) st[U];
-        for (int u = 0; u < U; u++) K_PREP(&M, T_O(loadu)(t + i + u * T_L), &st[u]);
-        for (size_t c = 0; c < nchannels; c++) {
-            const T_S *const *k = channels[c].k;
-            T_S *o = out[c];
-            T_V r[U];
-            for (int u = 0; u < U; u++) {
-                const size_t j = i + u * T_L;
-                r[u] = K_APPLY(&M, &st[u], K_LOADK(k[0] + j), K_LOADK(k[1] + j),
-                               K_LOADK(k[2] + j), K_LOADK(k[3] + j));
-            }
-            for (int u = 0; u < U; u++) T_O(storeu)(o + i + u * T_L, r[u]);
+#if T_STREAM
+    /* As in direct: far past the last-level cache, non-temporal stores skip the read-for-ownership
+     * of every output line. The passes share one head, so every out[c] must sit at the same
+     * distance from a vector boundary (arrays from one allocator usually do); else plain stores. */
+    if (n >= U * T_L && n * nchannels >= TMK_STREAM_MIN_N) {
+        const uintptr_t vbytes = T_L * sizeof(T_S), mis = (uintptr_t)out[0] % vbytes;
+        int same = mis % sizeof(T_S) == 0;
+        for (size_t c = 1; c < nchannels && same; c++) same = (uintptr_t)out[c] % vbytes == mis;
+        if (same) {
+            const size_t head = (size_t)((vbytes - mis) % vbytes) / sizeof(T_S);
+            if (head) K_FN(batched_part)(&M, t, channels, out, nchannels, 0, head);
+            for (i = head; i + U * T_L <= n; i += U * T_L)
+                K_FN(batched_pass)(&M, t, channels, out, nchannels, i, 1);
+            T_O(stream_fence)();
         }
     }
-    for (; i < n; i += T_L) {
-        const size_t rem = n - i < T_L ? n - i : T_L;
-        T_FN(st) st;
-        K_PREP(&M, T_O(load_partial)(t + i, rem), &st);
-        for (size_t c = 0; c < nchannels; c++) {
-            const T_S *const *k = channels[c].k;
-            T_V r = K_APPLY(&M, &st, T_O(load_partial)(k[0] + i, rem),
-                            T_O(load_partial)(k[1] + i, rem), T_O(load_partial)(k[2] + i, rem),
-                            T_O(load_partial)(k[3] + i, rem));
-            T_O(store_partial)(out[c] + i, r, rem);
-        }
-    }
+#endif
+    for (; i + U * T_L <= n; i += U * T_L) K_FN(batched_pass)(&M, t, channels, out, nchannels, i, 0);
+    for (; i < n; i += T_L) K_FN(batched_part)(&M, t, channels, out, nchannels, i, n - i < T_L ? n - i : T_L);
 }
 
 static TMK_SPLINE_SIG(K_FN(spline), T_S)

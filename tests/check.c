@@ -1007,6 +1007,46 @@ static void test_large(tmk_isa isa, const basis_case *bc, tt_rng *r, int spec)
         }
     }
     free(buf);
+    /* Batched, 4 channels past TMK_STREAM_MIN_N channel-samples: outputs at one common distance
+     * from a vector boundary take the streaming passes (after a shared head), outputs at
+     * different distances the plain ones; each channel must equal the checked 4-channel result
+     * of the pattern (the same kernel kind) bit for bit, and nothing around it may change. */
+    const size_t nb = ((size_t)1 << 19) + 37, pad = 64;
+    float *kc[4][4], *ob[4];
+    for (int c = 0; c < 4; c++) {
+        for (int j = 0; j < 4; j++) {
+            kc[c][j] = xcalloc(nb, sizeof(float));
+            for (size_t i = 0; i < nb; i++) kc[c][j][i] = cs.k[c][j][i % np];
+        }
+        if (posix_memalign((void **)&ob[c], 64, (nb + 2 * pad) * sizeof(float))) exit(1);
+    }
+    tmk_knots_f32 chs[4];
+    for (int c = 0; c < 4; c++)
+        for (int j = 0; j < 4; j++) chs[c].k[j] = kc[c][j];
+    for (int layout = 0; layout < 2; layout++) {
+        float *outs[4];
+        size_t at[4];
+        for (int c = 0; c < 4; c++) {
+            at[c] = pad + 1 + (layout ? (size_t)c : 0); /* layout 1: four different alignments */
+            fill_canary(ob[c], nb + 2 * pad);
+            outs[c] = ob[c] + at[c];
+        }
+        EXPECT_OK(tmk_eval_batched_f32(&bc->b, t, chs, outs, 4, nb));
+        for (int c = 0; c < 4; c++)
+            for (size_t i = 0; i < nb + 2 * pad; i++) {
+                const int inside = i >= at[c] && i < at[c] + nb;
+                const float want = inside ? o.bat[3][c][(i - at[c]) % np] : tt_from_bits(CANARY ^ (uint32_t)i);
+                if (tt_bits(ob[c][i]) != tt_bits(want)) {
+                    fail("batched 4 ch n=%zu layout %d specialize=%d: channel %d float %td relative to out is %a, want %a",
+                         nb, layout, spec, c, (ptrdiff_t)i - (ptrdiff_t)at[c], (double)ob[c][i], (double)want);
+                    break;
+                }
+            }
+    }
+    for (int c = 0; c < 4; c++) {
+        for (int j = 0; j < 4; j++) free(kc[c][j]);
+        free(ob[c]);
+    }
     free(t);
     for (int j = 0; j < 4; j++) free(k[j]);
     outs_free(&o);
