@@ -99,6 +99,11 @@ struct View {
         const double m = res.round_median(r.name());
         return std::isfinite(m) ? m : ns(r);
     }
+    // a's time over b's, both from the rounds when both ran there, else both from the rows.
+    double ratio(const Row &a, const Row &b) const
+    {
+        return res.rounds.count(a.name()) && res.rounds.count(b.name()) ? nsi(a) / nsi(b) : ns(a) / ns(b);
+    }
     bool interleaved() const { return !res.rounds.empty(); }
     double speedup(const Row &r) const { return ns(reference_of(r)) / ns(r); }
     double limit_frac(const Row &r, std::string &which) const
@@ -274,7 +279,7 @@ void print_splines(const View &v)
         for (tmk_isa isa : v.cfg.isas) std::printf("%-*s", w, v.cell(at(isa)).c_str());
         std::printf("\n  %-30s", "  x direct's speed");
         for (tmk_isa isa : v.cfg.isas) {
-            const double r = v.nsi(direct_of_spline(at(isa))) / v.nsi(at(isa));
+            const double r = v.ratio(direct_of_spline(at(isa)), at(isa));
             std::printf("%-*s", w, std::isfinite(r) ? fmt("%.2fx", r).c_str() : "-");
         }
         std::printf("\n");
@@ -360,8 +365,8 @@ std::vector<Target> targets(const View &v)
     std::vector<Target> t;
     const tmk_isa best = v.cfg.best();
     const std::string b = tmk_isa_name(best);
-    // Lines computed with nsi() name the rows they compare, so the table can say where the values
-    // came from; the others read the google-benchmark rows.
+    // Lines computed with values() or ratio() name the rows they compare, so the table can say
+    // where the values came from; the others read the google-benchmark rows.
     std::vector<Row> used;
     auto add = [&](const char *issue, const std::string &what, double value, double goal, bool at_most, Unit u) {
         bool rounds = !used.empty();
@@ -369,9 +374,20 @@ std::vector<Target> targets(const View &v)
         t.push_back({issue, what, value, goal, at_most, u, rounds ? "rounds" : "rows"});
         used.clear();
     };
-    auto nsi = [&](const Row &r) {
-        used.push_back(r);
-        return v.nsi(r);
+    // One kind of measurement a line: the interleaved rounds when every row the line compares ran
+    // there, else the google-benchmark rows for all of them (never one of each: the two are taken
+    // minutes apart on a shared machine, so a mixed ratio measures the machine as much as tmk).
+    auto values = [&](std::initializer_list<Row> rows) {
+        bool rounds = true;
+        for (const Row &r : rows) {
+            used.push_back(r);
+            rounds = rounds && v.res.rounds.count(r.name());
+        }
+        return [&v, rounds](const Row &r) { return rounds ? v.nsi(r) : v.ns(r); };
+    };
+    auto ratio = [&](const Row &a, const Row &b) {
+        const auto val = values({a, b});
+        return val(a) / val(b);
     };
     auto has = [&](tmk_isa isa) { return std::find(v.cfg.isas.begin(), v.cfg.isas.end(), isa) != v.cfg.isas.end(); };
     const Row ref = mk(Kind::reference, 1024);
@@ -402,9 +418,12 @@ std::vector<Target> targets(const View &v)
         add("3", "direct forced general, sse2, n=1024: speed-up vs the reference",
             v.ns(ref) / v.ns(mk(Kind::direct_general, 1024, TMK_ISA_SSE2)), 3, false, Unit::times);
     const size_t big = (size_t)1 << 24;
-    const double stream_best = std::min(nsi(mk(Kind::stream, big)), nsi(mk(Kind::stream_nt, big)));
-    add("3,8", fmt("direct Catmull-Rom as served, %s, n=2^24: share of the streaming limit (same bytes)", b.c_str()),
-        stream_best / nsi(mk(Kind::direct, big, best)), 0.9, false, Unit::percent);
+    {
+        const Row so = mk(Kind::stream, big), snt = mk(Kind::stream_nt, big), dr = mk(Kind::direct, big, best);
+        const auto val = values({so, snt, dr});
+        add("3,8", fmt("direct Catmull-Rom as served, %s, n=2^24: share of the streaming limit (same bytes)", b.c_str()),
+            std::min(val(so), val(snt)) / val(dr), 0.9, false, Unit::percent);
+    }
     // Per channel-sample against direct per sample: as served, and as issue 3 wrote it, for the
     // general kernel (forced general, where the batched call shares the weights t*M).
     for (bool general : {false, true})
@@ -413,7 +432,7 @@ std::vector<Target> targets(const View &v)
             const Row bt = mk(general ? Kind::batched_general : Kind::batched, n, best, 4);
             const Row dr = mk(general ? Kind::direct_general : Kind::direct, n, best);
             used.clear();
-            const double r = nsi(bt) / nsi(dr);
+            const double r = ratio(bt, dr);
             if (!std::isfinite(r) && (general || n != 512)) continue;
             const std::string how = general ? "forced general" : "as served";
             if (n == 512)
@@ -431,16 +450,16 @@ std::vector<Target> targets(const View &v)
     for (const Row &r : v.rows) {
         if (!r.is_spline() || r.isa != best || r.prec != Prec::f32 || r.basis != Basis::catmull_rom) continue;
         used.clear();
-        const double d = nsi(direct_of_spline(r)), s = nsi(r);
+        const double d_over_s = ratio(direct_of_spline(r), r);
         if (r.kind != Kind::spline_sample && r.sorted)
             add("6", fmt("spline_eval%s sorted u, %s points, %s: throughput / direct's at n=%s",
                          r.kind == Kind::spline_batched ? fmt(" %zu ch", r.nch).c_str() : "", count_str(r.npoints).c_str(),
                          b.c_str(), count_str(r.n).c_str()),
-                d / s, 0.5, false, Unit::ratio);
+                d_over_s, 0.5, false, Unit::ratio);
         if (r.kind == Kind::spline_sample && r.per_segment == 256)
             add("6", fmt("spline_sample 256 per segment, %zu segments, %s: time per output / direct's at n=%s", r.nseg(),
                          b.c_str(), count_str(direct_of_spline(r).n).c_str()),
-                s / d, 0.25, true, Unit::ratio);
+                1 / d_over_s, 0.25, true, Unit::ratio);
     }
     // "At L1": n = 512 fits both precisions' arrays (12 and 24 KiB); n = 1024's f64 arrays are 48 KiB.
     for (size_t n : v.cfg.f64_sizes) {
@@ -448,7 +467,7 @@ std::vector<Target> targets(const View &v)
         const Row d64 = mk(Kind::direct, n, best, 1, 0, Basis::catmull_rom, Prec::f64);
         add("6", fmt("direct f64, %s, n=%zu (%s of f64 arrays): samples per second / f32's", b.c_str(), n,
                      bytes_str(d64.bytes()).c_str()),
-            nsi(mk(Kind::direct, n, best)) / nsi(d64), 0.45, false, Unit::ratio);
+            ratio(mk(Kind::direct, n, best), d64), 0.45, false, Unit::ratio);
     }
 
     // Issue 8: served kernels against the same call forced general, and glm.
@@ -456,13 +475,13 @@ std::vector<Target> targets(const View &v)
         const Row d = mk(Kind::direct, 1024, best, 1, 0, bs), g = mk(Kind::direct_general, 1024, best, 1, 0, bs);
         add("8", fmt("%s as served (%s) / forced general, %s, n=1024: speed", basis_name(bs),
                      tmk_kind_name(v.model.kind_of(d)), b.c_str()),
-            nsi(g) / nsi(d), bs == Basis::catmull_rom ? 1.6 : 1.3, false, Unit::times);
+            ratio(g, d), bs == Basis::catmull_rom ? 1.6 : 1.3, false, Unit::times);
     }
     add("8", fmt("catmull_rom as served / glm::catmullRom loop, %s, n=1024: speed", b.c_str()),
-        nsi(mk(Kind::glm, 1024)) / nsi(mk(Kind::direct, 1024, best)), 1.2, false, Unit::times);
+        ratio(mk(Kind::glm, 1024), mk(Kind::direct, 1024, best)), 1.2, false, Unit::times);
     for (size_t n : {(size_t)1, (size_t)4, (size_t)16})
         add("8", fmt("n=%zu, %s: time with specialisation on / off (not slower; %.0f%% tie)", n, b.c_str(), 100 * (tie - 1)),
-            nsi(mk(Kind::direct, n, best)) / nsi(mk(Kind::direct_general, n, best)), tie, true, Unit::ratio);
+            ratio(mk(Kind::direct, n, best), mk(Kind::direct_general, n, best)), tie, true, Unit::ratio);
     return t;
 }
 
