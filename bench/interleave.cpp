@@ -50,12 +50,13 @@ Variant make_variant(const Model &model, const Row &r)
 // Each contest is what one target line compares, on the contest ISAs (the best, or with --full
 // every one), through the public entry points, so argument checks and recognition are included:
 //   n = 1, 4, 16: Catmull-Rom with specialisation on and off (both below TMK_SPECIALIZE_MIN_N);
-//   n = 512, 4096: direct and batched 4 channels, served and forced general; f64 direct beside f32;
+//   n = 512, 4096, 65536: direct and batched 4 channels, served and forced general; f64 direct
+//     beside f32;
 //   n = 1024: every built-in basis served and forced general, and, to tell the kernels' time from
 //     the entry points', both kernels called straight from the ISA's table; glm::catmullRom's
 //     loop; f64 direct;
 //   the spline rows registered on those ISAs with the direct rows they are compared with;
-//   n = 2^24: Catmull-Rom against the streaming limits of the same bytes.
+//   n = 2^24: Catmull-Rom direct and batched 4 channels against the streaming limits.
 std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row> &rows)
 {
     std::vector<std::vector<Row>> out;
@@ -70,7 +71,7 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
         if (std::find(cfg.f64_sizes.begin(), cfg.f64_sizes.end(), n) != cfg.f64_sizes.end())
             c.push_back(variant(Kind::direct, n, isa, Basis::catmull_rom, 1, Prec::f64));
     };
-    for (size_t n : {(size_t)512, (size_t)4096}) {
+    for (size_t n : {(size_t)512, (size_t)4096, (size_t)65536}) {
         std::vector<Row> c;
         for (tmk_isa isa : isas) {
             for (Kind k : {Kind::direct, Kind::direct_general}) c.push_back(variant(k, n, isa));
@@ -104,6 +105,11 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
     std::vector<Row> mem;
     const size_t big = (size_t)1 << 24;
     for (tmk_isa isa : isas) mem.push_back(variant(Kind::direct, big, isa));
+    for (tmk_isa isa : isas)
+        for (Kind k : {Kind::batched, Kind::batched_general}) {
+            const Row b = variant(k, big, isa, Basis::catmull_rom, 4);
+            if (b.bytes() <= cfg.max_bytes) mem.push_back(b);
+        }
     mem.push_back(variant(Kind::stream, big, TMK_ISA_SCALAR));
     if (stream_nontemporal_supported()) mem.push_back(variant(Kind::stream_nt, big, TMK_ISA_SCALAR));
     if (mem.front().bytes() <= cfg.max_bytes) out.push_back(mem);

@@ -17,9 +17,10 @@
 #   On the best ISA only, the rows a target names: direct and batched 4 channels at n = 512 and
 #   4096; f64 direct at n = 1024; spline_eval with sorted u, 10^6 parameters over 10^3 and 10^6
 #   control values, one channel and three; spline_sample at 256 per segment over 4096 segments;
-#   direct at n = 10^6 and 2^20 (what those are compared with). Then 31 interleaved rounds of the
-#   basis-aware comparison (served vs forced general vs glm at n = 1024; n = 1, 4, 16; n = 2^24
-#   against the streaming limits).
+#   direct at n = 10^6 and 2^20 (what those are compared with). Then 31 interleaved rounds of
+#   every comparison a target line makes (served vs forced general vs glm at n = 1024; n = 1, 4,
+#   16; direct vs batched 4 channels at n = 512, 4096, 2^16 and 2^24; n = 2^24 against the
+#   streaming limits; the splines beside their direct rows).
 # Options (anything else goes to tmk_bench, e.g. --benchmark_filter=REGEX --benchmark_repetitions=N):
 #   --full          everything on every ISA: n = 256, 512, 1024, 4096, 65536, 2^22, 2^24; batched
 #                   1, 2, 3, 4, 8; f64 direct, batched 1 and 4, tables 1000 and 65536 at n = 1024
