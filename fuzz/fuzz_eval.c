@@ -593,8 +593,11 @@ static void decode(fz_src *r, fz_case *c)
                  ? 1 + src_u8(r) % FZ_MAX_CH
                  : 1;
     /* Batched calls stream past TMK_STREAM_MIN_N channel-samples (when the outputs share their
-     * distance from a vector boundary): just past it, with every head length. */
-    if (nb == 255 && c->e->kind == FZ_BATCHED) c->n = (TMK_STREAM_MIN_N + c->nch - 1) / c->nch + c->n % 64;
+     * distance from a vector boundary): just past it, with every head length. One such case costs
+     * about a second, so only an eighth of the nb == 255 batched inputs take it (the mutants of a
+     * big seed would otherwise crowd the test command's fixed run). */
+    if (nb == 255 && c->e->kind == FZ_BATCHED && src_u8(r) < 32)
+        c->n = (TMK_STREAM_MIN_N + c->nch - 1) / c->nch + c->n % 64;
 
     const uint8_t eb = src_u8(r);
     static const size_t odd_entries[] = {0, 1, 2, 3, 4, 5, TMK_LUT_MAX_ENTRIES,
