@@ -386,8 +386,8 @@ std::vector<Target> targets(const View &v)
         return [&v, rounds](const Row &r) { return rounds ? v.nsi(r) : v.ns(r); };
     };
     auto ratio = [&](const Row &a, const Row &b) {
-        const auto val = values({a, b});
-        return val(a) / val(b);
+        used.push_back(a), used.push_back(b);
+        return v.ratio(a, b);
     };
     auto has = [&](tmk_isa isa) { return std::find(v.cfg.isas.begin(), v.cfg.isas.end(), isa) != v.cfg.isas.end(); };
     const Row ref = mk(Kind::reference, 1024);

@@ -970,6 +970,22 @@ static void test_nonfinite(const basis_case *bc, tt_rng *r, int spec)
 
 /* ---- large n: the streaming-store path of the direct kernels ---------------------------------- */
 
+/* A large output in its canary-filled buffer of len floats: buf[at, at + n) must repeat want[0, np)
+ * bit for bit, and every other float keep its canary. */
+static void check_tiled(const char *what, const float *buf, size_t len, size_t at, size_t n, const float *want,
+                        size_t np)
+{
+    for (size_t i = 0; i < len; i++) {
+        const int inside = i >= at && i < at + n;
+        const float w = inside ? want[(i - at) % np] : tt_from_bits(CANARY ^ (uint32_t)i);
+        if (tt_bits(buf[i]) != tt_bits(w)) {
+            fail("%s: float %td relative to out is %a, want %a", what, (ptrdiff_t)i - (ptrdiff_t)at,
+                 (double)buf[i], (double)w);
+            return;
+        }
+    }
+}
+
 static void test_large(tmk_isa isa, const basis_case *bc, tt_rng *r, int spec)
 {
     cur_basis = bc->name;
@@ -997,15 +1013,9 @@ static void test_large(tmk_isa isa, const basis_case *bc, tt_rng *r, int spec)
     fill_canary(buf, n + 2 * 64);
     tmk_knots_f32 kk = {{k[0], k[1], k[2], k[3]}};
     EXPECT_OK(tmk_eval_f32(&bc->b, t, kk, out, n));
-    for (size_t i = 0; i < n + 2 * 64; i++) {
-        const int inside = i >= 65 && i < 65 + n;
-        if (inside ? tt_bits(buf[i]) != tt_bits(o.dir[0][(i - 65) % np])
-                   : tt_bits(buf[i]) != (CANARY ^ (uint32_t)i)) {
-            fail("direct n=%zu specialize=%d: float %td relative to out is %a, want %a", n, spec, (ptrdiff_t)i - 65,
-                 (double)buf[i], inside ? (double)o.dir[0][(i - 65) % np] : (double)tt_from_bits(CANARY ^ (uint32_t)i));
-            break;
-        }
-    }
+    char what[96];
+    snprintf(what, sizeof what, "direct n=%zu specialize=%d", n, spec);
+    check_tiled(what, buf, n + 2 * 64, 65, n, o.dir[0], np);
     free(buf);
     /* Batched, 4 channels past TMK_STREAM_MIN_N channel-samples: outputs at one common distance
      * from a vector boundary take the streaming passes (after a shared head), outputs at
@@ -1032,16 +1042,10 @@ static void test_large(tmk_isa isa, const basis_case *bc, tt_rng *r, int spec)
             outs[c] = ob[c] + at[c];
         }
         EXPECT_OK(tmk_eval_batched_f32(&bc->b, t, chs, outs, 4, nb));
-        for (int c = 0; c < 4; c++)
-            for (size_t i = 0; i < nb + 2 * pad; i++) {
-                const int inside = i >= at[c] && i < at[c] + nb;
-                const float want = inside ? o.bat[3][c][(i - at[c]) % np] : tt_from_bits(CANARY ^ (uint32_t)i);
-                if (tt_bits(ob[c][i]) != tt_bits(want)) {
-                    fail("batched 4 ch n=%zu layout %d specialize=%d: channel %d float %td relative to out is %a, want %a",
-                         nb, layout, spec, c, (ptrdiff_t)i - (ptrdiff_t)at[c], (double)ob[c][i], (double)want);
-                    break;
-                }
-            }
+        for (int c = 0; c < 4; c++) {
+            snprintf(what, sizeof what, "batched 4 ch n=%zu layout %d specialize=%d: channel %d", nb, layout, spec, c);
+            check_tiled(what, ob[c], nb + 2 * pad, at[c], nb, o.bat[3][c], np);
+        }
     }
     for (int c = 0; c < 4; c++) {
         for (int j = 0; j < 4; j++) free(kc[c][j]);
