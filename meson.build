@@ -17,6 +17,10 @@ if meson.get_compiler('c').get_id() != 'msvc' and add_languages('cpp', required:
 endif
 
 inc = include_directories('include')
+# Layers: kernels/ see only include/ and themselves (kernel_abi.h), src/ sees kernels/ too, and the
+# programs that check and measure the library see src/testing.h on top (testing_inc).
+kernels_inc = include_directories('include', 'kernels')
+testing_inc = include_directories('include', 'kernels', 'src')
 m_dep = cc.find_library('m', required: false)
 
 # The ISAs this host architecture can have, best first, each with the flags its kernel file is
@@ -64,7 +68,7 @@ have_args = []
 foreach isa, flags : isa_flags
   kl = static_library('tmk_kernels_' + isa, 'kernels' / isa + '.c',
     c_args: flags,
-    include_directories: inc,
+    include_directories: kernels_inc,
     gnu_symbol_visibility: 'hidden')
   kernel_objects += kl.extract_all_objects(recursive: false)
   have_args += '-DTMK_HAVE_' + isa.to_upper()
@@ -73,7 +77,7 @@ endforeach
 # The reference must stay literal scalar code: keep the vectorizers away from it.
 ref_lib = static_library('tmk_reference', 'src/reference.c',
   c_args: cc.get_supported_arguments('-fno-tree-vectorize', '-fno-tree-slp-vectorize'),
-  include_directories: inc,
+  include_directories: kernels_inc,
   gnu_symbol_visibility: 'hidden')
 
 tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/dispatch.c', 'src/kind.c', 'src/lut.c')
@@ -81,7 +85,7 @@ tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/dispatch.c', 'src/
 tmk_lib = both_libraries('tmk', tmk_src,
   objects: kernel_objects + ref_lib.extract_all_objects(recursive: false),
   c_args: have_args + native_args,
-  include_directories: inc,
+  include_directories: kernels_inc,
   dependencies: m_dep,
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),
@@ -91,6 +95,9 @@ tmk_lib = both_libraries('tmk', tmk_src,
 install_headers('include/tmk.h')
 
 tmk_dep = declare_dependency(link_with: tmk_lib.get_static_lib(), include_directories: inc,
+  dependencies: m_dep)
+# White-box access (src/testing.h, kernels/) for tests, bench and fuzz, over the static library.
+tmk_testing_dep = declare_dependency(link_with: tmk_lib.get_static_lib(), include_directories: testing_inc,
   dependencies: m_dep)
 tmk_shared_dep = declare_dependency(link_with: tmk_lib.get_shared_lib(), include_directories: inc)
 meson.override_dependency('tmk', tmk_dep)

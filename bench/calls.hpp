@@ -13,7 +13,7 @@
 #include <string>
 #include <type_traits>
 #include <vector>
-#include "../src/internal.h"
+#include "testing.h"
 #include "peers.hpp"
 #include "rows.hpp"
 
@@ -30,7 +30,7 @@ template <> struct Api<float> {
     static constexpr auto spline_eval = tmk_spline_eval_f32;
     static constexpr auto spline_batched = tmk_spline_eval_batched_f32;
     static constexpr auto spline_sample = tmk_spline_sample_f32;
-    static constexpr auto to_s = tmk_basis_to_float;
+    static constexpr auto to_s = tmk_basis_round_f32;
     static const tmk_kernels_f32_part *part(const tmk_kernels *k) { return k->f32; }
 };
 template <> struct Api<double> {
@@ -42,7 +42,7 @@ template <> struct Api<double> {
     static constexpr auto spline_eval = tmk_spline_eval_f64;
     static constexpr auto spline_batched = tmk_spline_eval_batched_f64;
     static constexpr auto spline_sample = tmk_spline_sample_f64;
-    static constexpr auto to_s = tmk_basis_to_double;
+    static constexpr auto to_s = tmk_basis_round_f64;
     static const tmk_kernels_f64_part *part(const tmk_kernels *k) { return k->f64; }
 };
 
@@ -258,7 +258,7 @@ template <class S, class Visit> void with_call(const Model &model, const Row &r,
     // The limits and the peers exist in float only.
     if constexpr (std::is_same<S, float>::value) {
         float mf[16];
-        tmk_basis_to_float(&m, mf);
+        tmk_basis_round_f32(&m, mf);
         switch (r.kind) {
         case Kind::fma_peak: {
             const FmaPeak p = model.peaks[(size_t)r.peak];

@@ -1,9 +1,9 @@
 // counts.cpp -- instantiates kernels/body.h and the reference's formula over Counted, and counts.
 #include "vec_count.hpp"
-#include "../src/internal.h"
+#include "testing.h"
 #define TMK_SUFFIX count
 #define TMK_BODY_NO_TABLE
-#include "../kernels/body.h"
+#include "body.h"
 
 #include <cstdio>
 #include <cstring>
@@ -51,7 +51,7 @@ struct Inputs {
 std::vector<float> basis_float(const tmk_basis &m)
 {
     std::vector<float> mf(16);
-    tmk_basis_to_float(&m, mf.data());
+    tmk_basis_round_f32(&m, mf.data());
     return mf;
 }
 
@@ -158,7 +158,7 @@ OpCounts count_table()
     if (tmk_lut_create(&cr, 1000, &lut) != TMK_OK) std::abort();
     Inputs in(128);
     OpCounts c = per_sample([&](size_t n) {
-        counted.lut(lut->rows, lut->entries, in.t.data(), in.k[0].data(), in.k[1].data(),
+        counted.lut(tmk_lut_rows_f32(lut), tmk_lut_entries(lut), in.t.data(), in.k[0].data(), in.k[1].data(),
                     in.k[2].data(), in.k[3].data(), in.out.data(), n);
     });
     tmk_lut_destroy(lut);
@@ -333,7 +333,7 @@ std::string check_counted_code()
         if (kind == TMK_KIND_GENERAL || kind == TMK_KIND_BEZIER) {
             tmk_lut *lut = nullptr;
             if (tmk_lut_create(&m, 1000, &lut) != TMK_OK) std::abort();
-            counted.lut(lut->rows, lut->entries, in.t.data(), in.k[0].data(), in.k[1].data(),
+            counted.lut(tmk_lut_rows_f32(lut), tmk_lut_entries(lut), in.t.data(), in.k[0].data(), in.k[1].data(),
                         in.k[2].data(), in.k[3].data(), in.out.data(), n);
             tmk_eval_lut_f32(lut, lib.t.data(), lib.knots(), lib.out.data(), n);
             tmk_lut_destroy(lut);

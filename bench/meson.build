@@ -24,7 +24,7 @@ foreach p : [['native', native_args], ['baseline', baseline_args]]
 endforeach
 
 bench_args = []
-bench_deps = [tmk_dep, benchmark_dep]
+bench_deps = [tmk_testing_dep, benchmark_dep]
 glm_dep = dependency('glm', required: false)
 if not glm_dep.found() and cxx.has_header('glm/gtx/spline.hpp')
   glm_dep = declare_dependency()

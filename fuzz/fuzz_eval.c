@@ -39,7 +39,7 @@
 #include <sanitizer/asan_interface.h>
 
 #include "tmk.h"
-#include "../src/internal.h" /* TMK_STREAM_MIN_N: the size from which direct kernels stream */
+#include "testing.h" /* TMK_STREAM_MIN_N: the size from which direct kernels stream */
 
 /* Loops over samples that tell the fuzzer nothing new: no coverage callbacks in them. */
 #define FZ_HOT __attribute__((no_sanitize("coverage")))

@@ -16,10 +16,13 @@
  * same vector code on a partial vector, so a result never depends on where in the array its
  * sample sits. */
 
-#include "../src/internal.h"
+#include "kernel_abi.h"
 
 #ifndef VF_BATCH_UNROLL
 #define VF_BATCH_UNROLL 2
+#endif
+#if defined(VD_LANES) && !defined(VD_BATCH_UNROLL)
+#define VD_BATCH_UNROLL VF_BATCH_UNROLL
 #endif
 #ifndef VF_HAS_TRUNC_SHARED
 #define vf_trunc_offsets_shared vf_trunc_offsets
@@ -28,56 +31,24 @@
 #define vd_trunc_offsets_shared vd_trunc_offsets
 #endif
 
-#define T_S float
-#define T_V vf
-#define T_L VF_LANES
-#define T_O(op) vf_##op
 #define T_SFX f32
-#define T_STREAM VF_HAS_STREAM
-#define T_KNOTS tmk_knots_f32
-#define T_BATCH_UNROLL VF_BATCH_UNROLL
 #include "body_tmpl.h"
-#undef T_S
-#undef T_V
-#undef T_L
-#undef T_O
 #undef T_SFX
-#undef T_STREAM
-#undef T_KNOTS
-#undef T_BATCH_UNROLL
 
 #ifdef VD_LANES
-#ifndef VD_BATCH_UNROLL
-#define VD_BATCH_UNROLL VF_BATCH_UNROLL
-#endif
-#define T_S double
-#define T_V vd
-#define T_L VD_LANES
-#define T_O(op) vd_##op
 #define T_SFX f64
-#define T_STREAM VD_HAS_STREAM
-#define T_KNOTS tmk_knots_f64
-#define T_BATCH_UNROLL VD_BATCH_UNROLL
 #include "body_tmpl.h"
-#undef T_S
-#undef T_V
-#undef T_L
-#undef T_O
 #undef T_SFX
-#undef T_STREAM
-#undef T_KNOTS
-#undef T_BATCH_UNROLL
 #endif
 
 #ifndef TMK_BODY_NO_TABLE
 #ifndef VD_LANES
 #error "a kernel table needs the double ops (vd_*) too"
 #endif
-#define TMK_CAT2_(a, b) a##_##b
-#define TMK_CAT_(a, b) TMK_CAT2_(a, b)
-const tmk_kernels TMK_CAT_(tmk_kernels, TMK_SUFFIX) = {
+const tmk_kernels TMK_XCAT(tmk_kernels_, TMK_SUFFIX) = {
     VF_ISA,
-    &TMK_CAT_(tmk_part_f32, TMK_SUFFIX),
-    &TMK_CAT_(tmk_part_f64, TMK_SUFFIX),
+    VF_FUSED,
+    &TMK_XCAT(tmk_part_f32_, TMK_SUFFIX),
+    &TMK_XCAT(tmk_part_f64_, TMK_SUFFIX),
 };
 #endif

@@ -1,5 +1,5 @@
 /* body_kind.h -- the direct, batched and spline loops of one kernel kind; body_tmpl.h includes it once per kind. */
-/* Parameters: K_NAME the kind's name, K_PREP(M, t, st) the per-sample work every channel shares
+/* Parameters (undefined again at the end of this file): K_NAME the kind's name, K_PREP(M, t, st) the per-sample work every channel shares
  * (weights, or just t), K_APPLY(M, st, k0, k1, k2, k3) the per-channel result, K_LOADK the
  * knots' full-vector load (load1 where each knot feeds one instruction, so it may fold). Direct is
  * K_APPLY(K_PREP(t)), so batched and spline results equal direct ones bit for bit. */
@@ -45,7 +45,8 @@ static TMK_DIRECT_SIG(K_FN(direct), T_S)
             K_FN(direct_part)(&M, t, k0, k1, k2, k3, out, head);
             i = head;
         }
-        for (; i + 2 * T_L <= n; i += 2 * T_L) {
+        TMK_STATIC_ASSERT(TMK_UNROLL_DIRECT_STREAM == 2, "the streaming loop is written out for 2 vectors");
+        for (; i + TMK_UNROLL_DIRECT_STREAM * T_L <= n; i += TMK_UNROLL_DIRECT_STREAM * T_L) {
             T_V r0 = K_AT(i), r1 = K_AT(i + T_L);
             T_O(stream)(out + i, r0);
             T_O(stream)(out + i + T_L, r1);
@@ -53,7 +54,8 @@ static TMK_DIRECT_SIG(K_FN(direct), T_S)
         T_O(stream_fence)();
     }
 #endif
-    for (; i + 4 * T_L <= n; i += 4 * T_L) {
+    TMK_STATIC_ASSERT(TMK_UNROLL_DIRECT == 4, "the direct loop is written out for 4 vectors");
+    for (; i + TMK_UNROLL_DIRECT * T_L <= n; i += TMK_UNROLL_DIRECT * T_L) {
         T_V r0 = K_AT(i), r1 = K_AT(i + T_L), r2 = K_AT(i + 2 * T_L), r3 = K_AT(i + 3 * T_L);
         T_O(storeu)(out + i, r0);
         T_O(storeu)(out + i + T_L, r1);
@@ -175,3 +177,7 @@ static TMK_SPLINE_BATCHED_SIG(K_FN(spline_batched), T_S)
 #undef K_FN
 #undef K_CAT
 #undef K_CAT_
+#undef K_NAME
+#undef K_LOADK
+#undef K_PREP
+#undef K_APPLY

@@ -1,8 +1,22 @@
 /* body_tmpl.h -- every strategy's loop, written once; body.h includes it once per element type. */
-/* Parameters (defined by body.h before each inclusion): T_S the element type, T_V its vector
- * type, T_L the lanes, T_O(op) the op name for this type (vf_op or vd_op), T_SFX f32 or f64,
- * T_STREAM whether the ISA has non-temporal stores for this type, T_KNOTS the knots struct,
- * T_BATCH_UNROLL how many vectors of weights the batched loop keeps in registers. */
+/* Parameter: T_SFX, f32 or f64 (defined by body.h before each inclusion). What follows from it:
+ * T_S the element type, T_V its vector type (vf or vd), T_O(op) the op name for this type
+ * (vf_op or vd_op), T_L the lanes, T_STREAM whether the ISA has non-temporal stores for this
+ * type, T_KNOTS the knots struct, T_BATCH_UNROLL how many vectors of weights the batched loop
+ * keeps in registers (VF_ or VD_ of the ISA header). */
+
+#define T_PFX_f32 vf
+#define T_PFX_f64 vd
+#define T_UPFX_f32 VF
+#define T_UPFX_f64 VD
+#define T_V TMK_XCAT(T_PFX_, T_SFX)
+#define T_UV TMK_XCAT(T_UPFX_, T_SFX)
+#define T_O(op) TMK_XCAT(T_V, _##op)
+#define T_S TMK_ELEM(T_SFX)
+#define T_KNOTS TMK_KNOTS(T_SFX)
+#define T_L TMK_XCAT(T_UV, _LANES)
+#define T_STREAM TMK_XCAT(T_UV, _HAS_STREAM)
+#define T_BATCH_UNROLL TMK_XCAT(T_UV, _BATCH_UNROLL)
 
 #define T_CAT3_(a, b, c) tmk_##a##_##b##_##c
 #define T_CAT3(a, b, c) T_CAT3_(a, b, c)
@@ -172,73 +186,41 @@ static inline T_V T_FN(apply_bspline)(const T_FN(mat) *M, const T_FN(st) *st, T_
 #define K_PREP T_FN(prep_general)
 #define K_APPLY T_FN(apply_weights)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME quadratic
 #define K_LOADK T_O(load1) /* each knot feeds one fma */
 #define K_PREP T_FN(prep_quadratic)
 #define K_APPLY T_FN(apply_weights)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME linear
 #define K_LOADK T_O(load1) /* each knot feeds one fma */
 #define K_PREP T_FN(prep_linear)
 #define K_APPLY T_FN(apply_weights)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME cardinal
 #define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_cardinal)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME dcardinal
 #define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_dcardinal)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME bspline
 #define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_bspline)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME bezier
 #define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_bezier)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 #define K_NAME hermite
 #define K_LOADK T_O(loadu) /* knots used several times: kept in registers */
 #define K_PREP T_FN(prep_t)
 #define K_APPLY T_FN(apply_hermite)
 #include "body_kind.h"
-#undef K_NAME
-#undef K_LOADK
-#undef K_PREP
-#undef K_APPLY
 
 /* Table: clamp t to [0,1] keeping NaN, find the row below, lerp each weight with the stored
  * difference to the next row, dot with the knots. The index is computed from a copy in which NaN
@@ -264,7 +246,8 @@ static TMK_LUT_SIG(T_FN(lut), T_S)
     /* entries <= 2^20, so both are exact in either type. */
     const T_V e1 = T_O(set1)((T_S)(entries - 1)), e2 = T_O(set1)((T_S)(entries - 2));
     size_t i = 0;
-    for (; i + 2 * T_L <= n; i += 2 * T_L) {
+    TMK_STATIC_ASSERT(TMK_UNROLL_LUT == 2, "the table loop is written out for 2 vectors");
+    for (; i + TMK_UNROLL_LUT * T_L <= n; i += TMK_UNROLL_LUT * T_L) {
         const size_t j = i + T_L;
         T_V r0 = T_FN(lut1)(rows, e1, e2, T_O(loadu)(t + i), T_O(loadu)(k0 + i),
                             T_O(loadu)(k1 + i), T_O(loadu)(k2 + i), T_O(loadu)(k3 + i));
@@ -317,15 +300,31 @@ static TMK_SAMPLE_SIG(T_FN(sample), T_S)
     T_O(store_partial)(out + nseg * per_segment, T_FN(horner)(c, T_O(set1)(1)), 1);
 }
 
-/* This element type's part of the kernel table, kinds in tmk_kind order. */
-#define T_KIND_LIST(loop)                                                                      \
-    {T_FN(loop##_general), T_FN(loop##_quadratic), T_FN(loop##_linear), T_FN(loop##_cardinal), \
-     T_FN(loop##_dcardinal), T_FN(loop##_bspline), T_FN(loop##_bezier), T_FN(loop##_hermite)}
+/* This element type's part of the kernel table, kinds in tmk_kind order (TMK_KIND_LIST). */
+#define T_DIRECT_(E, k, s) T_FN(direct_##k),
+#define T_BATCHED_(E, k, s) T_FN(batched_##k),
+#define T_SPLINE_(E, k, s) T_FN(spline_##k),
+#define T_SPLINE_BATCHED_(E, k, s) T_FN(spline_batched_##k),
 static const T_CAT3(kernels, T_SFX, part) T_FN(part) = {
-    T_KIND_LIST(direct), T_KIND_LIST(batched), T_FN(lut),
-    T_KIND_LIST(spline), T_KIND_LIST(spline_batched), T_FN(sample),
+    {TMK_KIND_LIST(T_DIRECT_)}, {TMK_KIND_LIST(T_BATCHED_)}, T_FN(lut),
+    {TMK_KIND_LIST(T_SPLINE_)}, {TMK_KIND_LIST(T_SPLINE_BATCHED_)}, T_FN(sample),
 };
-#undef T_KIND_LIST
+#undef T_DIRECT_
+#undef T_BATCHED_
+#undef T_SPLINE_
+#undef T_SPLINE_BATCHED_
 #undef T_FN
 #undef T_CAT3
 #undef T_CAT3_
+#undef T_BATCH_UNROLL
+#undef T_STREAM
+#undef T_L
+#undef T_KNOTS
+#undef T_S
+#undef T_O
+#undef T_UV
+#undef T_V
+#undef T_UPFX_f64
+#undef T_UPFX_f32
+#undef T_PFX_f64
+#undef T_PFX_f32

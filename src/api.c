@@ -74,27 +74,10 @@ static tmk_status check_single(const void *head, const void *t, const void *k0, 
     return TMK_OK;
 }
 
-#define T_S float
 #define T_SFX f32
-#define T_KNOTS tmk_knots_f32
-#define T_TO_S tmk_basis_to_float
-#define T_LUT_ROWS(lut) ((lut)->rows)
-#define T_NEXTAFTER nextafterf
-#define T_SAMPLE_MAX ((size_t)1 << 24)
 #include "api_tmpl.h"
-#undef T_S
 #undef T_SFX
-#undef T_KNOTS
-#undef T_TO_S
-#undef T_LUT_ROWS
-#undef T_NEXTAFTER
-#undef T_SAMPLE_MAX
 
-#define T_S double
 #define T_SFX f64
-#define T_KNOTS tmk_knots_f64
-#define T_TO_S tmk_basis_to_double
-#define T_LUT_ROWS(lut) ((lut)->rows64)
-#define T_NEXTAFTER nextafter
-#define T_SAMPLE_MAX ((size_t)1 << 53)
 #include "api_tmpl.h"
+#undef T_SFX

@@ -1,13 +1,24 @@
 /* api_tmpl.h -- the entry points of one element type; api.c includes it for float and for double. */
-/* Parameters: T_S the element type, T_SFX f32 or f64, T_KNOTS its knots struct, T_TO_S the basis
- * rounding function, T_LUT_ROWS the table's rows of this type, T_NEXTAFTER nextafter for T_S,
- * T_SAMPLE_MAX the largest per_segment whose sample numbers are exact in T_S. */
+/* Parameter: T_SFX, f32 or f64; everything else follows from it. */
 
 #define T_CAT_(a, b) a##_##b
 #define T_CAT(a, b) T_CAT_(a, b)
+#define T_S TMK_ELEM(T_SFX)
+#define T_KNOTS TMK_KNOTS(T_SFX)
 #define T_API(name) T_CAT(tmk_##name, T_SFX)
 #define T_K(name) T_CAT(name, T_SFX)
+#define T_PART_TYPE T_CAT(tmk_kernels, T_CAT(T_SFX, part))
 #define T_PART(kt) ((kt)->T_SFX)
+
+/* The active ISA's kernels of this element type and the basis rounded into mf, or NULL when
+ * TMK_ISA named an ISA that cannot run here (the call then returns TMK_ERR_UNSUPPORTED). */
+static const T_PART_TYPE *T_K(ready)(const tmk_basis *m, T_S mf[16])
+{
+    const tmk_kernels *kt = tmk_active_kernels();
+    if (kt->isa == TMK_ISA_COUNT) return NULL;
+    T_K(tmk_basis_round)(m, mf);
+    return T_PART(kt);
+}
 
 tmk_status T_API(eval_reference)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out,
                                  size_t n)
@@ -17,7 +28,7 @@ tmk_status T_API(eval_reference)(const tmk_basis *m, const T_S *t, T_KNOTS knots
                                 sizeof(T_S));
     if (s != TMK_OK) return s;
     T_S mf[16];
-    T_TO_S(m, mf);
+    T_K(tmk_basis_round)(m, mf);
     T_CAT(tmk_reference_kernel, T_SFX)(mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
     return TMK_OK;
 }
@@ -28,11 +39,10 @@ tmk_status T_API(eval)(const tmk_basis *m, const T_S *t, T_KNOTS knots, T_S *out
     tmk_status s = check_single(m, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n,
                                 sizeof(T_S));
     if (s != TMK_OK) return s;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
-    T_TO_S(m, mf);
-    T_PART(kt)->direct[tmk_call_kind(m, n, 1)](mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
+    const T_PART_TYPE *kp = T_K(ready)(m, mf);
+    if (!kp) return TMK_ERR_UNSUPPORTED;
+    kp->direct[tmk_call_kind(m, n, 1)](mf, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3], out, n);
     return TMK_OK;
 }
 
@@ -75,11 +85,10 @@ tmk_status T_API(eval_batched)(const tmk_basis *m, const T_S *t, const T_KNOTS *
         for (size_t c = 0; c < nchannels; c++)
             for (size_t d = c + 1; d < nchannels; d++)
                 if (ranges_meet(out[c], out[d], len)) return TMK_ERR_OVERLAP;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
-    T_TO_S(m, mf);
-    T_PART(kt)->batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, t, channels, out, nchannels, n);
+    const T_PART_TYPE *kp = T_K(ready)(m, mf);
+    if (!kp) return TMK_ERR_UNSUPPORTED;
+    kp->batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, t, channels, out, nchannels, n);
     return TMK_OK;
 }
 
@@ -91,7 +100,7 @@ tmk_status T_API(eval_lut)(const tmk_lut *lut, const T_S *t, T_KNOTS knots, T_S 
     if (s != TMK_OK) return s;
     const tmk_kernels *kt = tmk_active_kernels();
     if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
-    T_PART(kt)->lut(T_LUT_ROWS(lut), lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3],
+    T_PART(kt)->lut(T_K(tmk_lut_rows)(lut), lut->entries, t, knots.k[0], knots.k[1], knots.k[2], knots.k[3],
                  out, n);
     return TMK_OK;
 }
@@ -100,7 +109,7 @@ tmk_status T_API(eval_lut)(const tmk_lut *lut, const T_S *t, T_KNOTS knots, T_S 
 static T_S T_K(round_down)(size_t x)
 {
     T_S f = (T_S)x;
-    if ((double)f > (double)x) f = T_NEXTAFTER(f, (T_S)0); /* x < 2^31: exact in double */
+    if ((double)f > (double)x) f = T_K(tmk_nextafter)(f, (T_S)0); /* x < 2^31: exact in double */
     return f;
 }
 
@@ -116,11 +125,10 @@ tmk_status T_API(spline_eval)(const tmk_basis *m, size_t step, const T_S *points
     const size_t len = n * sizeof(T_S);
     if (bad_overlap(out, u, len) || spans_meet(out, len, points, npoints * sizeof(T_S)))
         return TMK_ERR_OVERLAP;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
-    T_TO_S(m, mf);
-    T_PART(kt)->spline[tmk_call_kind(m, n, 1)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
+    const T_PART_TYPE *kp = T_K(ready)(m, mf);
+    if (!kp) return TMK_ERR_UNSUPPORTED;
+    kp->spline[tmk_call_kind(m, n, 1)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
     return TMK_OK;
 }
 
@@ -144,11 +152,10 @@ tmk_status T_API(spline_eval_batched)(const tmk_basis *m, size_t step, const T_S
             if (d > c && ranges_meet(out[c], out[d], len)) return TMK_ERR_OVERLAP;
         }
     }
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
-    T_TO_S(m, mf);
-    T_PART(kt)->spline_batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
+    const T_PART_TYPE *kp = T_K(ready)(m, mf);
+    if (!kp) return TMK_ERR_UNSUPPORTED;
+    kp->spline_batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
                             out, nchannels, n);
     return TMK_OK;
 }
@@ -162,20 +169,22 @@ tmk_status T_API(spline_sample)(const tmk_basis *m, size_t step, const T_S *poin
     tmk_status s = spline_shape(npoints, step, sizeof(T_S), &nseg);
     if (s != TMK_OK) return s;
     /* per_segment is bounded so that j stays exact in T_S (t = j * (1/per_segment)). */
-    if (per_segment == 0 || per_segment > T_SAMPLE_MAX || nseg > (SIZE_MAX - 1) / per_segment ||
+    if (per_segment == 0 || per_segment > T_CAT(TMK_SAMPLE_MAX, T_SFX) || nseg > (SIZE_MAX - 1) / per_segment ||
         nout != nseg * per_segment + 1 || nout > PTRDIFF_MAX / sizeof(T_S))
         return TMK_ERR_SIZE;
     if (spans_meet(out, nout * sizeof(T_S), points, npoints * sizeof(T_S))) return TMK_ERR_OVERLAP;
-    const tmk_kernels *kt = tmk_active_kernels();
-    if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;
     T_S mf[16];
-    T_TO_S(m, mf);
-    T_PART(kt)->sample(mf, step, points, nseg, per_segment, out);
+    const T_PART_TYPE *kp = T_K(ready)(m, mf);
+    if (!kp) return TMK_ERR_UNSUPPORTED;
+    kp->sample(mf, step, points, nseg, per_segment, out);
     return TMK_OK;
 }
 
 #undef T_K
 #undef T_PART
+#undef T_PART_TYPE
 #undef T_API
+#undef T_KNOTS
+#undef T_S
 #undef T_CAT
 #undef T_CAT_

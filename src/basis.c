@@ -50,13 +50,13 @@ tmk_basis tmk_basis_derivative(const tmk_basis *m)
     return d;
 }
 
-void tmk_basis_to_float(const tmk_basis *m, float mf[16])
+void tmk_basis_round_f32(const tmk_basis *m, float mf[16])
 {
     for (int r = 0; r < 4; r++)
         for (int j = 0; j < 4; j++) mf[4 * r + j] = (float)m->m[r][j];
 }
 
-void tmk_basis_to_double(const tmk_basis *m, double md[16])
+void tmk_basis_round_f64(const tmk_basis *m, double md[16])
 {
     for (int r = 0; r < 4; r++)
         for (int j = 0; j < 4; j++) md[4 * r + j] = m->m[r][j];

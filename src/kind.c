@@ -91,8 +91,8 @@ tmk_kind tmk_call_kind(const tmk_basis *m, size_t n, size_t nchannels)
 
 const char *tmk_kind_name(tmk_kind kind)
 {
-    static const char *const names[TMK_KIND_COUNT] = {
-        "general", "quadratic", "linear", "cardinal", "cardinal_derivative", "bspline", "bezier", "hermite",
-    };
+#define TMK_KIND_NAME_(E, k, s) s,
+    static const char *const names[TMK_KIND_COUNT] = {TMK_KIND_LIST(TMK_KIND_NAME_)};
+#undef TMK_KIND_NAME_
     return (unsigned)kind < TMK_KIND_COUNT ? names[kind] : "unknown";
 }

@@ -41,11 +41,11 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
 
     tmk_lut *l = malloc(sizeof *l);
     if (!l) return TMK_ERR_NOMEM;
-    l->rows = aligned_alloc(TMK_LUT_ALIGN, round_up(entries * TMK_LUT_ROW_WIDTH * sizeof(float)));
-    l->rows64 = aligned_alloc(TMK_LUT_ALIGN, round_up(entries * TMK_LUT_ROW_WIDTH * sizeof(double)));
-    if (!l->rows || !l->rows64) {
-        free(l->rows);
-        free(l->rows64);
+    l->rows_f32 = aligned_alloc(TMK_LUT_ALIGN, round_up(entries * TMK_LUT_ROW_WIDTH * sizeof(float)));
+    l->rows_f64 = aligned_alloc(TMK_LUT_ALIGN, round_up(entries * TMK_LUT_ROW_WIDTH * sizeof(double)));
+    if (!l->rows_f32 || !l->rows_f64) {
+        free(l->rows_f32);
+        free(l->rows_f64);
         free(l);
         return TMK_ERR_NOMEM;
     }
@@ -57,8 +57,8 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
     long double cur[4], next[4];
     weights_ld(m, 0.0L, cur);
     for (size_t i = 0; i < entries; i++) {
-        float *row = l->rows + i * TMK_LUT_ROW_WIDTH;
-        double *row64 = l->rows64 + i * TMK_LUT_ROW_WIDTH;
+        float *row = l->rows_f32 + i * TMK_LUT_ROW_WIDTH;
+        double *row64 = l->rows_f64 + i * TMK_LUT_ROW_WIDTH;
         if (i + 1 < entries) {
             weights_ld(m, (long double)(i + 1) / last, next);
         } else {
@@ -79,11 +79,15 @@ tmk_status tmk_lut_create(const tmk_basis *m, size_t entries, tmk_lut **lut)
 void tmk_lut_destroy(tmk_lut *lut)
 {
     if (!lut) return;
-    free(lut->rows);
-    free(lut->rows64);
+    free(lut->rows_f32);
+    free(lut->rows_f64);
     free(lut);
 }
 
 double tmk_lut_weight_error(const tmk_lut *lut) { return lut ? lut->weight_error : NAN; }
 
 size_t tmk_lut_entries(const tmk_lut *lut) { return lut ? lut->entries : 0; }
+
+const float *tmk_lut_rows_f32(const tmk_lut *lut) { return lut->rows_f32; }
+
+const double *tmk_lut_rows_f64(const tmk_lut *lut) { return lut->rows_f64; }

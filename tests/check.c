@@ -990,7 +990,7 @@ static void test_large(tmk_isa isa, const basis_case *bc, tt_rng *r, int spec)
 {
     cur_basis = bc->name;
     cur_test = "the large-n test";
-    /* Past TMK_STREAM_MIN_N (2^21 in src/internal.h), with an output one float off a 64-byte
+    /* Past TMK_STREAM_MIN_N (2^21 in kernels/kernel_abi.h), with an output one float off a 64-byte
      * boundary so the kernels must peel a head before their aligned non-temporal stores. */
     const size_t n = ((size_t)1 << 21) + 37, pat = 1024;
     case_t cs;

@@ -4,20 +4,28 @@
  * same body over vec_model.h -- one lane, every multiply-add through libm's correctly rounded
  * fmaf/fma -- and requires identical bits for every strategy, kind and element type. */
 #include "testutil.h"
+#include "testing.h"
 #include "vec_model.h"
 #define TMK_SUFFIX model
 #define TMK_BODY_NO_TABLE
-#include "../kernels/body.h"
+#include "body.h"
 
 enum { N = 1000, NP = 259 }; /* N >= TMK_SPECIALIZE_MIN_N: the kinds' kernels serve the calls */
 
 static int failures;
+/* The ISA under test claims to fuse (its kernel table's flag): then every result must equal the
+ * model's; an unfused ISA must differ from it somewhere (differences counted), or the model
+ * could not tell the two apart. */
+static int expect_same;
+static long differences;
 
 #define SAME_BITS(S, what, a, b, n)                                                            \
     do {                                                                                       \
         for (size_t i_ = 0; i_ < (n); i_++) {                                                  \
             const S x_ = (a)[i_], y_ = (b)[i_];                                                \
             if (!(memcmp(&x_, &y_, sizeof x_) == 0 || (x_ != x_ && y_ != y_))) {               \
+                differences++;                                                                 \
+                if (!expect_same) continue;                                                    \
                 printf("FAIL %s: %s sample %zu: isa %a model %a\n", isa_name, what, i_,        \
                        (double)x_, (double)y_);                                                \
                 failures++;                                                                    \
@@ -29,7 +37,7 @@ static int failures;
 static const char *isa_name;
 
 /* One element type: T_S, its suffix, its knots type and basis rounding, included twice. */
-#define FM_BODY(S, SFX, KNOTS, TO_S, ROWS)                                                           \
+#define FM_BODY(S, SFX, KNOTS, TO_S)                                                                 \
     static void run_##SFX(const tmk_basis *m, const char *bname, tt_rng *r)                    \
     {                                                                                          \
         static S t[N], k[2][4][N], out[2][N], ref[2][N], u[N], pts[2][NP], so[4 * 64 + 1];     \
@@ -62,7 +70,7 @@ static const char *isa_name;
         if (tmk_lut_create(m, 1000, &lut) == TMK_OK) {                                         \
             snprintf(what, sizeof what, #SFX " table %s", bname);                              \
             tmk_eval_lut_##SFX(lut, t, kn[0], out[0], N);                                      \
-            md->lut(lut->ROWS, lut->entries, t, k[0][0], k[0][1], k[0][2], k[0][3], ref[0], N);           \
+            md->lut(tmk_lut_rows_##SFX(lut), tmk_lut_entries(lut), t, k[0][0], k[0][1], k[0][2], k[0][3], ref[0], N);           \
             SAME_BITS(S, what, out[0], ref[0], N);                                             \
             tmk_lut_destroy(lut);                                                              \
         }                                                                                      \
@@ -83,8 +91,8 @@ static const char *isa_name;
         SAME_BITS(S, what, so, ref[0], nseg3 *P + 1);                                          \
     }
 
-FM_BODY(float, f32, tmk_knots_f32, tmk_basis_to_float, rows)
-FM_BODY(double, f64, tmk_knots_f64, tmk_basis_to_double, rows64)
+FM_BODY(float, f32, tmk_knots_f32, tmk_basis_round_f32)
+FM_BODY(double, f64, tmk_knots_f64, tmk_basis_round_f64)
 
 int main(int argc, char **argv)
 {
@@ -106,21 +114,35 @@ int main(int argc, char **argv)
     b[7] = tmk_basis_derivative(&b[3]);
     b[8] = tmk_basis_derivative(&b[7]);
     int ran = 0;
-    const tmk_isa fused[3] = {TMK_ISA_AVX2, TMK_ISA_AVX512, TMK_ISA_NEON};
-    for (int q = 0; q < 3; q++) {
-        if (!tmk_isa_available(fused[q])) continue;
-        isa_name = tmk_isa_name(fused[q]);
-        if (tmk_isa_select(fused[q]) != TMK_OK) failures++;
+    for (int q = 0; q < TMK_ISA_COUNT; q++) {
+        const tmk_isa isa = (tmk_isa)q;
+        if (!tmk_isa_available(isa)) continue;
+        isa_name = tmk_isa_name(isa);
+        /* tmk.h's fusedness groups: avx2, avx512 and neon fuse, scalar and sse2 do not. */
+        const int documented = isa == TMK_ISA_AVX2 || isa == TMK_ISA_AVX512 || isa == TMK_ISA_NEON;
+        const tmk_kernels *kt = tmk_kernels_for(isa);
+        if (!kt || kt->fused != documented) {
+            printf("FAIL %s: kernel table says fused = %d, tmk.h says %d\n", isa_name, kt ? kt->fused : -1,
+                   documented);
+            failures++;
+            continue;
+        }
+        expect_same = kt->fused;
+        differences = 0;
+        if (tmk_isa_select(isa) != TMK_OK) failures++;
         for (int i = 0; i < 9; i++) {
             run_f32(&b[i], names[i], &r);
             run_f64(&b[i], names[i], &r);
         }
-        printf("  %s: every strategy, kind and type equals the fmaf/fma model\n", isa_name);
-        ran++;
-    }
-    if (!ran) {
-        printf("no fused ISA available here\n");
-        return 77;
+        if (expect_same) {
+            printf("  %s (fused): every strategy, kind and type equals the fmaf/fma model\n", isa_name);
+            ran++;
+        } else if (differences == 0) {
+            printf("FAIL %s (not fused): every result equals the fused model\n", isa_name);
+            failures++;
+        } else {
+            printf("  %s (not fused): %ld results differ from the fused model\n", isa_name, differences);
+        }
     }
     printf("%s\n", failures ? "FAILED" : "ok");
     return failures ? 1 : 0;
