@@ -16,14 +16,14 @@ test_args = ['-DTMK_TEST_BUILT="' + test_built + '"']
 # A clean TMK_ISA for the tests that do not set it themselves.
 test_env = {'TMK_ISA': ''}
 
-check_exe = executable('check', 'check.c', c_args: test_args, dependencies: tmk_dep)
+check_exe = executable('check', 'check.c', c_args: test_args, dependencies: tmk_testing_dep)
 foreach isa : test_isas
   test('check-' + isa, check_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'check', priority: isa == 'scalar' ? 10 : 5)
 endforeach
 
 # The float64 entry points and whole splines (f32 and f64), per ISA like check.
-curves_exe = executable('curves', 'curves.c', dependencies: tmk_dep)
+curves_exe = executable('curves', 'curves.c', dependencies: tmk_testing_dep)
 foreach isa : test_isas
   test('curves-' + isa, curves_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curves', priority: isa == 'scalar' ? 10 : 5)
@@ -31,13 +31,13 @@ endforeach
 
 # The fused ISAs against the body run over libm's fmaf/fma (vec_model.h), bit for bit: on AArch64
 # neon is the only fused ISA, and nothing else would show that it really fuses.
-fused_model_exe = executable('fused_model', 'fused_model.c', dependencies: tmk_dep)
+fused_model_exe = executable('fused_model', 'fused_model.c', dependencies: tmk_testing_dep)
 test('fused_model', fused_model_exe, env: test_env)
 
-basis_exe = executable('basis', 'basis.c', dependencies: tmk_dep)
+basis_exe = executable('basis', 'basis.c', dependencies: tmk_testing_dep)
 test('basis', basis_exe, env: test_env)
 
-errors_exe = executable('errors', 'errors.c', dependencies: tmk_dep)
+errors_exe = executable('errors', 'errors.c', dependencies: tmk_testing_dep)
 test('errors', errors_exe, env: test_env)
 # docs/bad-inputs.md is errors' own case list (errors --table); this fails when they drift apart.
 test('bad-inputs-table', errors_exe, args: ['--check-table', meson.project_source_root() / 'docs' / 'bad-inputs.md'],
@@ -45,7 +45,7 @@ test('bad-inputs-table', errors_exe, args: ['--check-table', meson.project_sourc
 
 # TMK_ISA: each name (available or not here), junk, empty and unset; isa_env computes what must
 # happen from --expect and its own cpuid, and checks that TMK_ISA really has the value given.
-isa_env_exe = executable('isa_env', 'isa_env.c', c_args: test_args, dependencies: tmk_dep)
+isa_env_exe = executable('isa_env', 'isa_env.c', c_args: test_args, dependencies: tmk_testing_dep)
 env_cases = []
 foreach name : ['scalar', 'sse2', 'avx2', 'avx512', 'neon']
   env_cases += [[name, name, 'named:' + name, 'active']]
@@ -71,4 +71,8 @@ endforeach
 test('isa_env-unset', isa_env_exe, args: ['--unset', '--expect', 'best', '--built', test_built],
   suite: 'isa_env')
 
-executable('isa_probe', 'isa_probe.c', dependencies: tmk_dep)
+executable('isa_probe', 'isa_probe.c', dependencies: tmk_testing_dep)
+
+# contract.h, the one oracle every checking program uses, can fail: just past the bound is rejected.
+contract_test_exe = executable('contract_test', 'contract_test.c', dependencies: tmk_testing_dep)
+test('contract', contract_test_exe, env: test_env)

@@ -1,0 +1,212 @@
+/* contract.h -- tmk.h's accuracy contract, written once: for every path, the exact value, where the bound applies, and the bound. */
+/*
+ * Every program that checks results (tests, tests/embed, fuzz, the bench accuracy report) asks
+ * this header, so no other file restates a bound. Compiles as C11 and as C++17; only tmk.h and
+ * the C library. Everything is long double: for float inputs its 64-bit significand makes the
+ * exact value's own rounding (a few dozen roundings at 2^-64 of the sum of magnitudes) far
+ * smaller than any bound; for double it needs x86's 80-bit long double or better, which
+ * tc_ld_resolves() checks at run time (valgrind computes long double in 64 bits).
+ *
+ * The contract (tmk.h, "Accuracy contract"), with S = sum_j |k_j| sum_r |t|^(3-r) |M_rj|,
+ * K = sum_j |k_j|, A = sum_j |k_j| sum_r |M_rj| and U = tiny (1 + |t|)^3 (1 + K + A):
+ *   direct, batched, reference, spline eval:  |out - exact| <= eps S + U
+ *   table (t in [0,1], E = tmk_lut_weight_error):  |out - exact| <= E K + eps_table A + U
+ *   spline sample at t = j/per_segment:  the segment bound at t + eps_sample A, against the exact
+ *     value at the real t
+ * eps, eps_table, eps_sample, tiny: 2^-20, 2^-19, 2^-21, 2^-140 (f32); 2^-49, 2^-48, 2^-50,
+ * 2^-1060 (f64). Where it applies: finite inputs, |k_j| and every term max(1,|t|)^(3-r) |M_rj|
+ * max(1,|k_j|) below big = FLT_MAX/64 (DBL_MAX/64); f32 nonzero |M_rj| in [2^-100, 2^100], f64
+ * |M_rj| below big; the reference also |t|^3 < big; the table t in [0,1] and max(1,|k_j|)
+ * sum_r |M_rj| < big. NaN in t, or in a knot whose column of M is not all zero, gives NaN on every
+ * path, in or out of that domain.
+ */
+#ifndef TMK_TESTS_CONTRACT_H
+#define TMK_TESTS_CONTRACT_H
+
+#include <float.h>
+#include <math.h>
+#include <stddef.h>
+#include "tmk.h"
+
+#ifdef __cplusplus
+#define TC_INLINE inline
+#else
+#define TC_INLINE static inline
+#endif
+
+typedef enum tc_prec { TC_F32 = 0, TC_F64 = 1 } tc_prec;
+
+/* The paths that have a contract. Batched and spline eval share direct's; they are named so that
+ * a caller says what it checks. */
+typedef enum tc_path {
+    TC_DIRECT = 0,
+    TC_BATCHED,
+    TC_REFERENCE,
+    TC_TABLE,
+    TC_SPLINE_EVAL,
+    TC_SPLINE_SAMPLE,
+    TC_NPATHS
+} tc_path;
+
+/* The constants of one precision. */
+typedef struct tc_consts {
+    long double eps, eps_table, eps_sample, tiny, big, m_lo, m_hi;
+} tc_consts;
+
+TC_INLINE tc_consts tc_consts_of(tc_prec p)
+{
+    tc_consts c;
+    if (p == TC_F32) {
+        c.eps = 0x1p-20L, c.eps_table = 0x1p-19L, c.eps_sample = 0x1p-21L, c.tiny = 0x1p-140L;
+        c.big = (long double)FLT_MAX / 64.0L, c.m_lo = 0x1p-100L, c.m_hi = 0x1p100L;
+    } else {
+        c.eps = 0x1p-49L, c.eps_table = 0x1p-48L, c.eps_sample = 0x1p-50L, c.tiny = 0x1p-1060L;
+        c.big = (long double)DBL_MAX / 64.0L, c.m_lo = 0.0L, c.m_hi = (long double)DBL_MAX / 64.0L;
+    }
+    return c;
+}
+
+/* The domain's conditions, as bits, so that a caller exploring past tmk.h (the fuzzer's
+ * TMK_FUZZ_LITERAL) can drop one and see why tmk.h states it:
+ *   W  the terms bounded with max(1,|k_j|), not |k_j| (a weight past the range overflows however
+ *      small its knot);
+ *   C  every |k_j| and |M_rj| |k_j| below big at any t (coefficient-form kinds and sampling
+ *      combine the knots first);
+ *   R  the reference's |t|^3 < big (it forms t^3 first);
+ *   M  (f64) every |M_rj| below big (Horner's M_0j t + M_1j). */
+enum { TC_COND_W = 1, TC_COND_C = 2, TC_COND_R = 4, TC_COND_M = 8 };
+
+/* What one sample must give. applies: the inputs are in the contract's domain, so
+ * |out - exact| <= bound + slack is required; nan: out must be NaN (whatever applies says).
+ * slack covers the long double arithmetic of exact and bound themselves. */
+typedef struct tc_expect {
+    long double exact, bound, slack;
+    int applies, nan;
+} tc_expect;
+
+/* The long double slack: a few dozen roundings at 2^-64 of the magnitudes involved. */
+#define TC_LD_SLACK 0x1p-56L
+
+/* 1 when long double resolves p's bounds here: 64-bit significands or more, really computed
+ * (valgrind's emulation rounds long double to double). */
+TC_INLINE int tc_ld_resolves(tc_prec p)
+{
+    if (p == TC_F32) return 1;
+    volatile long double one = 1.0L, tiny = 0x1p-60L;
+    return LDBL_MANT_DIG >= 64 && one + tiny != one;
+}
+
+/* One sample of a segment on any path: m the (double) basis, t and k[4] the inputs as given
+ * (converted exactly to long double), E the table's tmk_lut_weight_error (table path only),
+ * drop the TC_COND_ bits not to require. For TC_SPLINE_SAMPLE, t is the real t = j/per_segment
+ * (see tc_sample_t) and the exact value is taken there. */
+TC_INLINE tc_expect tc_point_ex(tc_prec prec, tc_path path, const tmk_basis *m, long double t,
+                                const long double k[4], double E, unsigned drop)
+{
+    const tc_consts c = tc_consts_of(prec);
+    const int table = path == TC_TABLE;
+    tc_expect x;
+    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = isnan(t) != 0;
+    const long double pw[4] = {t * t * t, t * t, t, 1.0L};
+    const long double at = fabsl(t), mt = at > 1.0L ? at : 1.0L;
+    const long double pm[4] = {mt * mt * mt, mt * mt, mt, 1.0L};
+    long double v = 0.0L, S = 0.0L, K = 0.0L, A = 0.0L;
+    int finite = isfinite(t) != 0;
+    for (int j = 0; j < 4; j++) {
+        const long double ak = fabsl(k[j]), mk = ak > 1.0L ? ak : 1.0L;
+        int col_nonzero = 0;
+        finite &= isfinite(k[j]) != 0;
+        if (!(drop & TC_COND_C) && !(ak < c.big)) x.applies = 0;
+        long double w = 0.0L, aw = 0.0L, am = 0.0L;
+        for (int r = 0; r < 4; r++) {
+            const long double M = (long double)m->m[r][j], aM = fabsl(M);
+            if (M != 0.0L || M != M) col_nonzero = 1; /* NaN counts as nonzero */
+            finite &= isfinite(M) != 0;
+            w += pw[r] * M;
+            aw += fabsl(pw[r]) * aM;
+            am += aM;
+            if (!table) {
+                if (!(fabsl(pw[r]) * aM * ak < c.big)) x.applies = 0;
+                if (!(drop & TC_COND_W) && !(pm[r] * aM * mk < c.big)) x.applies = 0;
+                if (!(drop & TC_COND_C) && !(aM * ak < c.big)) x.applies = 0;
+                if (aM != 0.0L && !(aM >= c.m_lo && aM <= c.m_hi)) x.applies = 0;
+            }
+            if (prec == TC_F64 && !(drop & TC_COND_M) && !(aM < c.big)) x.applies = 0;
+        }
+        if (isnan(k[j]) && col_nonzero) x.nan = 1;
+        if (table && !(ak * am < c.big)) x.applies = 0;
+        if (table && !(drop & TC_COND_W) && !(mk * am < c.big)) x.applies = 0;
+        v += w * k[j];
+        S += aw * ak;
+        K += ak;
+        A += am * ak;
+    }
+    if (!finite) x.applies = 0;
+    if (table && !(t >= 0.0L && t <= 1.0L)) x.applies = 0;
+    if (path == TC_REFERENCE && !(drop & TC_COND_R) && !(fabsl(pw[0]) < c.big)) x.applies = 0;
+    const long double t1 = 1.0L + at;
+    const long double U = c.tiny * t1 * t1 * t1 * (1.0L + K + A);
+    x.exact = v;
+    if (table)
+        x.bound = (long double)E * K + c.eps_table * A + U;
+    else if (path == TC_SPLINE_SAMPLE)
+        x.bound = c.eps * S + c.eps_sample * A + U;
+    else
+        x.bound = c.eps * S + U;
+    x.slack = TC_LD_SLACK * (S + K + A);
+    return x;
+}
+
+TC_INLINE tc_expect tc_point(tc_prec prec, tc_path path, const tmk_basis *m, long double t,
+                             const long double k[4], double E)
+{
+    return tc_point_ex(prec, path, m, t, k, E, 0u);
+}
+
+/* The table clamps t to [0,1] before it interpolates (NaN stays NaN); its contract is stated at
+ * the clamped t. */
+TC_INLINE long double tc_table_t(long double t)
+{
+    return t < 0.0L ? 0.0L : t > 1.0L ? 1.0L : t;
+}
+
+/* Splines: u clamped to [0, nseg], s = min(floor(u), nseg - 1), t = u - s (exact in long double
+ * for float and double u). NaN u gives s = 0 and t NaN (the point must be NaN, never out of
+ * bounds). Returns s. */
+TC_INLINE size_t tc_spline_segment(size_t nseg, long double u, long double *t)
+{
+    if (u != u) {
+        *t = u;
+        return 0;
+    }
+    const long double uc = u < 0.0L ? 0.0L : u > (long double)nseg ? (long double)nseg : u;
+    long double s = floorl(uc);
+    if (s > (long double)(nseg - 1)) s = (long double)(nseg - 1);
+    *t = uc - s;
+    return (size_t)s;
+}
+
+/* Sampling: output s*per_segment + j is segment s at the real t = j/per_segment. */
+TC_INLINE long double tc_sample_t(size_t j, size_t per_segment)
+{
+    return (long double)j / (long double)per_segment;
+}
+
+/* The verdict for one output: 1 when got meets x (NaN where NaN is due; within the bound where the
+ * contract applies; anything finite or not elsewhere). */
+TC_INLINE int tc_ok(long double got, const tc_expect *x)
+{
+    if (x->nan) return got != got;
+    if (!x->applies) return 1;
+    return fabsl(got - x->exact) <= x->bound + x->slack;
+}
+
+/* |got - exact| / bound, for reporting how close a path comes (0 when the bound is 0 and got is
+ * exact). */
+TC_INLINE long double tc_ratio(long double got, const tc_expect *x)
+{
+    const long double e = fabsl(got - x->exact);
+    return x->bound > 0.0L ? e / x->bound : (e == 0.0L ? 0.0L : INFINITY);
+}
+
+#endif /* TMK_TESTS_CONTRACT_H */
