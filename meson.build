@@ -80,7 +80,8 @@ ref_lib = static_library('tmk_reference', 'src/reference.c',
   include_directories: kernels_inc,
   gnu_symbol_visibility: 'hidden')
 
-tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/dispatch.c', 'src/kind.c', 'src/lut.c')
+tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/curve.c', 'src/curve_arclen.c', 'src/dispatch.c', 'src/kind.c',
+  'src/lut.c')
 
 tmk_lib = both_libraries('tmk', tmk_src,
   objects: kernel_objects + ref_lib.extract_all_objects(recursive: false),

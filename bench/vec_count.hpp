@@ -83,6 +83,15 @@ static inline void vf_fetch4(const float *base, const size_t off[1], vf k[4])
     }
 }
 
+// Quads of the curve kernel (four coordinates of a point): one counted operation a quad op.
+struct qf { Counted v[4]; };
+static inline qf qf_loadu(const float *p) { count_tally.load++; qf r; for (int i = 0; i < 4; i++) r.v[i] = Counted(p[i]); return r; }
+static inline void qf_storeu(float *p, qf a) { count_tally.store++; for (int i = 0; i < 4; i++) p[i] = a.v[i].v; }
+static inline void qf_store_n(float *p, qf a, size_t n) { count_tally.store++; for (size_t i = 0; i < n; i++) p[i] = a.v[i].v; }
+static inline qf qf_set1(float x) { count_tally.bcast++; qf r; for (int i = 0; i < 4; i++) r.v[i] = Counted(x); return r; }
+static inline qf qf_mul(qf a, qf b) { count_tally.mul++; qf r; for (int i = 0; i < 4; i++) r.v[i] = Counted(a.v[i].v * b.v[i].v); return r; }
+static inline qf qf_fma(qf a, qf b, qf c) { count_tally.fma++; qf r; for (int i = 0; i < 4; i++) r.v[i] = Counted(a.v[i].v * b.v[i].v + c.v[i].v); return r; }
+
 // The same tally for code written with ordinary operators (the reference's literal expression,
 // glm's formula): CountedArith adds the operators that Counted withholds.
 struct CountedArith : Counted {

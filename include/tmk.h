@@ -85,7 +85,8 @@ typedef enum tmk_status {
     TMK_ERR_OVERLAP = 3,     /* an output partially overlaps an input or another output */
     TMK_ERR_UNSUPPORTED = 4, /* ISA not built in, not supported by this CPU, or unknown */
     TMK_ERR_NOMEM = 5,
-    TMK_ERR_DOMAIN = 6       /* a basis entry is NaN or infinite where a finite one is required */
+    TMK_ERR_DOMAIN = 6,      /* a basis entry is NaN or infinite where a finite one is required */
+    TMK_ERR_INVALID = 7      /* an argument is outside its documented set of values */
 } tmk_status;
 
 /* A short English description of status; never NULL, also for unknown values. */
@@ -249,6 +250,121 @@ TMK_API tmk_status tmk_eval_lut_f32(const tmk_lut *lut, const float *t, tmk_knot
 /* The same from the table's double rows (stored beside the float rows; E bounds both). */
 TMK_API tmk_status tmk_eval_lut_f64(const tmk_lut *lut, const double *t, tmk_knots_f64 knots,
                                     double *out, size_t n);
+
+/* ---- Curves ------------------------------------------------------------------------------------ */
+/* A curve object holds a whole curve as users hold it: points interleaved (x0 y0 z0 x1 ...) or in
+ * an array of structs, open, through its end points or closed, Catmull-Rom with uniform,
+ * centripetal or chordal parameterisation, B-spline, Bezier chain, Hermite or any basis. create
+ * computes every segment's power-basis coefficients once, in double (kept in float and in
+ * double), so evaluation is Horner on four coefficients a coordinate: value, and the first and
+ * second derivatives d/du for 2 and 2 more multiply-adds, in one pass, interleaved out. */
+typedef struct tmk_curve tmk_curve;   /* immutable after create; safe to share between threads */
+typedef enum tmk_curve_kind {
+    TMK_CURVE_CATMULL_ROM = 0, /* interpolating; spec.alpha picks the parameterisation */
+    TMK_CURVE_BSPLINE,         /* cubic B-spline (approximating) */
+    TMK_CURVE_BEZIER,          /* cubic Bezier chain */
+    TMK_CURVE_HERMITE,         /* points alternate value and tangent: p0 m0 p1 m1 ... */
+    TMK_CURVE_BASIS            /* spec.basis with spec.step */
+} tmk_curve_kind;
+typedef enum tmk_curve_ends {
+    TMK_ENDS_OPEN = 0,  /* no points added */
+    TMK_ENDS_THROUGH,   /* the curve starts at the first point and ends at the last (see below) */
+    TMK_ENDS_CLOSED     /* periodic: point indices wrap modulo N */
+} tmk_curve_ends;
+#define TMK_CURVE_MAX_DIM 16
+#define TMK_CURVE_ARC_LENGTH 1u   /* spec.flags: also build the arc-length tables */
+typedef struct tmk_curve_spec {
+    tmk_curve_kind kind;
+    tmk_curve_ends ends;
+    double alpha;            /* Catmull-Rom only (not read otherwise): 0 uniform, 0.5 centripetal,
+                                1 chordal; any value in [0, 1] */
+    const tmk_basis *basis;  /* TMK_CURVE_BASIS only (not read otherwise) */
+    size_t step;             /* TMK_CURVE_BASIS only */
+    size_t dim;              /* coordinates a point: 1 .. TMK_CURVE_MAX_DIM */
+    unsigned flags;          /* 0 or TMK_CURVE_ARC_LENGTH */
+} tmk_curve_spec;
+
+/*
+ * Segments, for N = npoints points p_0 .. p_{N-1} (indices modulo N for CLOSED); a count that does
+ * not fit its kind's rule is TMK_ERR_SIZE, as is nseg >= 2^31:
+ *   Catmull-Rom  OPEN: nseg = N-3 (N >= 4), segment s from p_{s+1} to p_{s+2}, neighbours p_s and
+ *                p_{s+3}. THROUGH: nseg = N-1 (N >= 2), with reflected end points p_{-1} = 2p_0 - p_1
+ *                and p_N = 2p_{N-1} - p_{N-2}; segment s from p_s to p_{s+1}. CLOSED: nseg = N
+ *                (N >= 3), segment s from p_s to p_{s+1}, neighbours p_{s-1}, p_{s+2}; u = 0 at p_0.
+ *   B-spline     OPEN: uniform, nseg = N-3 (N >= 4), segment s on p_s .. p_{s+3}. THROUGH: clamped
+ *                (open-uniform knots 0,0,0,0,1,...,N-3,N-3,N-3,N-3), nseg = N-3 (N >= 4): passes
+ *                through p_0 and p_{N-1} with d/du = 3(p_1 - p_0) and 3(p_{N-1} - p_{N-2}) there;
+ *                N = 4 is the Bezier curve. CLOSED: uniform, nseg = N (N >= 3), segment s on
+ *                p_{s-1} .. p_{s+2}.
+ *   Bezier       OPEN: nseg = (N-1)/3 (N = 1 mod 3, N >= 4), segment s on p_{3s} .. p_{3s+3}.
+ *                CLOSED: nseg = N/3 (N = 0 mod 3, N >= 3), the last segment's fourth point is p_0.
+ *                THROUGH: TMK_ERR_INVALID.
+ *   Hermite      OPEN: N even, N >= 4, nseg = N/2 - 1; segment s is the Hermite cubic from p_{2s} to
+ *                p_{2s+2} with tangents (per unit u) p_{2s+1} and p_{2s+3}. CLOSED: N even, N >= 4,
+ *                nseg = N/2, indices modulo N. THROUGH: TMK_ERR_INVALID.
+ *   basis        OPEN: nseg = (N-4)/step + 1 as tmk_spline_eval (step >= 1, N >= 4, N-4 a multiple
+ *                of step), segment s on p_{s*step + j}, j = 0..3. CLOSED: N >= 4, N a multiple of
+ *                step, nseg = N/step, indices modulo N. THROUGH: TMK_ERR_INVALID.
+ * Catmull-Rom with alpha, on the segment from P1 to P2 with neighbours P0, P3 (after the rules
+ * above): D_i = |P_{i+1} - P_i|^alpha, |.| the Euclidean norm over the dim coordinates (D_i = 1 for
+ * alpha = 0, also for coincident points), per-unit-knot tangents
+ *     m1 = (P1-P0)/D0 - (P2-P0)/(D0+D1) + (P2-P1)/D1,  m2 = (P2-P1)/D1 - (P3-P1)/(D1+D2) + (P3-P2)/D2,
+ * and the segment is the cubic Hermite from P1 to P2 with tangents D1*m1 and D1*m2 over tau in
+ * [0, 1] (the Barry-Goldman pyramid on the knots 0, D0, D0+D1, D0+D1+D2, mapped linearly onto
+ * tau). alpha = 0 is tmk_basis_catmull_rom on P0..P3 (in exact arithmetic; the coefficients are
+ * computed as m1 = (P1-P0) D1/(D0(D0+D1)) + (P2-P1) D0/(D1(D0+D1)), the same tangent without its
+ * cancellation, and likewise m2). With alpha > 0, a D_i that a segment uses being 0 (coincident
+ * consecutive points) is TMK_ERR_INVALID at create.
+ *
+ * Accuracy. With a_r the exact power-basis coefficients of a segment (value = sum_r a_r tau^r, in
+ * real arithmetic from the given points) and tau in [0, 1], the built-in kinds (coefficients
+ * formed from point differences, in double) give
+ *     f32: |err| <= 2^-19 sum_r |a_r| (value), 2^-19 sum_r r |a_r| (d/du),
+ *          2^-19 sum_r r(r-1) |a_r| (d2/du2);   f64: the same with 2^-44,
+ * and the basis kind tmk.h's segment form at tau in [0, 1]: 2^-19 sum_j |k_j| sum_r |M_rj| (f32),
+ * 2^-47 (f64), with tmk_basis_derivative's bases for the derivatives, k_j the segment's points.
+ * Conditions: |P_{i+1} - P_i|^2 and D_i stay normal and finite, as do the coefficients (and, for
+ * the basis kind, the terms of the segment contract above). Either precision evaluates a curve
+ * made by either create; f32 evaluation of an f64 curve rounds its coefficients to float first
+ * (the bound above holds against the f64 points' exact coefficients). Results agree bit for bit
+ * within each fusedness group of ISAs (scalar = sse2, avx2 = avx512 = neon), whatever the dim.
+ */
+
+/* N = npoints points; coordinate d of point i is points[i*stride + d], stride >= dim (interleaved
+ * xyz: stride = dim = 3; a point struct with padding: its size in elements). Only those elements
+ * (d < dim) are read. The points are copied: the caller may free them after the call.
+ * Checks, in this order: NULL spec, points or curve -> TMK_ERR_NULL; kind or ends outside the
+ * enums -> TMK_ERR_INVALID; (basis kind) NULL spec->basis -> TMK_ERR_NULL; dim outside 1..16,
+ * stride < dim, flags other than 0 or TMK_CURVE_ARC_LENGTH, (Catmull-Rom) alpha NaN or outside
+ * [0, 1], THROUGH for Bezier/Hermite/basis -> TMK_ERR_INVALID; the point count, step == 0,
+ * nseg >= 2^31, (N-1)*stride + dim overflowing -> TMK_ERR_SIZE; a non-finite point coordinate or
+ * basis entry -> TMK_ERR_DOMAIN; coincident points with alpha > 0 -> TMK_ERR_INVALID; then
+ * TMK_ERR_NOMEM. *curve = NULL on failure (when curve is not NULL). create allocates one block
+ * (two with TMK_CURVE_ARC_LENGTH), freed by destroy. */
+TMK_API tmk_status tmk_curve_create_f32(const tmk_curve_spec *spec, const float *points,
+                                        size_t npoints, size_t stride, tmk_curve **curve);
+TMK_API tmk_status tmk_curve_create_f64(const tmk_curve_spec *spec, const double *points,
+                                        size_t npoints, size_t stride, tmk_curve **curve);
+TMK_API void tmk_curve_destroy(tmk_curve *curve);              /* NULL is fine */
+TMK_API size_t tmk_curve_segments(const tmk_curve *curve);      /* nseg; 0 for NULL */
+TMK_API size_t tmk_curve_dim(const tmk_curve *curve);           /* 0 for NULL */
+/* Values and derivatives d/du of orders 0..nderiv (nderiv 0, 1 or 2) at n parameters u:
+ * out[o] (an array of nderiv + 1 pointers) receives order o, point i's coordinate d at
+ * out[o][i*out_stride + d], out_stride >= dim; only those elements (d < dim) are written, so
+ * several orders may interleave in one array of structs (out[1] = out[0] + 3, out_stride 6).
+ * u is clamped to [0, nseg]; s = min(floor(u), nseg - 1), tau = u - s; NaN u gives NaN in every
+ * coordinate of every order of that point and never indexes outside the curve. Either precision
+ * evaluates a curve made by either create (it keeps its coefficients in float and double).
+ * Checks, in this order: n == 0 -> TMK_OK whatever else; NULL curve, u or out -> TMK_ERR_NULL;
+ * nderiv outside 0..2 or out_stride < dim -> TMK_ERR_INVALID; NULL out[o] for o <= nderiv ->
+ * TMK_ERR_NULL; (n-1)*out_stride + dim overflowing -> TMK_ERR_SIZE; an output element overlapping
+ * u or another output element -> TMK_ERR_OVERLAP (no in-place for curves); TMK_ERR_UNSUPPORTED as
+ * the other dispatched calls. A refused call writes nothing. Evaluation never allocates, locks or
+ * prints. */
+TMK_API tmk_status tmk_curve_eval_f32(const tmk_curve *curve, const float *u, size_t n,
+                                      int nderiv, float *const *out, size_t out_stride);
+TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, size_t n,
+                                      int nderiv, double *const *out, size_t out_stride);
 
 /* ---- Instruction sets -------------------------------------------------------------------------- */
 

@@ -300,6 +300,8 @@ static TMK_SAMPLE_SIG(T_FN(sample), T_S)
     T_O(store_partial)(out + nseg * per_segment, T_FN(horner)(c, T_O(set1)(1)), 1);
 }
 
+#include "body_curve.h"
+
 /* This element type's part of the kernel table, kinds in tmk_kind order (TMK_KIND_LIST). */
 #define T_DIRECT_(E, k, s) T_FN(direct_##k),
 #define T_BATCHED_(E, k, s) T_FN(batched_##k),
@@ -307,7 +309,7 @@ static TMK_SAMPLE_SIG(T_FN(sample), T_S)
 #define T_SPLINE_BATCHED_(E, k, s) T_FN(spline_batched_##k),
 static const T_CAT3(kernels, T_SFX, part) T_FN(part) = {
     {TMK_KIND_LIST(T_DIRECT_)}, {TMK_KIND_LIST(T_BATCHED_)}, T_FN(lut),
-    {TMK_KIND_LIST(T_SPLINE_)}, {TMK_KIND_LIST(T_SPLINE_BATCHED_)}, T_FN(sample),
+    {TMK_KIND_LIST(T_SPLINE_)}, {TMK_KIND_LIST(T_SPLINE_BATCHED_)}, T_FN(sample), T_FN(curve),
 };
 #undef T_DIRECT_
 #undef T_BATCHED_

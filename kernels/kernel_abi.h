@@ -53,6 +53,17 @@ extern "C" {
     void name(const S *TMK_RESTRICT mf, size_t step, const S *points, size_t nseg,             \
               size_t per_segment, S *out)
 
+/* Curves (src/curve.c): a segment's power-basis coefficients a3, a2, a1, a0 (value = ((a3 tau +
+ * a2) tau + a1) tau + a0), each row TMK_CURVE_PAD(dim) elements (coordinates d < dim, the rest
+ * zero), the four rows of segment s at coeffs + 4 * TMK_CURVE_PAD(dim) * s. One coordinate packs
+ * its four in a row of one (so that one load fetches a segment); more pack into quads, so that one
+ * point is a few four-wide vectors. The layout outlives ISA selection, like the table's. out[o]
+ * receives order o (0..nderiv) of point i at out[o] + i * out_stride (elements d < dim only). */
+#define TMK_CURVE_PAD(dim) ((dim) == 1 ? (size_t)1 : ((size_t)(dim) + 3) / 4 * 4)
+#define TMK_CURVE_SIG(name, S)                                                                  \
+    void name(const S *TMK_RESTRICT coeffs, size_t dim, S nseg_down, S last_down, const S *u,    \
+              size_t n, int nderiv, S *const *out, size_t out_stride)
+
 /* Kernel kinds, listed once: X(ENUM, kernel, name) for each, in tmk_kind order (tmk.h spells the
  * public enum out; the assertions below keep the two in step). kernel names the kind's loops in
  * kernels/ (tmk_direct_<kernel>_f32_<isa>), name is tmk_kind_name's string. */
@@ -86,6 +97,7 @@ TMK_STATIC_ASSERT((int)TMK_KIND_POS_COUNT_ == (int)TMK_KIND_COUNT, "TMK_KIND_LIS
         TMK_SPLINE_SIG((*spline[TMK_NKINDS]), S);                                              \
         TMK_SPLINE_BATCHED_SIG((*spline_batched[TMK_NKINDS]), S);                              \
         TMK_SAMPLE_SIG((*sample), S);                                                          \
+        TMK_CURVE_SIG((*curve), S);                                                            \
     } name
 TMK_KERNEL_PART(float, tmk_knots_f32, tmk_kernels_f32_part);
 TMK_KERNEL_PART(double, tmk_knots_f64, tmk_kernels_f64_part);

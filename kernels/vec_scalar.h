@@ -84,4 +84,21 @@ static inline void vd_fetch4(const double *base, const size_t off[1], vd k[4])
     for (int j = 0; j < 4; j++) k[j] = base[off[0] + j];
 }
 
+/* Quads for the curve kernels (four coordinates of one point: qf float, qd double): plain arrays,
+ * the same separate multiply and add as vf_fma. */
+typedef struct qf { float v[4]; } qf;
+static inline qf qf_loadu(const float *p) { qf r; for (int i = 0; i < 4; i++) r.v[i] = p[i]; return r; }
+static inline void qf_storeu(float *p, qf a) { for (int i = 0; i < 4; i++) p[i] = a.v[i]; }
+static inline void qf_store_n(float *p, qf a, size_t n) { for (size_t i = 0; i < n; i++) p[i] = a.v[i]; }
+static inline qf qf_set1(float x) { qf r; for (int i = 0; i < 4; i++) r.v[i] = x; return r; }
+static inline qf qf_mul(qf a, qf b) { qf r; for (int i = 0; i < 4; i++) r.v[i] = a.v[i] * b.v[i]; return r; }
+static inline qf qf_fma(qf a, qf b, qf c) { qf r; for (int i = 0; i < 4; i++) r.v[i] = a.v[i] * b.v[i] + c.v[i]; return r; }
+typedef struct qd { double v[4]; } qd;
+static inline qd qd_loadu(const double *p) { qd r; for (int i = 0; i < 4; i++) r.v[i] = p[i]; return r; }
+static inline void qd_storeu(double *p, qd a) { for (int i = 0; i < 4; i++) p[i] = a.v[i]; }
+static inline void qd_store_n(double *p, qd a, size_t n) { for (size_t i = 0; i < n; i++) p[i] = a.v[i]; }
+static inline qd qd_set1(double x) { qd r; for (int i = 0; i < 4; i++) r.v[i] = x; return r; }
+static inline qd qd_mul(qd a, qd b) { qd r; for (int i = 0; i < 4; i++) r.v[i] = a.v[i] * b.v[i]; return r; }
+static inline qd qd_fma(qd a, qd b, qd c) { qd r; for (int i = 0; i < 4; i++) r.v[i] = a.v[i] * b.v[i] + c.v[i]; return r; }
+
 #endif

@@ -105,14 +105,6 @@ tmk_status T_API(eval_lut)(const tmk_lut *lut, const T_S *t, T_KNOTS knots, T_S 
     return TMK_OK;
 }
 
-/* nseg_down and last_down for the spline kernels: nseg and nseg - 1 rounded down to T_S. */
-static T_S T_K(round_down)(size_t x)
-{
-    T_S f = (T_S)x;
-    if ((double)f > (double)x) f = T_K(tmk_nextafter)(f, (T_S)0); /* x < 2^31: exact in double */
-    return f;
-}
-
 tmk_status T_API(spline_eval)(const tmk_basis *m, size_t step, const T_S *points, size_t npoints,
                               const T_S *u, T_S *out, size_t n)
 {
@@ -128,7 +120,7 @@ tmk_status T_API(spline_eval)(const tmk_basis *m, size_t step, const T_S *points
     T_S mf[16];
     const T_PART_TYPE *kp = T_K(ready)(m, mf);
     if (!kp) return TMK_ERR_UNSUPPORTED;
-    kp->spline[tmk_call_kind(m, n, 1)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u, out, n);
+    kp->spline[tmk_call_kind(m, n, 1)](mf, step, points, T_K(tmk_round_down)(nseg), T_K(tmk_round_down)(nseg - 1), u, out, n);
     return TMK_OK;
 }
 
@@ -155,7 +147,7 @@ tmk_status T_API(spline_eval_batched)(const tmk_basis *m, size_t step, const T_S
     T_S mf[16];
     const T_PART_TYPE *kp = T_K(ready)(m, mf);
     if (!kp) return TMK_ERR_UNSUPPORTED;
-    kp->spline_batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, step, points, T_K(round_down)(nseg), T_K(round_down)(nseg - 1), u,
+    kp->spline_batched[tmk_call_kind(m, work(n, nchannels), nchannels)](mf, step, points, T_K(tmk_round_down)(nseg), T_K(tmk_round_down)(nseg - 1), u,
                             out, nchannels, n);
     return TMK_OK;
 }

@@ -23,4 +23,14 @@ int tmk_cpu_supports(tmk_isa isa);
 #define TMK_SAMPLE_MAX_f32 ((size_t)1 << 24)
 #define TMK_SAMPLE_MAX_f64 ((size_t)1 << 53)
 
+/* nseg_down and last_down for the spline and curve kernels: x (< 2^31, so exact in double)
+ * rounded down to the element type, so that clamping a parameter never rounds up past a segment. */
+static inline float tmk_round_down_f32(size_t x)
+{
+    float f = (float)x;
+    if ((double)f > (double)x) f = nextafterf(f, 0.0f);
+    return f;
+}
+static inline double tmk_round_down_f64(size_t x) { return (double)x; }
+
 #endif /* TMK_INTERNAL_H */

@@ -49,4 +49,16 @@ typedef double vd;
 TMK_MODEL_OPS(vf, float, vf_, fmaf)
 TMK_MODEL_OPS(vd, double, vd_, fma)
 
+/* Quads of the curve kernels: four lanes of the same model. */
+#define TMK_MODEL_QUAD(Q, S, P, FMA)                                                             \
+    typedef struct Q { S v[4]; } Q;                                                              \
+    static inline Q P##loadu(const S *p) { Q r; for (int i = 0; i < 4; i++) r.v[i] = p[i]; return r; } \
+    static inline void P##storeu(S *p, Q a) { for (int i = 0; i < 4; i++) p[i] = a.v[i]; }      \
+    static inline void P##store_n(S *p, Q a, size_t n) { for (size_t i = 0; i < n; i++) p[i] = a.v[i]; } \
+    static inline Q P##set1(S x) { Q r; for (int i = 0; i < 4; i++) r.v[i] = x; return r; }    \
+    static inline Q P##mul(Q a, Q b) { Q r; for (int i = 0; i < 4; i++) r.v[i] = a.v[i] * b.v[i]; return r; } \
+    static inline Q P##fma(Q a, Q b, Q c) { Q r; for (int i = 0; i < 4; i++) r.v[i] = FMA(a.v[i], b.v[i], c.v[i]); return r; }
+TMK_MODEL_QUAD(qf, float, qf_, fmaf)
+TMK_MODEL_QUAD(qd, double, qd_, fma)
+
 #endif
