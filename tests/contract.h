@@ -45,6 +45,8 @@ typedef enum tc_path {
     TC_TABLE,
     TC_SPLINE_EVAL,
     TC_SPLINE_SAMPLE,
+    TC_CURVE,       /* tmk_curve_eval, built-in kinds: tc_curve */
+    TC_CURVE_BASIS, /* tmk_curve_eval, TMK_CURVE_BASIS: tc_curve_basis */
     TC_NPATHS
 } tc_path;
 
@@ -207,6 +209,70 @@ TC_INLINE long double tc_ratio(long double got, const tc_expect *x)
 {
     const long double e = fabsl(got - x->exact);
     return x->bound > 0.0L ? e / x->bound : (e == 0.0L ? 0.0L : INFINITY);
+}
+
+
+/* ---- Curves (tmk_curve_eval) ---------------------------------------------------------------- */
+/* A segment of a built-in kind at tau in [0, 1], order o (0 value, 1 d/du, 2 d2/du2), from the
+ * exact power-basis coefficients a[r] of tau^r (r = 0..3, computed by the caller from the points
+ * in long double): |err| <= eps_c sum_r r!/(r-o)! |a_r|, eps_c 2^-19 (f32) or 2^-44 (f64). NaN tau
+ * demands NaN. */
+TC_INLINE tc_expect tc_curve(tc_prec prec, int order, const long double a[4], long double tau)
+{
+    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-44L;
+    tc_expect x;
+    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
+    long double S = 0.0L, v = 0.0L, p = 1.0L;
+    for (int r = order; r < 4; r++) {
+        long double f = 1.0L; /* r! / (r - order)! */
+        for (int q = 0; q < order; q++) f *= (long double)(r - q);
+        if (!isfinite(a[r])) x.applies = 0;
+        v += f * a[r] * p;
+        S += f * fabsl(a[r]);
+        p *= tau;
+    }
+    if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
+    x.exact = v;
+    x.bound = eps * S;
+    x.slack = TC_LD_SLACK * S;
+    return x;
+}
+
+/* A segment of the basis kind (TMK_CURVE_BASIS) at tau in [0, 1], order o: tmk.h's segment form
+ * with the curve's constant, eps_b sum_j |k_j| sum_r |M^(o)_rj| where M^(o) is tmk_basis_derivative
+ * applied o times and k the segment's four points; eps_b 2^-19 (f32) or 2^-47 (f64). The exact
+ * value is the derivative basis's segment value at tau. */
+TC_INLINE tc_expect tc_curve_basis(tc_prec prec, int order, const tmk_basis *m, const long double k[4],
+                                   long double tau)
+{
+    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-47L;
+    long double M[4][4];
+    for (int r = 0; r < 4; r++)
+        for (int j = 0; j < 4; j++) M[r][j] = (long double)m->m[r][j];
+    for (int o = 0; o < order; o++) /* d/dt: row r of t^(3-r) moves down, times its power */
+        for (int j = 0; j < 4; j++) {
+            for (int r = 3; r >= 1; r--) M[r][j] = (long double)(4 - r) * M[r - 1][j];
+            M[0][j] = 0.0L;
+        }
+    tc_expect x;
+    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
+    const long double pw[4] = {tau * tau * tau, tau * tau, tau, 1.0L};
+    long double v = 0.0L, S = 0.0L;
+    for (int j = 0; j < 4; j++) {
+        long double w = 0.0L, am = 0.0L;
+        for (int r = 0; r < 4; r++) {
+            w += pw[r] * M[r][j];
+            am += fabsl(M[r][j]);
+        }
+        if (!isfinite(k[j])) x.applies = 0;
+        v += w * k[j];
+        S += fabsl(k[j]) * am;
+    }
+    if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
+    x.exact = v;
+    x.bound = eps * S;
+    x.slack = TC_LD_SLACK * S;
+    return x;
 }
 
 #endif /* TMK_TESTS_CONTRACT_H */

@@ -105,6 +105,36 @@ static void rules(const tmk_basis *m)
         tmk_lut_destroy(lut);                                                                           \
     }
 
+/* Curves: a Bezier curve (tc_curve, from its exact coefficients) and the same points as a basis
+ * curve (tc_curve_basis), every order at a few tau. */
+#define CT_CURVE(S, SFX, PREC)                                                                          \
+    static void curve_##SFX(tt_rng *r)                                                                  \
+    {                                                                                                   \
+        S p[4];                                                                                         \
+        for (int j = 0; j < 4; j++) p[j] = (S)(tt_unit(r) * 8 - 4);                                     \
+        const long double B[4] = {p[0], p[1], p[2], p[3]};                                              \
+        const long double a[4] = {B[0], 3 * (B[1] - B[0]), 3 * (B[0] - 2 * B[1] + B[2]),                \
+                                  B[3] - B[0] + 3 * (B[1] - B[2])};                                    \
+        const tmk_basis bz = tmk_basis_bezier();                                                       \
+        for (int kind = 0; kind < 2; kind++) {                                                          \
+            tmk_curve_spec sp = {kind ? TMK_CURVE_BASIS : TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, &bz, 1, 1, 0}; \
+            tmk_curve *c = NULL;                                                                        \
+            expect(tmk_curve_create_##SFX(&sp, p, 4, 1, &c) == TMK_OK, "curve created", PREC, TC_CURVE); \
+            if (!c) continue;                                                                           \
+            S u[5] = {0, (S)0.25, (S)0.5, (S)0.875, 1}, o0[5], o1[5], o2[5];                             \
+            S *outs[3] = {o0, o1, o2};                                                                  \
+            expect(tmk_curve_eval_##SFX(c, u, 5, 2, outs, 1) == TMK_OK, "curve evaluated", PREC, TC_CURVE); \
+            for (int i = 0; i < 5; i++)                                                                 \
+                for (int o = 0; o < 3; o++) {                                                           \
+                    const tc_expect x = kind ? tc_curve_basis(PREC, o, &bz, B, u[i]) : tc_curve(PREC, o, a, u[i]); \
+                    if (x.bound > 0) probe(PREC, kind ? TC_CURVE_BASIS : TC_CURVE, outs[o][i], &x);     \
+                }                                                                                       \
+            tmk_curve_destroy(c);                                                                       \
+        }                                                                                               \
+    }
+CT_CURVE(float, f32, TC_F32)
+CT_CURVE(double, f64, TC_F64)
+
 CT_BODY(float, f32, TC_F32)
 CT_BODY(double, f64, TC_F64)
 
@@ -123,6 +153,10 @@ int main(int argc, char **argv)
     for (int b = 0; b < 2; b++) {
         run_f32(&bases[b], &r);
         run_f64(&bases[b], &r);
+    }
+    for (int k = 0; k < 8; k++) {
+        curve_f32(&r);
+        curve_f64(&r);
     }
     for (int p = 0; p < TC_NPATHS; p++)
         for (int q = 0; q < 2; q++)
