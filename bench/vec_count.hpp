@@ -8,7 +8,7 @@
 // What the counting instantiations tally. One counter set for the process: the harness counts on
 // one thread, before any benchmark runs.
 struct CountTally {
-    long long mul = 0, addsub = 0, fma = 0, minmax = 0, cvt = 0, load = 0, store = 0, bcast = 0;
+    long long mul = 0, addsub = 0, fma = 0, minmax = 0, cvt = 0, load = 0, store = 0, bcast = 0, div = 0;
 };
 inline CountTally count_tally;
 
@@ -46,6 +46,7 @@ static inline vf vf_set1(float x) { count_tally.bcast++; return Counted(x); }
 static inline vf vf_add(vf a, vf b) { count_tally.addsub++; return Counted(a.v + b.v); }
 static inline vf vf_sub(vf a, vf b) { count_tally.addsub++; return Counted(a.v - b.v); }
 static inline vf vf_mul(vf a, vf b) { count_tally.mul++; return Counted(a.v * b.v); }
+static inline vf vf_div(vf a, vf b) { count_tally.div++; return Counted(a.v / b.v); }
 // The harness is built with -ffp-contract=off, so this rounds twice, exactly as vec_scalar.h does.
 static inline vf vf_fma(vf a, vf b, vf c) { count_tally.fma++; return Counted(a.v * b.v + c.v); }
 static inline vf vf_fnma(vf a, vf b, vf c) { count_tally.fma++; return Counted(c.v - a.v * b.v); }

@@ -366,6 +366,73 @@ TMK_API tmk_status tmk_curve_eval_f32(const tmk_curve *curve, const float *u, si
 TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, size_t n,
                                       int nderiv, double *const *out, size_t out_stride);
 
+/* ---- Arc length ---------------------------------------------------------------------------- */
+/*
+ * For curves created with spec.flags = TMK_CURVE_ARC_LENGTH (create then also builds the tables
+ * below; without the flag create costs what it did, the calls below return TMK_ERR_INVALID and
+ * tmk_curve_length NaN). L(u) is the arc length from u = 0: the integral over [0, u] of the
+ * Euclidean norm (over the dim coordinates) of d/du.
+ *
+ * Method. At create, from the double coefficients whatever the create's precision, each segment
+ * is split into dyadic pieces of tau; on each the speed |C'| is sampled at 21 Chebyshev-Lobatto
+ * points, and the arc length over the piece stored as a polynomial in the piece's variable
+ * (degree 21 for f64, from the interpolant through all 21 points; degree 7 for f32, from the one
+ * through every other point, truncated), with a polynomial of its inverse (degree 5 and 3). A
+ * piece is halved until the error estimate (f32: the difference to the 21-point interpolant,
+ * integrated; f64: the Chebyshev tail, extrapolated from its decay) is below a quarter of the
+ * bound, the polynomial's coefficients are small enough for its rounding, and the inverse is close
+ * enough everywhere on the piece that the Newton steps below converge to the bound. Where the
+ * speed's square root is not smooth (cusps, isolated zeros) pieces shrink there only, until a
+ * piece's whole length is within the bound. Piece lengths (21-point Clenshaw-Curtis) are summed
+ * with Neumaier's compensation into the prefix sums, so 10^6 segments lose nothing visible.
+ * Evaluation is a table look-up and a polynomial: length_at finds the piece in segment floor(u)
+ * and evaluates its polynomial at the exactly computed piece variable; u_at_length finds the
+ * piece from a uniform grid over the arc length (sorted and random s alike), evaluates the
+ * inverse polynomial and takes Newton steps on the arc-length polynomial (one for f32, two for
+ * f64), clamped to the piece. Evaluation allocates nothing and is thread-safe.
+ *
+ * Accuracy (against the exact arc length of the curve from the given points; length = the exact
+ * total length), under tmk_curve_eval's conditions:
+ *   tmk_curve_length:  relative error <= 1e-11.
+ *   length_at:         |s - L(u)| <= 2^-21 length + ulp(s) (f32), 2^-40 length (f64).
+ *   u_at_length:       |L(u) - s| <= 2^-18 length + ulp(u) v (f32), 2^-38 length + ulp(u) v (f64),
+ *                      v the larger one-sided speed |C'| over [u - ulp(u), u + ulp(u)] (the speed
+ *                      jumps at the joints of alpha > 0 curves): u is as good as its precision.
+ *   sample_by_length:  point i is the curve at a u that meets the u_at_length bound for its target
+ *                      length i * length / (nout - 1) (the first at u = 0, the last at u = nseg),
+ *                      within tmk_curve_eval's bound there.
+ * Degenerate curves the kinds accept (all points equal with alpha = 0, or a B-spline): length 0,
+ * any u may be returned, sampling repeats the point. Cusps and isolated zero speed are fine.
+ * Results agree bit for bit within each fusedness group of ISAs (scalar = sse2, avx2 = avx512 =
+ * neon), whatever the order or position of the samples.
+ *
+ * Cost (measured, see README): create with the flag adds ARCLEN-COST.
+ *
+ * Checks, in tmk_curve_eval's order: n == 0 (nout == 0) -> TMK_OK whatever else; NULL curve, u,
+ * s or out -> TMK_ERR_NULL; a curve without the flag -> TMK_ERR_INVALID; (sample_by_length)
+ * nderiv outside 0..2 or out_stride < dim -> TMK_ERR_INVALID, NULL out[o] -> TMK_ERR_NULL; sizes
+ * overflowing, and nout == 1 -> TMK_ERR_SIZE; s and u the same array exactly is allowed (in
+ * place), any other overlap (and, for sampling, between the orders' outputs) -> TMK_ERR_OVERLAP;
+ * TMK_ERR_UNSUPPORTED as the other dispatched calls. A refused call writes nothing. */
+/* Total arc length: the integral over u in [0, nseg] of the Euclidean norm (over the dim
+ * coordinates) of d/du; relative error <= 1e-11. NaN for NULL or a curve without the flag. */
+TMK_API double tmk_curve_length(const tmk_curve *curve);
+/* s[i] = arc length from u = 0 to u[i] (u clamped as tmk_curve_eval; NaN gives NaN). */
+TMK_API tmk_status tmk_curve_length_at_f32(const tmk_curve *curve, const float *u, float *s, size_t n);
+TMK_API tmk_status tmk_curve_length_at_f64(const tmk_curve *curve, const double *u, double *s, size_t n);
+/* The inverse: u[i] with length_at(u[i]) = s[i]; s clamped to [0, length], NaN gives NaN. Where
+ * the curve stands still over an interval of u, any u of that interval may be returned. */
+TMK_API tmk_status tmk_curve_u_at_length_f32(const tmk_curve *curve, const float *s, float *u, size_t n);
+TMK_API tmk_status tmk_curve_u_at_length_f64(const tmk_curve *curve, const double *s, double *u, size_t n);
+/* Constant-speed sampling: nout points at arc lengths i * length / (nout - 1), i = 0 .. nout-1,
+ * the first at u = 0 and the last at u = nseg exactly, values and derivatives d/du of orders
+ * 0..nderiv laid out as tmk_curve_eval's out. nout == 0: TMK_OK, nothing written; nout == 1:
+ * TMK_ERR_SIZE. */
+TMK_API tmk_status tmk_curve_sample_by_length_f32(const tmk_curve *curve, size_t nout, int nderiv,
+                                                  float *const *out, size_t out_stride);
+TMK_API tmk_status tmk_curve_sample_by_length_f64(const tmk_curve *curve, size_t nout, int nderiv,
+                                                  double *const *out, size_t out_stride);
+
 /* ---- Instruction sets -------------------------------------------------------------------------- */
 
 typedef enum tmk_isa { TMK_ISA_SCALAR = 0, TMK_ISA_SSE2, TMK_ISA_AVX2, TMK_ISA_AVX512, TMK_ISA_NEON, TMK_ISA_COUNT } tmk_isa;

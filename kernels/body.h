@@ -2,7 +2,8 @@
 /* The including file includes its vec_<isa>.h first, then defines TMK_SUFFIX (the ISA's lowercase
  * name). That header names its tmk_isa as VF_ISA and defines the float ops body_tmpl.h uses:
  *   vf, VF_LANES, vf_loadu, vf_storeu, vf_load_partial, vf_store_partial (n < VF_LANES lanes,
- *   never touching memory past them), vf_set1, vf_add, vf_sub, vf_mul, vf_fma (a*b + c) and
+ *   never touching memory past them), vf_set1, vf_add, vf_sub, vf_mul, vf_div (correctly rounded,
+ *   for the arc-length kernels), vf_fma (a*b + c) and
  *   vf_fnma (c - a*b), both fused exactly when VF_FUSED, vf_max_sel (a > b ? a : b, so b when
  *   either is NaN), vf_min_sel (a < b ? a : b), vf_lut_fetch (a table row a lane, transposed),
  *   vf_iota ({0, 1, 2, ...}), vf_trunc_offsets (off[i] = trunc(x_i) * step, returning trunc(x)),

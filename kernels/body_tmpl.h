@@ -301,6 +301,7 @@ static TMK_SAMPLE_SIG(T_FN(sample), T_S)
 }
 
 #include "body_curve.h"
+#include "body_arclen.h"
 
 /* This element type's part of the kernel table, kinds in tmk_kind order (TMK_KIND_LIST). */
 #define T_DIRECT_(E, k, s) T_FN(direct_##k),
@@ -310,6 +311,7 @@ static TMK_SAMPLE_SIG(T_FN(sample), T_S)
 static const T_CAT3(kernels, T_SFX, part) T_FN(part) = {
     {TMK_KIND_LIST(T_DIRECT_)}, {TMK_KIND_LIST(T_BATCHED_)}, T_FN(lut),
     {TMK_KIND_LIST(T_SPLINE_)}, {TMK_KIND_LIST(T_SPLINE_BATCHED_)}, T_FN(sample), T_FN(curve),
+    T_FN(arclen_at), T_FN(arclen_u), T_FN(arclen_sample),
 };
 #undef T_DIRECT_
 #undef T_BATCHED_

@@ -64,6 +64,48 @@ extern "C" {
     void name(const S *TMK_RESTRICT coeffs, size_t dim, S nseg_down, S last_down, const S *u,    \
               size_t n, int nderiv, S *const *out, size_t out_stride)
 
+/* Arc length (src/curve_arclen.c builds the tables at create, from the double coefficients). The
+ * curve is split into pieces, each a dyadic interval [a, a + h] of one segment's tau (h = 2^-k),
+ * pieces in u order. Piece p's row (TMK_ARCLEN_WIDTH elements, four-element chunks for vf_fetch4),
+ * with x = 2 (tau - a) / h - 1 in [-1, 1]:
+ *   [0] seg  [1] a  [2] cum = arc length from u = 0 to the piece's start  [3] 2/h
+ *   [TMK_ARCLEN_OFF_P ..] c_0 .. c_DP: L(seg + tau) - cum ~ c_0 + c_1 x + ... + c_DP x^DP
+ *   [TMK_ARCLEN_OFF_H] h/2  [+1] a + h/2  [+2] 2/P(1) (0 for a piece of length 0)
+ *   [TMK_ARCLEN_OFF_Q ..] q_0 .. q_DQ: x ~ q_0 + q_1 e + ... + q_DQ e^DQ, e = 2 (s - cum) / P(1) - 1
+ * first[s] is segment s's first piece (first[nseg] = npieces); length is the table's total; the
+ * grid starts the search for an arc length near its piece, whatever the order of the inputs. DP,
+ * DQ and the Newton steps after the inverse are per element type. */
+#define TMK_ARCLEN_DP_f32 7
+#define TMK_ARCLEN_DQ_f32 3
+#define TMK_ARCLEN_DP_f64 21
+#define TMK_ARCLEN_DQ_f64 5
+#define TMK_ARCLEN_NEWTON_f32 1
+#define TMK_ARCLEN_NEWTON_f64 2
+#define TMK_ARCLEN_OFF_P 4
+#define TMK_ARCLEN_OFF_H(dp) (5 + (dp))
+#define TMK_ARCLEN_OFF_Q(dp) (8 + (dp))
+#define TMK_ARCLEN_WIDTH(dp, dq) (((size_t)(9 + (dp) + (dq)) + 3) / 4 * 4)
+#define TMK_ARCLEN_TAB(S, name)                                                                 \
+    typedef struct name {                                                                      \
+        const S *rows;         /* npieces rows, then a sentinel row (a = cum = +inf) */        \
+        const uint32_t *first; /* nseg + 1 */                                                  \
+        const uint32_t *grid;  /* ngrid cells: the piece at arc length g * length / ngrid */   \
+        size_t npieces, ngrid;                                                                 \
+        S length, grid_scale;  /* grid_scale = ngrid / length (0 for length 0) */              \
+        S grid_last;           /* ngrid - 1 rounded down to S (ngrid <= 2^30) */               \
+        S nseg_down, last_down; /* nseg, nseg - 1 as TMK_CURVE_SIG takes them */               \
+    } name
+TMK_ARCLEN_TAB(float, tmk_arclen_f32);
+TMK_ARCLEN_TAB(double, tmk_arclen_f64);
+#define TMK_ARCLEN(sfx) TMK_XCAT(tmk_arclen_, sfx)
+/* s[i] = arc length at u[i]; u[i] from s[i]; and nout >= 2 samples at arc lengths i * length /
+ * (nout - 1) through the curve kernel (coeffs and dim as TMK_CURVE_SIG). s may equal u exactly. */
+#define TMK_ARCLEN_AT_SIG(name, S, TAB) void name(const TAB *TMK_RESTRICT tab, const S *u, S *s, size_t n)
+#define TMK_ARCLEN_U_SIG(name, S, TAB) void name(const TAB *TMK_RESTRICT tab, const S *s, S *u, size_t n)
+#define TMK_ARCLEN_SAMPLE_SIG(name, S, TAB)                                                    \
+    void name(const TAB *TMK_RESTRICT tab, const S *TMK_RESTRICT coeffs, size_t dim, size_t nout, \
+              int nderiv, S *const *out, size_t out_stride)
+
 /* Kernel kinds, listed once: X(ENUM, kernel, name) for each, in tmk_kind order (tmk.h spells the
  * public enum out; the assertions below keep the two in step). kernel names the kind's loops in
  * kernels/ (tmk_direct_<kernel>_f32_<isa>), name is tmk_kind_name's string. */
@@ -89,7 +131,7 @@ TMK_KIND_LIST(TMK_KIND_SAME_)
 TMK_STATIC_ASSERT((int)TMK_KIND_POS_COUNT_ == (int)TMK_KIND_COUNT, "TMK_KIND_LIST misses a tmk_kind");
 
 /* One element type's kernels; per-kind arrays are indexed by tmk_kind. */
-#define TMK_KERNEL_PART(S, KNOTS, name)                                                        \
+#define TMK_KERNEL_PART(S, KNOTS, TAB, name)                                                   \
     typedef struct name {                                                                      \
         TMK_DIRECT_SIG((*direct[TMK_NKINDS]), S);                                              \
         TMK_BATCHED_SIG((*batched[TMK_NKINDS]), S, KNOTS);                                     \
@@ -98,9 +140,12 @@ TMK_STATIC_ASSERT((int)TMK_KIND_POS_COUNT_ == (int)TMK_KIND_COUNT, "TMK_KIND_LIS
         TMK_SPLINE_BATCHED_SIG((*spline_batched[TMK_NKINDS]), S);                              \
         TMK_SAMPLE_SIG((*sample), S);                                                          \
         TMK_CURVE_SIG((*curve), S);                                                            \
+        TMK_ARCLEN_AT_SIG((*arclen_at), S, TAB);                                               \
+        TMK_ARCLEN_U_SIG((*arclen_u), S, TAB);                                                 \
+        TMK_ARCLEN_SAMPLE_SIG((*arclen_sample), S, TAB);                                       \
     } name
-TMK_KERNEL_PART(float, tmk_knots_f32, tmk_kernels_f32_part);
-TMK_KERNEL_PART(double, tmk_knots_f64, tmk_kernels_f64_part);
+TMK_KERNEL_PART(float, tmk_knots_f32, tmk_arclen_f32, tmk_kernels_f32_part);
+TMK_KERNEL_PART(double, tmk_knots_f64, tmk_arclen_f64, tmk_kernels_f64_part);
 
 /* One ISA's kernels. fused: its multiply-adds round once (avx2, avx512, neon) or twice (scalar,
  * sse2); the ISAs of one fusedness agree bit for bit (tmk.h), and the tests check this flag. */

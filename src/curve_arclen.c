@@ -1,4 +1,513 @@
-/* curve_arclen.c -- arc-length tables (placeholder during development). */
+/* curve_arclen.c -- arc-length tables, built at create by adaptive Clenshaw-Curtis on the speed, and the arc-length entry points. */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
 #include "curve.h"
-tmk_status tmk_curve_arclen_build(tmk_curve *curve) { (void)curve; return TMK_OK; }
-void tmk_curve_arclen_free(tmk_curve *curve) { (void)curve; }
+
+/*
+ * Method. Each segment's tau in [0, 1] is split into dyadic pieces [a, a + h], h = 2^-k, one tree
+ * for both tables. On a piece the speed v = |C'| (per coordinate from the double coefficients) is
+ * sampled at the 21 Chebyshev-Lobatto points; its Chebyshev interpolants through all of them
+ * ("fine", degree 20) and through every other one ("coarse", degree 10) give the arc length over
+ * the piece as polynomials in x = 2 (tau - a)/h - 1: degree 21 for the f64 table, 11 for f32 (the
+ * f32 bound is 2^19 times looser, and its evaluation the fast one). A piece is kept when, for
+ * both tables:
+ *   - the error estimate is within tol_l: f32, the coarse-fine difference, integrated (its
+ *     antiderivative's Chebyshev coefficients bound it), plus the fine's own; f64 (fine), the
+ *     fine coefficients' tail extrapolated from its geometric decay;
+ *   - sum |c_j| <= cabs (Horner's rounding stays well below the bound);
+ *   - the inverse x(e) of degree DQ, interpolated at DQ + 1 nodes (where x and the arc length are
+ *     known), is close enough to every node's x that the run time's Newton steps converge there
+ *     and end within tol_u / 4 (see inverse());
+ * else it is halved. A cheap look at the coarse coefficients alone rejects the pieces that are
+ * clearly too long before the other ten speeds are computed. Where the speed's square root is not
+ * smooth (cusps, isolated zeros), pieces shrink there only, until their whole length is below
+ * tol_l / 4: then P is linear and any x in the piece is within the bound. A depth limit and a
+ * per-segment budget bound the work on inputs outside tmk.h's conditions (such pieces are linear
+ * too). A piece's length is the fine interpolant's integral (Clenshaw-Curtis, 21 points), summed
+ * with Neumaier's compensation into the prefix sums. Tolerances are relative to a lower bound of
+ * the length (three chords a segment), as tmk.h's bounds are relative to the length.
+ */
+
+struct tmk_arclen {
+    double length;
+    size_t bytes;
+    float *rows32;
+    double *rows64;
+    tmk_arclen_f32 t32;
+    tmk_arclen_f64 t64;
+    uint32_t first[]; /* nseg + 1, then the grid: both tables have the same pieces */
+};
+
+enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 5 };
+enum { BUDGET = 1024, MAXDEPTH = 40 };
+#define PI 3.14159265358979323846
+#define W32 TMK_ARCLEN_WIDTH(TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32)
+#define W64 TMK_ARCLEN_WIDTH(TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64)
+_Static_assert(TMK_ARCLEN_DP_f64 == MV + 1 && TMK_ARCLEN_DP_f32 <= MC + 1,
+               "P's degree is one more than its speed interpolant's (f32: truncated)");
+_Static_assert(TMK_ARCLEN_DQ_f64 <= MAXDQ && TMK_ARCLEN_DQ_f32 <= MAXDQ, "MAXDQ");
+
+/* The two tables' shapes ([0] f32, [1] f64); qn: the nodes (of the NV) the inverse interpolates. */
+static const struct tshape {
+    int f32, dp, dq, newton, qn[MAXDQ + 1];
+} shape[2] = {
+    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32, {0, 6, 14, 20}},
+    {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64, {0, 4, 8, 12, 16, 20}},
+};
+
+typedef struct ctx {
+    size_t dim, seg, tries, n, cap; /* pieces so far and room for them */
+    float *r32;
+    double *r64;
+    int nomem;
+    double sum, comp; /* Neumaier: the length up to the next piece is sum + comp */
+    double tol_l[2], tol_u[2], cabs[2];
+    double e2[TMK_CURVE_MAX_DIM], e1[TMK_CURVE_MAX_DIM], e0[TMK_CURVE_MAX_DIM]; /* C' = (e2 t + e1) t + e0 */
+    double xn[NV];              /* the nodes in x: -cos(pi j / 20) */
+    double tev[NCP], tod[NCP];  /* the even and odd nodes in [0, 1], padded */
+    double dct_f[NV][NP];       /* by columns: coefficient k of node j's value at [j][k] */
+    double dct_c[NC][NCP];
+    double integ[NV][NP];       /* [k][j]: the integral over [-1, x_j] of T_k(-x) dx */
+    double mono[NV][NV];        /* T_k(-x) = sum_i mono[k][i] x^i */
+    double wint[NP];            /* 1 / (1 - k^2) for even k, else 0: half the integral of T_k */
+    double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
+} ctx;
+
+static double dmin(double a, double b) { return b < a ? b : a; }
+static double dmax(double a, double b) { return b > a ? b : a; }
+
+/* The speed at a + h t_j for the NCP nodes t (vectorisable: no loop-carried chain). */
+static void speeds(const ctx *cx, double a, double h, const double *restrict t, double *restrict v)
+{
+    double tt[NCP], q[NCP] = {0};
+    for (int j = 0; j < NCP; j++) tt[j] = a + h * t[j];
+    for (size_t d = 0; d < cx->dim; d++) {
+        const double e2 = cx->e2[d], e1 = cx->e1[d], e0 = cx->e0[d];
+        for (int j = 0; j < NCP; j++) {
+            const double g = (e2 * tt[j] + e1) * tt[j] + e0;
+            q[j] += g * g;
+        }
+    }
+    for (int j = 0; j < NCP; j++) v[j] = sqrt(q[j]);
+}
+
+/* out[0..rows) = M v for M stored by columns (ncol columns of rows entries): axpy over the rows,
+ * so the sums are independent rather than one latency chain each. */
+static void matvec(const double *restrict mt, const double *restrict v, int ncol, int rows,
+                   double *restrict out)
+{
+    for (int k = 0; k < rows; k++) out[k] = 0.0;
+    for (int j = 0; j < ncol; j++) {
+        const double vj = v[j], *col = mt + j * rows;
+        for (int k = 0; k < rows; k++) out[k] += col[k] * vj;
+    }
+}
+
+/* The integral over x in [-1, 1] of sum_{k<=M} c_k T_k, halved (the piece's length over h). */
+static double half_integral(const ctx *cx, const double *c, int M)
+{
+    double s = 0.0;
+    for (int k = 0; k <= M; k++) s += c[k] * cx->wint[k];
+    return s;
+}
+
+/* A bound of |integral over [-1, x] of sum_k d_k T_k| / 2 for x in [-1, 1]: the antiderivative's
+ * Chebyshev coefficients A_1 = d_0 - d_2 / 2, A_k = (d_{k-1} - d_{k+1}) / (2k), each term moving
+ * by at most 2 |A_k|. */
+static double cheb_integral_bound(const ctx *cx, const double *d, int M)
+{
+    double s = fabs(2.0 * d[0] - d[2]) * 0.5;
+    for (int k = 2; k <= M + 1; k++) s += fabs(d[k - 1] - (k + 1 <= M ? d[k + 1] : 0.0)) * 0.5 * cx->rk[k];
+    return s;
+}
+
+/* An error bound (in arc length) from coefficients ck whose last pair is E and the pair four
+ * before E2: the tail extrapolated with ratio r per index, integrated (about 2/M of it: an
+ * oscillation of degree M), with a margin of 2 or more; the rounding floor counts as converged. */
+static double tail_error(const double *ck, int M, double h, double *ratio)
+{
+    const double E = dmax(fabs(ck[M]), fabs(ck[M - 1])), E2 = dmax(fabs(ck[M - 4]), fabs(ck[M - 5]));
+    const double noise = 0x1p-46 * (fabs(ck[0]) + fabs(ck[1]));
+    const double r = E2 > 0.0 ? sqrt(sqrt(E / E2)) : 0.0;
+    *ratio = r;
+    if (E <= noise) return h * noise;
+    return r < 0.8 ? 0.5 * h * E * (r / (1.0 - r) + 0.05) : INFINITY;
+}
+
+static double round_to(int f32, double x) { return f32 ? (double)(float)x : x; }
+
+/* The arc length over the piece as c_0 + ... + c_{M+1} x^{M+1} from the speed's Chebyshev
+ * coefficients ck (k <= M): (h/2) times the antiderivative vanishing at x = -1, rounded as
+ * stored. Returns sum |c_j|. */
+static double arc_poly(const ctx *cx, int f32, const double *ck, int M, double h, double *c)
+{
+    double b[NV] = {0}, c0 = 0.0, sabs = 0.0;
+    for (int k = 0; k <= M; k++)
+        for (int i = k & 1; i <= k; i += 2) b[i] += ck[k] * cx->mono[k][i];
+    for (int i = 0; i <= M; i++) {
+        c[i + 1] = round_to(f32, 0.5 * h * b[i] * cx->rk[i + 1]);
+        c0 += (i & 1) ? -c[i + 1] : c[i + 1]; /* -P(-1) without c_0 */
+    }
+    c[0] = round_to(f32, c0);
+    for (int i = 0; i <= M + 1; i++) sabs += fabs(c[i]);
+    return sabs;
+}
+
+static double horner(const double *q, int n, double x)
+{
+    double v = q[n];
+    for (int i = n - 1; i >= 0; i--) v = v * x + q[i];
+    return v;
+}
+
+/* Newton's divided differences through (e_m, x_m), m = 0..n, then the monomial coefficients q. */
+static void interp(const double *e, const double *x, int n, double *q)
+{
+    double d[MAXDQ + 1];
+    for (int m = 0; m <= n; m++) d[m] = x[m], q[m] = 0.0;
+    for (int l = 1; l <= n; l++)
+        for (int m = n; m >= l; m--) d[m] = (d[m] - d[m - 1]) / (e[m] - e[m - l]);
+    q[0] = d[n];
+    for (int m = n - 1; m >= 0; m--) { /* q = q (e - e_m) + d_m */
+        for (int i = n - m; i >= 1; i--) q[i] = q[i - 1] - e[m] * q[i];
+        q[0] = d[m] - e[m] * q[0];
+    }
+}
+
+/* The inverse of table i from the nodes' x and scaled arc lengths e (2 L / len - 1, -1 to 1), and
+ * whether the run time's Newton steps from it converge within tol_u / 4 at every node. With
+ * K = B / (2 vmin) (B bounds |dv/dx|, vmin the speed from below), a step maps an error dx to
+ * K dx^2 when K dx <= 1/2, and the last one leaves at most (h/4) B dx^2 of arc length. */
+static int inverse(const ctx *cx, int i, const double *en, double h, double B, double vmin, double *q)
+{
+    const struct tshape *sh = &shape[i];
+    double e[MAXDQ + 1], x[MAXDQ + 1];
+    for (int m = 0; m <= sh->dq; m++) e[m] = en[sh->qn[m]], x[m] = cx->xn[sh->qn[m]];
+    interp(e, x, sh->dq, q);
+    for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, q[m]);
+    const double K = 0.5 * B / vmin, lim = cx->tol_u[i] / (h * B);
+    for (int j = 0; j < NV; j++) {
+        double x0 = horner(q, sh->dq, en[j]);
+        x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
+        double dx = fabs(x0 - cx->xn[j]);
+        if (!(K * dx <= 0.5)) return 0;
+        for (int it = 1; it < sh->newton; it++) dx = K * dx * dx;
+        if (!(dx * dx <= lim)) return 0;
+    }
+    return 1;
+}
+
+/* Room for one more piece in both tables. */
+static int grow(ctx *cx)
+{
+    if (cx->n < cx->cap) return 1;
+    const size_t cap = 2 * cx->cap;
+    if (cap > UINT32_MAX || cap > SIZE_MAX / (W64 * sizeof(double))) return cx->nomem = 1, 0;
+    float *r32 = realloc(cx->r32, cap * W32 * sizeof(float));
+    if (r32) cx->r32 = r32;
+    double *r64 = r32 ? realloc(cx->r64, cap * W64 * sizeof(double)) : NULL;
+    if (r64) cx->r64 = r64;
+    if (!r32 || !r64) return cx->nomem = 1, 0;
+    cx->cap = cap;
+    return 1;
+}
+
+/* A row of kernel_abi.h's layout into r (width W, degrees DP and DQ, element type T). */
+#define FILL_ROW(T, r, W, DP, DQ, c, q)                                                           \
+    do {                                                                                         \
+        for (size_t i_ = 0; i_ < (W); i_++) (r)[i_] = (T)0;                                      \
+        (r)[0] = (T)cx->seg, (r)[1] = (T)a, (r)[2] = (T)cum, (r)[3] = (T)(2.0 / h);              \
+        for (int j_ = 0; j_ <= (DP); j_++) (r)[TMK_ARCLEN_OFF_P + j_] = (T)(c)[j_];              \
+        (r)[TMK_ARCLEN_OFF_H(DP)] = (T)(0.5 * h), (r)[TMK_ARCLEN_OFF_H(DP) + 1] = (T)(a + 0.5 * h); \
+        (r)[TMK_ARCLEN_OFF_H(DP) + 2] = (T)(len > 0.0 ? 2.0 / len : 0.0);                        \
+        for (int j_ = 0; j_ <= (DQ); j_++) (r)[TMK_ARCLEN_OFF_Q(DP) + j_] = (T)(q)[j_];          \
+    } while (0)
+
+/* Appends the piece [a, a + h] of length len to both tables. */
+static void emit(ctx *cx, double a, double h, double c[2][NP], double q[2][MAXDQ + 1], double len)
+{
+    if (!grow(cx)) return;
+    const double cum = cx->sum + cx->comp;
+    FILL_ROW(float, cx->r32 + cx->n * W32, W32, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, c[0], q[0]);
+    FILL_ROW(double, cx->r64 + cx->n * W64, W64, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, c[1], q[1]);
+    const double s = cx->sum + len;
+    cx->comp += fabs(cx->sum) >= fabs(len) ? (cx->sum - s) + len : (len - s) + cx->sum;
+    cx->sum = s;
+    cx->n++;
+}
+
+enum { FAIL = 0, POLY, LINEAR };
+
+/* The piece [a, a + h] (depth levels down): both tables' polynomials, or a linear piece for a
+ * table where the whole length is within its bound or the work is forced to end; 0 when a table
+ * needs it halved (nothing appended). */
+static int try_piece(ctx *cx, double a, double h, int depth)
+{
+    const int forced = depth >= MAXDEPTH || ++cx->tries > BUDGET;
+    double ve[NCP], vo[NCP], cc[NCP], r;
+    speeds(cx, a, h, cx->tev, ve);
+    matvec(&cx->dct_c[0][0], ve, NC, NCP, cc);
+    /* The coarse coefficients alone: a piece whose tail predicts an error 16 times the tolerance
+     * is halved at once. */
+    const double ec = tail_error(cc, MC, h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
+    if (!forced && h * half_integral(cx, cc, MC) > 0.25 * cx->tol_l[1] &&
+        (ec > 16.0 * cx->tol_l[0] || ec * r10 > 16.0 * cx->tol_l[1]))
+        return 0;
+    speeds(cx, a, h, cx->tod, vo);
+    double v[NV], cf[NP], dif[NP];
+    for (int j = 0; j < NV; j++) v[j] = (j & 1) ? vo[j / 2] : ve[j / 2];
+    matvec(&cx->dct_f[0][0], v, NV, NP, cf);
+    const double len = h * half_integral(cx, cf, MV);
+    for (int k = 0; k < NV; k++) dif[k] = cf[k] - (k < TMK_ARCLEN_DP_f32 ? cc[k] : 0.0);
+    const double e64 = tail_error(cf, MV, h, &r), err[2] = {h * cheb_integral_bound(cx, dif, MV) + e64, e64};
+    int st[2];
+    for (int i = 0; i < 2; i++) {
+        st[i] = !(len > 0.25 * cx->tol_l[i]) ? LINEAR : err[i] <= cx->tol_l[i] ? POLY : forced ? LINEAR : FAIL;
+        if (st[i] == FAIL) return 0;
+    }
+    double c[2][NP] = {{0}}, q[2][MAXDQ + 1] = {{0}}, y[NP];
+    if (st[0] == POLY || st[1] == POLY) {
+        matvec(&cx->integ[0][0], cf, NV, NP, y);
+        const double sc = h / len;
+        for (int j = 0; j < NV; j++) y[j] = y[j] * sc - 1.0; /* 2 L(x_j) / len - 1 */
+        /* |dv/dx| and v over the piece, from the nodes with a margin: the largest slope between
+         * neighbours times 1.5, the smallest speed less what that slope allows between nodes. */
+        double B = 0.0, vmin = INFINITY;
+        for (int j = 0; j < MV; j++) B = dmax(B, fabs(v[j + 1] - v[j]) / (cx->xn[j + 1] - cx->xn[j]));
+        B *= 1.5;
+        for (int j = 0; j < NV; j++) vmin = dmin(vmin, v[j]);
+        vmin -= 0.5 * B * (cx->xn[MV / 2 + 1] - cx->xn[MV / 2]);
+        if (!(vmin > 0.0)) vmin = 0.0; /* no Newton guarantee: inverse() refuses */
+        for (int i = 0; i < 2; i++) {
+            if (st[i] != POLY) continue;
+            const int ok = arc_poly(cx, shape[i].f32, i ? cf : cc, shape[i].dp - 1, h, c[i]) <= cx->cabs[i] &&
+                           vmin > 0.0 && inverse(cx, i, y, h, B, vmin, q[i]);
+            st[i] = ok ? POLY : forced ? LINEAR : FAIL;
+            if (st[i] == FAIL) return 0;
+        }
+    }
+    for (int i = 0; i < 2; i++)
+        if (st[i] == LINEAR) {
+            memset(c[i], 0, sizeof c[i]);
+            memset(q[i], 0, sizeof q[i]);
+            c[i][0] = c[i][1] = round_to(shape[i].f32, 0.5 * len);
+            q[i][1] = 1.0;
+        }
+    emit(cx, a, h, c, q, len);
+    return 1;
+}
+
+/* The subtree of [a, a + h]: the piece if both tables take it, else its halves. */
+static void node(ctx *cx, double a, double h, int depth)
+{
+    if (try_piece(cx, a, h, depth) || cx->nomem) return;
+    node(cx, a, 0.5 * h, depth + 1);
+    node(cx, a + 0.5 * h, 0.5 * h, depth + 1);
+}
+
+/* A lower bound of the length: three chords a segment (norms scaled, so tiny curves stay > 0). */
+static double chord_length(const tmk_curve *c)
+{
+    double sum = 0.0;
+    for (size_t s = 0; s < c->nseg; s++) {
+        const double *k = c->coef_f64 + s * 4 * c->pad;
+        double prev[TMK_CURVE_MAX_DIM];
+        for (int i = 0; i <= 3; i++) {
+            const double t = i / 3.0;
+            double cur[TMK_CURVE_MAX_DIM], m = 0.0, q = 0.0;
+            for (size_t d = 0; d < c->dim; d++) {
+                cur[d] = ((k[d] * t + k[c->pad + d]) * t + k[2 * c->pad + d]) * t + k[3 * c->pad + d];
+                if (i) m = dmax(m, fabs(cur[d] - prev[d]));
+            }
+            if (m > 0.0) {
+                for (size_t d = 0; d < c->dim; d++) q += ((cur[d] - prev[d]) / m) * ((cur[d] - prev[d]) / m);
+                sum += m * sqrt(q);
+            }
+            memcpy(prev, cur, sizeof cur);
+        }
+    }
+    return sum;
+}
+
+static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
+{
+    cx->dim = c->dim;
+    const double tol[2][3] = {{0x1p-23, 0x1p-19, 0x1p-4}, {0x1p-41, 0x1p-37, 0x1p6}}; /* tol_l, tol_u, cabs */
+    for (int i = 0; i < 2; i++) cx->tol_l[i] = tol[i][0] * lo, cx->tol_u[i] = tol[i][1] * lo, cx->cabs[i] = tol[i][2] * lo;
+    double cs[2 * MV]; /* cos(pi m / 20) */
+    for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
+    cs[MV / 2] = cs[3 * MV / 2] = 0.0;
+    for (int j = 0; j < NV; j++) cx->xn[j] = -cs[j];
+    for (int j = 0; j < NCP; j++) {
+        cx->tev[j] = 0.5 * (cx->xn[j < NC ? 2 * j : MV] + 1.0);
+        cx->tod[j] = 0.5 * (cx->xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
+    }
+    /* c_k = (2/M) sum''_j f_j cos(pi j k / M), the end terms halved, c_0 and c_M halved again. */
+    for (int j = 0; j < NV; j++)
+        for (int k = 0; k < NV; k++)
+            cx->dct_f[j][k] = cs[(j * k) % (2 * MV)] * (2.0 / MV) * (j == 0 || j == MV ? 0.5 : 1.0) *
+                              (k == 0 || k == MV ? 0.5 : 1.0);
+    for (int j = 0; j < NC; j++)
+        for (int k = 0; k < NC; k++)
+            cx->dct_c[j][k] = cs[(2 * j * k) % (2 * MV)] * (2.0 / MC) * (j == 0 || j == MC ? 0.5 : 1.0) *
+                              (k == 0 || k == MC ? 0.5 : 1.0);
+    /* The integral over [-1, x_j] of T_k(-x) dx = F_k(1) - F_k(cos t_j), F_k the antiderivative of
+     * T_k: F_0 = xi, F_1 = xi^2 / 2, F_k = T_{k+1} / (2 (k+1)) - T_{k-1} / (2 (k-1)). */
+    for (int k = 0; k < NV; k++)
+        for (int j = 0; j < NV; j++) {
+            const double ck = cs[j];
+            cx->integ[k][j] = k == 0   ? 1.0 - ck
+                              : k == 1 ? 0.5 * (1.0 - ck * ck)
+                                       : (1.0 - cs[((k + 1) * j) % (2 * MV)]) / (2.0 * (k + 1)) -
+                                             (1.0 - cs[((k - 1) * j) % (2 * MV)]) / (2.0 * (k - 1));
+        }
+    /* T_k(-x) = (-1)^k T_k(x); T_{k+1} = 2 x T_k - T_{k-1} (integers, exact). */
+    double T[NV][NV] = {{0}};
+    T[0][0] = 1.0, T[1][1] = 1.0;
+    for (int k = 1; k + 1 < NV; k++)
+        for (int i = 0; i <= k + 1; i++) T[k + 1][i] = (i ? 2.0 * T[k][i - 1] : 0.0) - T[k - 1][i];
+    for (int k = 0; k < NV; k++)
+        for (int i = 0; i < NV; i++) cx->mono[k][i] = (k & 1) ? -T[k][i] : T[k][i];
+    for (int k = 0; k < NP; k++) cx->wint[k] = (k & 1) || k > MV ? 0.0 : 1.0 / (1.0 - (double)k * k);
+    for (int k = 1; k <= NP; k++) cx->rk[k] = 1.0 / k;
+}
+
+tmk_status tmk_curve_arclen_build(tmk_curve *curve)
+{
+    const size_t nseg = curve->nseg, pad = curve->pad;
+    ctx *cx = calloc(1, sizeof *cx);
+    struct tmk_arclen *al = malloc(sizeof *al + (nseg + 1) * sizeof(uint32_t));
+    tmk_status st = TMK_ERR_NOMEM;
+    if (!cx || !al) goto fail;
+    init_ctx(cx, curve, chord_length(curve));
+    cx->cap = nseg <= UINT32_MAX / 4 ? 3 * nseg + 16 : nseg + 16; /* 1 to 3 pieces a segment is usual */
+    cx->r32 = malloc(cx->cap * W32 * sizeof(float));
+    cx->r64 = malloc(cx->cap * W64 * sizeof(double));
+    if (!cx->r32 || !cx->r64) goto fail;
+    for (size_t s = 0; s < nseg && !cx->nomem; s++) {
+        const double *k = curve->coef_f64 + s * 4 * pad;
+        for (size_t d = 0; d < curve->dim; d++)
+            cx->e2[d] = 3.0 * k[d], cx->e1[d] = 2.0 * k[pad + d], cx->e0[d] = k[2 * pad + d];
+        cx->seg = s, cx->tries = 0;
+        al->first[s] = (uint32_t)cx->n;
+        node(cx, 0.0, 1.0, 0);
+    }
+    if (cx->nomem || !grow(cx)) goto fail;
+    const size_t np = cx->n;
+    /* The sentinel row after the last piece: a = cum = +inf, so searches stop before it. */
+    for (size_t i = 0; i < W32; i++) cx->r32[np * W32 + i] = i == 1 || i == 2 ? INFINITY : 0.0f;
+    for (size_t i = 0; i < W64; i++) cx->r64[np * W64 + i] = i == 1 || i == 2 ? INFINITY : 0.0;
+    /* Shrinking in place, usually; a failure leaves the larger block, which is as good. */
+    float *r32 = realloc(cx->r32, (np + 1) * W32 * sizeof(float));
+    if (r32) cx->r32 = r32;
+    double *r64 = realloc(cx->r64, (np + 1) * W64 * sizeof(double));
+    if (r64) cx->r64 = r64;
+    /* Two grid cells a piece: cell g starts at arc length g * length / ngrid, grid[g] is the last
+     * piece whose cum <= that (from the double lengths; the f32 search checks and corrects). */
+    const size_t ngrid = np < ((size_t)1 << 29) ? 2 * np : (size_t)1 << 30, nfirst = nseg + 1;
+    const double length = cx->sum + cx->comp;
+    struct tmk_arclen *al2 = realloc(al, sizeof *al + (nfirst + ngrid) * sizeof(uint32_t));
+    if (!al2) goto fail;
+    al = al2;
+    al->first[nseg] = (uint32_t)np;
+    uint32_t *grid = al->first + nfirst;
+    for (size_t g = 0, p = 0; g < ngrid; g++) {
+        const double sg = length * (double)g / (double)ngrid;
+        while (p + 1 < np && cx->r64[(p + 1) * W64 + 2] <= sg) p++;
+        grid[g] = (uint32_t)p;
+    }
+    al->rows32 = cx->r32;
+    al->rows64 = cx->r64;
+    al->length = length;
+    al->bytes = sizeof *al + (nfirst + ngrid) * sizeof(uint32_t) +
+                (np + 1) * (W32 * sizeof(float) + W64 * sizeof(double));
+    const float l32 = (float)length;
+    al->t32 = (tmk_arclen_f32){al->rows32, al->first, grid, np, ngrid, l32,
+                               l32 > 0.0f ? (float)((double)ngrid / (double)l32) : 0.0f,
+                               tmk_round_down_f32(ngrid - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
+    al->t64 = (tmk_arclen_f64){al->rows64, al->first, grid, np, ngrid, length,
+                               length > 0.0 ? (double)ngrid / length : 0.0, tmk_round_down_f64(ngrid - 1),
+                               tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1)};
+    curve->arclen = al;
+    free(cx);
+    return TMK_OK;
+fail:
+    if (cx) free(cx->r32), free(cx->r64);
+    free(cx);
+    free(al);
+    return st;
+}
+
+void tmk_curve_arclen_free(tmk_curve *curve)
+{
+    if (curve->arclen) free(curve->arclen->rows32), free(curve->arclen->rows64);
+    free(curve->arclen);
+    curve->arclen = NULL;
+}
+
+size_t tmk_curve_arclen_pieces(const tmk_curve *curve, int f64)
+{
+    return curve && curve->arclen ? (f64 ? curve->arclen->t64.npieces : curve->arclen->t32.npieces) : 0;
+}
+
+size_t tmk_curve_arclen_bytes(const tmk_curve *curve) { return curve && curve->arclen ? curve->arclen->bytes : 0; }
+
+/* ---- entry points ------------------------------------------------------------------------------ */
+
+double tmk_curve_length(const tmk_curve *curve)
+{
+    return curve && curve->arclen ? curve->arclen->length : NAN;
+}
+
+/* The checks of the two array calls after n == 0 and the NULL checks: the flag, the size, and
+ * in and out either the same array or apart. */
+static tmk_status arclen_check(const tmk_curve *curve, const void *in, const void *out, size_t n, size_t esz)
+{
+    if (!curve->arclen) return TMK_ERR_INVALID;
+    if (n > PTRDIFF_MAX / esz) return TMK_ERR_SIZE;
+    const uintptr_t a = (uintptr_t)in, b = (uintptr_t)out;
+    if (a != b && a < b + n * esz && b < a + n * esz) return TMK_ERR_OVERLAP;
+    return TMK_OK;
+}
+
+#define ARCLEN_ARRAY(NAME, SFX, S, IN, OUT, KER, TAB)                                            \
+    tmk_status NAME(const tmk_curve *curve, const S *IN, S *OUT, size_t n)                       \
+    {                                                                                            \
+        if (n == 0) return TMK_OK;                                                               \
+        if (!curve || !IN || !OUT) return TMK_ERR_NULL;                                          \
+        const tmk_status st = arclen_check(curve, IN, OUT, n, sizeof(S));                        \
+        if (st != TMK_OK) return st;                                                             \
+        const tmk_kernels *kt = tmk_active_kernels();                                            \
+        if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;                                \
+        kt->SFX->KER(&curve->arclen->TAB, IN, OUT, n);                                           \
+        return TMK_OK;                                                                           \
+    }
+ARCLEN_ARRAY(tmk_curve_length_at_f32, f32, float, u, s, arclen_at, t32)
+ARCLEN_ARRAY(tmk_curve_length_at_f64, f64, double, u, s, arclen_at, t64)
+ARCLEN_ARRAY(tmk_curve_u_at_length_f32, f32, float, s, u, arclen_u, t32)
+ARCLEN_ARRAY(tmk_curve_u_at_length_f64, f64, double, s, u, arclen_u, t64)
+
+/* tmk_curve_eval's checks with nout for n; nout == 1 is TMK_ERR_SIZE at the size step. */
+#define ARCLEN_SAMPLE(SFX, S, TAB)                                                               \
+    tmk_status tmk_curve_sample_by_length_##SFX(const tmk_curve *curve, size_t nout, int nderiv, \
+                                                S *const *out, size_t out_stride)                \
+    {                                                                                            \
+        if (nout == 0) return TMK_OK;                                                            \
+        if (!curve || !out) return TMK_ERR_NULL;                                                 \
+        if (!curve->arclen) return TMK_ERR_INVALID;                                              \
+        const tmk_status st = tmk_curve_check_out(curve, NULL, sizeof(S), nout, nderiv,          \
+                                                  (void *const *)out, out_stride);               \
+        if (st == TMK_ERR_INVALID || st == TMK_ERR_NULL) return st;                              \
+        if (nout == 1) return TMK_ERR_SIZE;                                                      \
+        if (st != TMK_OK) return st;                                                             \
+        const tmk_kernels *kt = tmk_active_kernels();                                            \
+        if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;                                \
+        kt->SFX->arclen_sample(&curve->arclen->TAB, curve->coef_##SFX, curve->dim, nout, nderiv, \
+                               out, out_stride);                                                 \
+        return TMK_OK;                                                                           \
+    }
+ARCLEN_SAMPLE(f32, float, t32)
+ARCLEN_SAMPLE(f64, double, t64)

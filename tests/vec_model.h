@@ -24,6 +24,7 @@ typedef double vd;
     static inline V P##add(V a, V b) { return a + b; }                                          \
     static inline V P##sub(V a, V b) { return a - b; }                                          \
     static inline V P##mul(V a, V b) { return a * b; }                                          \
+    static inline V P##div(V a, V b) { return a / b; }                                          \
     static inline V P##fma(V a, V b, V c) { return FMA(a, b, c); }                              \
     static inline V P##fnma(V a, V b, V c) { return FMA(-a, b, c); }                            \
     static inline V P##max_sel(V a, V b) { return a > b ? a : b; }                              \
