@@ -42,7 +42,7 @@ struct tmk_arclen {
 };
 
 enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 5 };
-enum { BUDGET = 1024, MAXDEPTH = 40 };
+enum { BUDGET = 4096, MAXDEPTH = 40 };
 #define PI 3.14159265358979323846
 #define W32 TMK_ARCLEN_WIDTH(TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32)
 #define W64 TMK_ARCLEN_WIDTH(TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64)
@@ -52,14 +52,15 @@ _Static_assert(TMK_ARCLEN_DQ_f64 <= MAXDQ && TMK_ARCLEN_DQ_f32 <= MAXDQ, "MAXDQ"
 
 /* The two tables' shapes ([0] f32, [1] f64); qn: the nodes (of the NV) the inverse interpolates. */
 static const struct tshape {
-    int f32, dp, dq, newton, qn[MAXDQ + 1];
+    int f32, dp, dq, newton, qn[MAXDQ + 1], nck, ck[8]; /* ck: the nodes the inverse is checked at */
 } shape[2] = {
-    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32, {0, 6, 14, 20}},
-    {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64, {0, 4, 8, 12, 16, 20}},
+    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32, {0, 6, 14, 20}, 6, {1, 3, 10, 17, 19, 8}},
+    {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64, {0, 4, 8, 12, 16, 20}, 7, {1, 2, 6, 10, 14, 18, 19}},
 };
 
 typedef struct ctx {
     size_t dim, seg, tries, n, cap; /* pieces so far and room for them */
+    double vnoise;                  /* the speed's rounding in this segment, with a margin */
     float *r32;
     double *r64;
     int nomem;
@@ -68,10 +69,15 @@ typedef struct ctx {
     double e2[TMK_CURVE_MAX_DIM], e1[TMK_CURVE_MAX_DIM], e0[TMK_CURVE_MAX_DIM]; /* C' = (e2 t + e1) t + e0 */
     double xn[NV];              /* the nodes in x: -cos(pi j / 20) */
     double tev[NCP], tod[NCP];  /* the even and odd nodes in [0, 1], padded */
-    double dct_f[NV][NP];       /* by columns: coefficient k of node j's value at [j][k] */
+    /* The 21-node matrices split by parity (the nodes are symmetric, x_{20-j} = -x_j), by columns:
+     * even k from v_j + v_{20-j} (j < 10) and v_10, odd k from v_j - v_{20-j}; the integrals of
+     * the even and the odd T_k(-x) over [-1, x_j] for j <= 10; the antiderivatives' odd powers
+     * from even k, even powers from odd k. */
+    double dct_e[NC][NCP], dct_o[MC][MC], int_e[NC][NCP], int_o[MC][NCP];
+    double conv_e[NC][NCP], conv_o[MC][MC], conv0[NV];
     double dct_c[NC][NCP];
-    double integ[NV][NP];       /* [k][j]: the integral over [-1, x_j] of T_k(-x) dx */
-    double mono[NV][NV];        /* T_k(-x) = sum_i mono[k][i] x^i */
+    double conv32[TMK_ARCLEN_DP_f32][NP]; /* [k][i]: x^i in the antiderivative of T_k(-x) that
+                                             vanishes at -1, k < DP (f32's truncation) */
     double wint[NP];            /* 1 / (1 - k^2) for even k, else 0: half the integral of T_k */
     double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
 } ctx;
@@ -126,33 +132,46 @@ static double cheb_integral_bound(const ctx *cx, const double *d, int M)
 
 /* An error bound (in arc length) from coefficients ck whose last pair is E and the pair four
  * before E2: the tail extrapolated with ratio r per index, integrated (about 2/M of it: an
- * oscillation of degree M), with a margin of 2 or more; the rounding floor counts as converged. */
-static double tail_error(const double *ck, int M, double h, double *ratio)
+ * oscillation of degree M), with a margin of 2 or more. A tail down at the rounding of the
+ * coefficients or of the speed itself (vnoise: C' in the power basis cancels near its zeros)
+ * counts as converged, with that as its error. */
+static double tail_error(const ctx *cx, const double *ck, int M, double h, double *ratio)
 {
     const double E = dmax(fabs(ck[M]), fabs(ck[M - 1])), E2 = dmax(fabs(ck[M - 4]), fabs(ck[M - 5]));
-    const double noise = 0x1p-46 * (fabs(ck[0]) + fabs(ck[1]));
+    const double noise = dmax(0x1p-46 * (fabs(ck[0]) + fabs(ck[1])), cx->vnoise);
     const double r = E2 > 0.0 ? sqrt(sqrt(E / E2)) : 0.0;
-    *ratio = r;
+    *ratio = E <= noise ? 0.0 : r;
     if (E <= noise) return h * noise;
     return r < 0.8 ? 0.5 * h * E * (r / (1.0 - r) + 0.05) : INFINITY;
 }
 
 static double round_to(int f32, double x) { return f32 ? (double)(float)x : x; }
 
-/* The arc length over the piece as c_0 + ... + c_{M+1} x^{M+1} from the speed's Chebyshev
- * coefficients ck (k <= M): (h/2) times the antiderivative vanishing at x = -1, rounded as
- * stored. Returns sum |c_j|. */
-static double arc_poly(const ctx *cx, int f32, const double *ck, int M, double h, double *c)
+/* The arc length over the piece as c_0 + ... + c_dp x^dp, (h/2) times the antiderivative
+ * vanishing at x = -1 of the speed's Chebyshev series (f64: all 21 coefficients; f32: the first
+ * DP), rounded as stored. Returns sum |c_j|. */
+static double arc_poly(const ctx *cx, int f32, const double *ck, double h, double *c)
 {
-    double b[NV] = {0}, c0 = 0.0, sabs = 0.0;
-    for (int k = 0; k <= M; k++)
-        for (int i = k & 1; i <= k; i += 2) b[i] += ck[k] * cx->mono[k][i];
-    for (int i = 0; i <= M; i++) {
-        c[i + 1] = round_to(f32, 0.5 * h * b[i] * cx->rk[i + 1]);
-        c0 += (i & 1) ? -c[i + 1] : c[i + 1]; /* -P(-1) without c_0 */
+    double sabs = 0.0;
+    const int dp = f32 ? TMK_ARCLEN_DP_f32 : TMK_ARCLEN_DP_f64;
+    if (f32) {
+        matvec(&cx->conv32[0][0], ck, TMK_ARCLEN_DP_f32, NP, c);
+    } else {
+        double ce[NCP], co[MC], oe[NCP], oo[MC];
+        for (int kk = 0; kk < NC; kk++) ce[kk] = ck[2 * kk];
+        for (int kk = 0; kk < MC; kk++) co[kk] = ck[2 * kk + 1];
+        matvec(&cx->conv_e[0][0], ce, NC, NCP, oe);
+        matvec(&cx->conv_o[0][0], co, MC, MC, oo);
+        double c0 = 0.0;
+        for (int k = 0; k < NV; k++) c0 += cx->conv0[k] * ck[k];
+        c[0] = c0;
+        for (int ii = 0; ii < NC; ii++) c[2 * ii + 1] = oe[ii];
+        for (int ii = 0; ii < MC; ii++) c[2 * ii + 2] = oo[ii];
     }
-    c[0] = round_to(f32, c0);
-    for (int i = 0; i <= M + 1; i++) sabs += fabs(c[i]);
+    for (int i = 0; i <= dp; i++) {
+        c[i] = round_to(f32, 0.5 * h * c[i]);
+        sabs += fabs(c[i]);
+    }
     return sabs;
 }
 
@@ -166,10 +185,12 @@ static double horner(const double *q, int n, double x)
 /* Newton's divided differences through (e_m, x_m), m = 0..n, then the monomial coefficients q. */
 static void interp(const double *e, const double *x, int n, double *q)
 {
-    double d[MAXDQ + 1];
+    double d[MAXDQ + 1], r[MAXDQ + 1][MAXDQ + 1] = {{0}};
+    for (int l = 1; l <= n; l++) /* the denominators first: independent divisions pipeline */
+        for (int m = l; m <= n; m++) r[l][m] = 1.0 / (e[m] - e[m - l]);
     for (int m = 0; m <= n; m++) d[m] = x[m], q[m] = 0.0;
     for (int l = 1; l <= n; l++)
-        for (int m = n; m >= l; m--) d[m] = (d[m] - d[m - 1]) / (e[m] - e[m - l]);
+        for (int m = n; m >= l; m--) d[m] = (d[m] - d[m - 1]) * r[l][m];
     q[0] = d[n];
     for (int m = n - 1; m >= 0; m--) { /* q = q (e - e_m) + d_m */
         for (int i = n - m; i >= 1; i--) q[i] = q[i - 1] - e[m] * q[i];
@@ -178,24 +199,29 @@ static void interp(const double *e, const double *x, int n, double *q)
 }
 
 /* The inverse of table i from the nodes' x and scaled arc lengths e (2 L / len - 1, -1 to 1), and
- * whether the run time's Newton steps from it converge within tol_u / 4 at every node. With
- * K = B / (2 vmin) (B bounds |dv/dx|, vmin the speed from below), a step maps an error dx to
- * K dx^2 when K dx <= 1/2, and the last one leaves at most (h/4) B dx^2 of arc length. */
-static int inverse(const ctx *cx, int i, const double *en, double h, double B, double vmin, double *q)
+ * whether the run time's Newton steps from it converge within tol_u / 4 at the check nodes (where
+ * the interpolation error peaks: between its nodes, and next to the ends). At check node j, with
+ * B bounding |dv/dx| and vlo the speed from below next to it (from its neighbours, with margins),
+ * K = B / (2 vlo): a Newton step maps an error dx <= the node spacing to K dx^2 when K dx <= 1/2,
+ * and the last one leaves at most (h/4) B dx^2 of arc length. */
+static int inverse(const ctx *cx, int i, const double *en, const double *v, double h, double *q)
 {
     const struct tshape *sh = &shape[i];
     double e[MAXDQ + 1], x[MAXDQ + 1];
     for (int m = 0; m <= sh->dq; m++) e[m] = en[sh->qn[m]], x[m] = cx->xn[sh->qn[m]];
     interp(e, x, sh->dq, q);
     for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, q[m]);
-    const double K = 0.5 * B / vmin, lim = cx->tol_u[i] / (h * B);
-    for (int j = 0; j < NV; j++) {
+    for (int c = 0; c < sh->nck; c++) {
+        const int j = sh->ck[c];
+        const double gl = cx->xn[j] - cx->xn[j - 1], gr = cx->xn[j + 1] - cx->xn[j];
+        const double B = 1.5 * dmax(fabs(v[j] - v[j - 1]) / gl, fabs(v[j + 1] - v[j]) / gr);
+        const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
         double x0 = horner(q, sh->dq, en[j]);
         x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
         double dx = fabs(x0 - cx->xn[j]);
-        if (!(K * dx <= 0.5)) return 0;
-        for (int it = 1; it < sh->newton; it++) dx = K * dx * dx;
-        if (!(dx * dx <= lim)) return 0;
+        if (!(vlo > 0.0 && dx <= dmin(gl, gr) && B * dx <= vlo)) return 0;
+        for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
+        if (!(h * B * dx * dx <= cx->tol_u[i])) return 0;
     }
     return 1;
 }
@@ -244,49 +270,54 @@ enum { FAIL = 0, POLY, LINEAR };
 /* The piece [a, a + h] (depth levels down): both tables' polynomials, or a linear piece for a
  * table where the whole length is within its bound or the work is forced to end; 0 when a table
  * needs it halved (nothing appended). */
-static int try_piece(ctx *cx, double a, double h, int depth)
+static int try_piece(ctx *cx, double a, double h, int depth, double *v)
 {
     const int forced = depth >= MAXDEPTH || ++cx->tries > BUDGET;
     double ve[NCP], vo[NCP], cc[NCP], r;
     speeds(cx, a, h, cx->tev, ve);
+    for (int j = 0; j < NV; j++) v[j] = ve[j / 2]; /* the odd ones, if a split needs them, from the even */
     matvec(&cx->dct_c[0][0], ve, NC, NCP, cc);
     /* The coarse coefficients alone: a piece whose tail predicts an error 16 times the tolerance
      * is halved at once. */
-    const double ec = tail_error(cc, MC, h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
+    const double ec = tail_error(cx, cc, MC, h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
     if (!forced && h * half_integral(cx, cc, MC) > 0.25 * cx->tol_l[1] &&
         (ec > 16.0 * cx->tol_l[0] || ec * r10 > 16.0 * cx->tol_l[1]))
         return 0;
     speeds(cx, a, h, cx->tod, vo);
-    double v[NV], cf[NP], dif[NP];
+    double cf[NP], dif[NP], vs[NCP], va[MC], ce[NCP], co[MC];
     for (int j = 0; j < NV; j++) v[j] = (j & 1) ? vo[j / 2] : ve[j / 2];
-    matvec(&cx->dct_f[0][0], v, NV, NP, cf);
+    for (int j = 0; j < MC; j++) vs[j] = v[j] + v[MV - j], va[j] = v[j] - v[MV - j];
+    vs[MC] = v[MC];
+    matvec(&cx->dct_e[0][0], vs, NC, NCP, ce);
+    matvec(&cx->dct_o[0][0], va, MC, MC, co);
+    for (int kk = 0; kk < NC; kk++) cf[2 * kk] = ce[kk];
+    for (int kk = 0; kk < MC; kk++) cf[2 * kk + 1] = co[kk];
+    cf[NV] = 0.0;
     const double len = h * half_integral(cx, cf, MV);
     for (int k = 0; k < NV; k++) dif[k] = cf[k] - (k < TMK_ARCLEN_DP_f32 ? cc[k] : 0.0);
-    const double e64 = tail_error(cf, MV, h, &r), err[2] = {h * cheb_integral_bound(cx, dif, MV) + e64, e64};
+    const double e64 = tail_error(cx, cf, MV, h, &r), err[2] = {h * cheb_integral_bound(cx, dif, MV) + e64, e64};
     int st[2];
     for (int i = 0; i < 2; i++) {
-        st[i] = !(len > 0.25 * cx->tol_l[i]) ? LINEAR : err[i] <= cx->tol_l[i] ? POLY : forced ? LINEAR : FAIL;
+        st[i] = !(len > 0.25 * cx->tol_l[i]) || !isfinite(len) ? LINEAR : err[i] <= cx->tol_l[i] || forced ? POLY : FAIL;
         if (st[i] == FAIL) return 0;
     }
     double c[2][NP] = {{0}}, q[2][MAXDQ + 1] = {{0}}, y[NP];
     if (st[0] == POLY || st[1] == POLY) {
-        matvec(&cx->integ[0][0], cf, NV, NP, y);
+        /* 2 L(x_j) / len - 1 at the nodes, the right half by symmetry: the integral to x_{20-j}
+         * is the whole less the integral to x_j of the reflected speed (the odd part negated). */
+        double ie[NCP], io[NCP];
+        matvec(&cx->int_e[0][0], ce, NC, NCP, ie);
+        matvec(&cx->int_o[0][0], co, MC, NCP, io);
         const double sc = h / len;
-        for (int j = 0; j < NV; j++) y[j] = y[j] * sc - 1.0; /* 2 L(x_j) / len - 1 */
-        /* |dv/dx| and v over the piece, from the nodes with a margin: the largest slope between
-         * neighbours times 1.5, the smallest speed less what that slope allows between nodes. */
-        double B = 0.0, vmin = INFINITY;
-        for (int j = 0; j < MV; j++) B = dmax(B, fabs(v[j + 1] - v[j]) / (cx->xn[j + 1] - cx->xn[j]));
-        B *= 1.5;
-        for (int j = 0; j < NV; j++) vmin = dmin(vmin, v[j]);
-        vmin -= 0.5 * B * (cx->xn[MV / 2 + 1] - cx->xn[MV / 2]);
-        if (!(vmin > 0.0)) vmin = 0.0; /* no Newton guarantee: inverse() refuses */
+        for (int j = 0; j <= MC; j++) {
+            y[j] = (ie[j] + io[j]) * sc - 1.0;
+            y[MV - j] = 1.0 - (ie[j] - io[j]) * sc;
+        }
         for (int i = 0; i < 2; i++) {
             if (st[i] != POLY) continue;
-            const int ok = arc_poly(cx, shape[i].f32, i ? cf : cc, shape[i].dp - 1, h, c[i]) <= cx->cabs[i] &&
-                           vmin > 0.0 && inverse(cx, i, y, h, B, vmin, q[i]);
-            st[i] = ok ? POLY : forced ? LINEAR : FAIL;
-            if (st[i] == FAIL) return 0;
+            const int ok = arc_poly(cx, shape[i].f32, i ? cf : cc, h, c[i]) <= cx->cabs[i] &&
+                           inverse(cx, i, y, v, h, q[i]);
+            if (!ok && !forced) return 0;
         }
     }
     for (int i = 0; i < 2; i++)
@@ -300,12 +331,30 @@ static int try_piece(ctx *cx, double a, double h, int depth)
     return 1;
 }
 
-/* The subtree of [a, a + h]: the piece if both tables take it, else its halves. */
+/* Where to split [a, a + h] (speeds v at the nodes): where the speed falls steeply towards an end
+ * (a near-cusp just beyond it, the usual case at a curve's sharp turns), a quarter of the way
+ * from that end, grading the pieces geometrically towards it; else in the middle. The split is
+ * rounded to a multiple of h / 64, so that piece starts have few bits (exact in float down to
+ * pieces of 2^-17). v: the even nodes at least. */
+static double split_at(const ctx *cx, const double *v, double a, double h)
+{
+    const double gl = (v[2] - v[0]) / ((cx->xn[2] - cx->xn[0]) * v[0]);
+    const double gr = (v[MV - 2] - v[MV]) / ((cx->xn[MV] - cx->xn[MV - 2]) * v[MV]);
+    double f = 0.5;
+    if (gl > 4.0 && gl > 4.0 * gr) f = 0.25;
+    else if (gr > 4.0 && gr > 4.0 * gl) f = 0.75;
+    const double q = h / 64.0;
+    return a + q * floor(f * 64.0 + 0.5);
+}
+
+/* The subtree of [a, a + h]: the piece if both tables take it, else its parts. */
 static void node(ctx *cx, double a, double h, int depth)
 {
-    if (try_piece(cx, a, h, depth) || cx->nomem) return;
-    node(cx, a, 0.5 * h, depth + 1);
-    node(cx, a + 0.5 * h, 0.5 * h, depth + 1);
+    double v[NV];
+    if (try_piece(cx, a, h, depth, v) || cx->nomem) return;
+    const double m = split_at(cx, v, a, h);
+    node(cx, a, m - a, depth + 1);
+    node(cx, m, a + h - m, depth + 1);
 }
 
 /* A lower bound of the length: three chords a segment (norms scaled, so tiny curves stay > 0). */
@@ -335,7 +384,7 @@ static double chord_length(const tmk_curve *c)
 static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 {
     cx->dim = c->dim;
-    const double tol[2][3] = {{0x1p-23, 0x1p-19, 0x1p-4}, {0x1p-41, 0x1p-37, 0x1p6}}; /* tol_l, tol_u, cabs */
+    const double tol[2][3] = {{0x1p-23, 0x1p-18, 0x1p-4}, {0x1p-41, 0x1p-37, 0x1p6}}; /* tol_l, tol_u, cabs */
     for (int i = 0; i < 2; i++) cx->tol_l[i] = tol[i][0] * lo, cx->tol_u[i] = tol[i][1] * lo, cx->cabs[i] = tol[i][2] * lo;
     double cs[2 * MV]; /* cos(pi m / 20) */
     for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
@@ -346,10 +395,12 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
         cx->tod[j] = 0.5 * (cx->xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
     }
     /* c_k = (2/M) sum''_j f_j cos(pi j k / M), the end terms halved, c_0 and c_M halved again. */
-    for (int j = 0; j < NV; j++)
-        for (int k = 0; k < NV; k++)
-            cx->dct_f[j][k] = cs[(j * k) % (2 * MV)] * (2.0 / MV) * (j == 0 || j == MV ? 0.5 : 1.0) *
-                              (k == 0 || k == MV ? 0.5 : 1.0);
+    for (int k = 0; k < NV; k++)
+        for (int j = 0; j <= MV / 2; j++) {
+            const double w = cs[(j * k) % (2 * MV)] * (2.0 / MV) * (j == 0 ? 0.5 : 1.0) * (k == 0 || k == MV ? 0.5 : 1.0);
+            if (k % 2 == 0) cx->dct_e[j][k / 2] = w;
+            else if (j < MV / 2) cx->dct_o[j][k / 2] = w;
+        }
     for (int j = 0; j < NC; j++)
         for (int k = 0; k < NC; k++)
             cx->dct_c[j][k] = cs[(2 * j * k) % (2 * MV)] * (2.0 / MC) * (j == 0 || j == MC ? 0.5 : 1.0) *
@@ -357,20 +408,38 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
     /* The integral over [-1, x_j] of T_k(-x) dx = F_k(1) - F_k(cos t_j), F_k the antiderivative of
      * T_k: F_0 = xi, F_1 = xi^2 / 2, F_k = T_{k+1} / (2 (k+1)) - T_{k-1} / (2 (k-1)). */
     for (int k = 0; k < NV; k++)
-        for (int j = 0; j < NV; j++) {
+        for (int j = 0; j <= MV / 2; j++) {
             const double ck = cs[j];
-            cx->integ[k][j] = k == 0   ? 1.0 - ck
-                              : k == 1 ? 0.5 * (1.0 - ck * ck)
-                                       : (1.0 - cs[((k + 1) * j) % (2 * MV)]) / (2.0 * (k + 1)) -
-                                             (1.0 - cs[((k - 1) * j) % (2 * MV)]) / (2.0 * (k - 1));
+            const double v = k == 0   ? 1.0 - ck
+                             : k == 1 ? 0.5 * (1.0 - ck * ck)
+                                      : (1.0 - cs[((k + 1) * j) % (2 * MV)]) / (2.0 * (k + 1)) -
+                                            (1.0 - cs[((k - 1) * j) % (2 * MV)]) / (2.0 * (k - 1));
+            if (k % 2 == 0) cx->int_e[k / 2][j] = v;
+            else cx->int_o[k / 2][j] = v;
         }
-    /* T_k(-x) = (-1)^k T_k(x); T_{k+1} = 2 x T_k - T_{k-1} (integers, exact). */
+    /* T_k(-x) = (-1)^k T_k(x); T_{k+1} = 2 x T_k - T_{k-1} (integers, exact). Its antiderivative
+     * sum_i T[k][i] x^(i+1) / (i+1), less its value at -1. */
     double T[NV][NV] = {{0}};
     T[0][0] = 1.0, T[1][1] = 1.0;
     for (int k = 1; k + 1 < NV; k++)
         for (int i = 0; i <= k + 1; i++) T[k + 1][i] = (i ? 2.0 * T[k][i - 1] : 0.0) - T[k - 1][i];
-    for (int k = 0; k < NV; k++)
-        for (int i = 0; i < NV; i++) cx->mono[k][i] = (k & 1) ? -T[k][i] : T[k][i];
+    for (int k = 0; k < NV; k++) {
+        double col[NP] = {0}, c0 = 0.0;
+        for (int i = 0; i <= k; i++) {
+            col[i + 1] = ((k & 1) ? -T[k][i] : T[k][i]) / (i + 1);
+            c0 += (i & 1) ? -col[i + 1] : col[i + 1]; /* minus the value at -1 */
+        }
+        cx->conv0[k] = c0;
+        for (int ii = 0; ii < NCP; ii++) { /* T_k(-x) has powers of k's parity: the antiderivative the other */
+            if (k % 2 == 0 && 2 * ii + 1 < NP) cx->conv_e[k / 2][ii] = col[2 * ii + 1];
+            if (k % 2 == 1 && ii < MC) cx->conv_o[k / 2][ii] = col[2 * ii + 2];
+        }
+        if (k < TMK_ARCLEN_DP_f32) {
+            memcpy(cx->conv32[k], col, sizeof col);
+            for (int i = TMK_ARCLEN_DP_f32 + 1; i < NP; i++) cx->conv32[k][i] = 0.0;
+            cx->conv32[k][0] = c0;
+        }
+    }
     for (int k = 0; k < NP; k++) cx->wint[k] = (k & 1) || k > MV ? 0.0 : 1.0 / (1.0 - (double)k * k);
     for (int k = 1; k <= NP; k++) cx->rk[k] = 1.0 / k;
 }
@@ -389,8 +458,12 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     if (!cx->r32 || !cx->r64) goto fail;
     for (size_t s = 0; s < nseg && !cx->nomem; s++) {
         const double *k = curve->coef_f64 + s * 4 * pad;
-        for (size_t d = 0; d < curve->dim; d++)
+        double mag = 0.0;
+        for (size_t d = 0; d < curve->dim; d++) {
             cx->e2[d] = 3.0 * k[d], cx->e1[d] = 2.0 * k[pad + d], cx->e0[d] = k[2 * pad + d];
+            mag += fabs(cx->e2[d]) + fabs(cx->e1[d]) + fabs(cx->e0[d]);
+        }
+        cx->vnoise = 0x1p-49 * mag;
         cx->seg = s, cx->tries = 0;
         al->first[s] = (uint32_t)cx->n;
         node(cx, 0.0, 1.0, 0);

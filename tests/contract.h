@@ -13,6 +13,7 @@
  *   table (t in [0,1], E = tmk_lut_weight_error):  |out - exact| <= E K + eps_table A + U
  *   spline sample at t = j/per_segment:  the segment bound at t + eps_sample A, against the exact
  *     value at the real t
+ * Curves (tmk_curve_eval) and their arc length have their own sections at the end.
  * eps, eps_table, eps_sample, tiny: 2^-20, 2^-19, 2^-21, 2^-140 (f32); 2^-49, 2^-48, 2^-50,
  * 2^-1060 (f64). Where it applies: finite inputs, |k_j| and every term max(1,|t|)^(3-r) |M_rj|
  * max(1,|k_j|) below big = FLT_MAX/64 (DBL_MAX/64); f32 nonzero |M_rj| in [2^-100, 2^100], f64
@@ -47,6 +48,10 @@ typedef enum tc_path {
     TC_SPLINE_SAMPLE,
     TC_CURVE,       /* tmk_curve_eval, built-in kinds: tc_curve */
     TC_CURVE_BASIS, /* tmk_curve_eval, TMK_CURVE_BASIS: tc_curve_basis */
+    TC_ARCLEN_LENGTH, /* tmk_curve_length: tc_arclen_length */
+    TC_ARCLEN_AT,     /* tmk_curve_length_at: tc_arclen_at */
+    TC_ARCLEN_U,      /* tmk_curve_u_at_length: tc_arclen_u */
+    TC_ARCLEN_SAMPLE, /* tmk_curve_sample_by_length: tc_arclen_sample */
     TC_NPATHS
 } tc_path;
 
@@ -272,6 +277,77 @@ TC_INLINE tc_expect tc_curve_basis(tc_prec prec, int order, const tmk_basis *m, 
     x.exact = v;
     x.bound = eps * S;
     x.slack = TC_LD_SLACK * S;
+    return x;
+}
+
+
+/* ---- Arc length (tmk_curve_length, length_at, u_at_length, sample_by_length) -------------- */
+/* The exact values come from the caller's own quadrature of the curve's exact speed (from the
+ * points), in long double; length is the exact total length, L(u) the exact arc length from 0;
+ * mag, the sum of |coefficients| over the segments and coordinates, scales the slack for that
+ * quadrature's own rounding (a curve of length 0 has coefficients of rounding size there). */
+
+/* The spacing of precision p's numbers just above |x| (the smallest subnormal at 0): ulp(x). */
+TC_INLINE long double tc_ulp(tc_prec p, long double x)
+{
+    const long double ax = fabsl(x);
+    if (p == TC_F32) {
+        const float f = (float)ax;
+        return (long double)nextafterf(f, INFINITY) - (long double)f;
+    }
+    const double d = (double)ax;
+    return (long double)nextafter(d, INFINITY) - (long double)d;
+}
+
+/* tmk_curve_length against the exact length: relative error <= 1e-11 (either precision's
+ * curve: the tables are built from the double coefficients). */
+TC_INLINE tc_expect tc_arclen_length(long double length, long double mag)
+{
+    tc_expect x;
+    x.exact = length, x.bound = 1e-11L * fabsl(length), x.slack = TC_LD_SLACK * (fabsl(length) + mag);
+    x.applies = isfinite(length) != 0, x.nan = 0;
+    return x;
+}
+
+/* length_at: s = got at a u whose exact arc length is Lu (u clamped as tmk_curve_eval; nan: u was
+ * NaN): |s - Lu| <= 2^-21 length + ulp(s) (f32), 2^-40 length (f64). */
+TC_INLINE tc_expect tc_arclen_at(tc_prec p, long double Lu, long double length, long double mag, long double got,
+                                 int nan)
+{
+    tc_expect x;
+    x.exact = Lu, x.applies = isfinite(Lu) && isfinite(length), x.nan = nan;
+    x.bound = p == TC_F32 ? 0x1p-21L * length + tc_ulp(p, got) : 0x1p-40L * length;
+    x.slack = TC_LD_SLACK * (length + fabsl(Lu) + mag);
+    return x;
+}
+
+/* u_at_length: at the u returned for the target s (already clamped to [0, length]), the exact
+ * arc length (the got to compare) must be within 2^-18 length + ulp(u) v (f32), 2^-38 length +
+ * ulp(u) v (f64) of s; v is the larger one-sided speed |C'| over [u - ulp(u), u + ulp(u)]. nan:
+ * s was NaN, u must be. */
+TC_INLINE tc_expect tc_arclen_u(tc_prec p, long double s, long double length, long double mag, long double u,
+                                long double v, int nan)
+{
+    tc_expect x;
+    x.exact = s, x.applies = isfinite(s) && isfinite(length) && isfinite(v), x.nan = nan;
+    x.bound = (p == TC_F32 ? 0x1p-18L : 0x1p-38L) * length + tc_ulp(p, u) * v;
+    x.slack = TC_LD_SLACK * (length + fabsl(s) + mag);
+    return x;
+}
+
+/* sample_by_length: the distance (Euclidean, over the coordinates) of point i from the exact
+ * curve at the exact u* whose arc length is point i's target (a root the caller finds), the got
+ * to compare with 0. The point is the curve at a u within the u_at_length bound of the target,
+ * evaluated within tmk_curve_eval's bound there: so within that bound (the chord is at most the
+ * arc) plus eval_bound, the norm of tc_curve's bounds over the coordinates. v as tc_arclen_u's
+ * (at u*), first/last: u* = 0 / nseg exactly, where only eval_bound remains. */
+TC_INLINE tc_expect tc_arclen_sample(tc_prec p, long double length, long double mag, long double ustar,
+                                     long double v, long double eval_bound, int end)
+{
+    tc_expect x;
+    x.exact = 0.0L, x.applies = isfinite(length) && isfinite(v) && isfinite(eval_bound), x.nan = 0;
+    x.bound = (end ? 0.0L : (p == TC_F32 ? 0x1p-18L : 0x1p-38L) * length + 2.0L * tc_ulp(p, ustar) * v) + eval_bound;
+    x.slack = TC_LD_SLACK * (length + eval_bound + mag);
     return x;
 }
 

@@ -1,4 +1,4 @@
-# tests/meson.build -- the test programs: check and curves (once per ISA), basis, errors (+ its bad-input table), isa_env.
+# tests/meson.build -- the test programs: check, curves and arclen (once per ISA), basis, errors (+ its bad-input table), isa_env.
 # The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
 # this machine cannot run it.
 test_cpu = host_machine.cpu_family()
@@ -27,6 +27,13 @@ curves_exe = executable('curves', 'curves.c', dependencies: tmk_testing_dep)
 foreach isa : test_isas
   test('curves-' + isa, curves_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curves', priority: isa == 'scalar' ? 10 : 5)
+endforeach
+
+# Arc length and constant-speed sampling, per ISA like check, against a long double quadrature.
+arclen_exe = executable('arclen', 'arclen.c', dependencies: tmk_testing_dep)
+foreach isa : test_isas
+  test('arclen-' + isa, arclen_exe, args: ['--isa', isa], env: test_env, timeout: 300,
+    suite: 'arclen', priority: isa == 'scalar' ? 10 : 5)
 endforeach
 
 # The fused ISAs against the body run over libm's fmaf/fma (vec_model.h), bit for bit: on AArch64

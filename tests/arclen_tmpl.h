@@ -1,0 +1,257 @@
+/* arclen_tmpl.h -- arclen.c's checks of one curve in one precision, written once and included for float and for double. */
+/* Parameters (defined by arclen.c before each inclusion): R (float or double), SFX (f32 or f64),
+ * PREC (TC_F32 or TC_F64). In arclen.c's scope: fail, check_ok, same_bits, on_group (runs a call
+ * on the other ISAs of the fusedness group), the guard helpers, worst[][]. */
+#define C_CAT_(a, b) a##_##b
+#define C_CAT(a, b) C_CAT_(a, b)
+#define F(name) C_CAT(name, SFX)
+#define API(name) C_CAT(tmk_curve_##name, SFX)
+#define PNAME (PREC == TC_F32 ? "f32" : "f64")
+
+/* u clamped as tmk_curve_eval clamps it (NaN stays NaN). */
+static long double F(clamp)(long double x, long double hi) { return x != x ? x : x < 0 ? 0 : x > hi ? hi : x; }
+
+/* Parameters that probe the ends, the joints, outside, infinities, NaN and the inside at random. */
+static size_t F(params)(R *u, size_t cap, R hi, size_t nseg, tt_rng *r, int sorted)
+{
+    size_t n = 0;
+    const R sp[] = {0, (R)-0.0, hi, (R)(hi * (R)0.5), (R)-1, (R)(hi + 1), (R)INFINITY, (R)-INFINITY, (R)NAN,
+                    (R)1e30, nextafter((R)hi, 0), (R)(hi * (1 + 1e-6))};
+    for (size_t i = 0; i < sizeof sp / sizeof sp[0] && n < cap; i++) u[n++] = sp[i];
+    for (size_t k = 1; k < nseg && k <= 6 && n < cap; k++) u[n++] = (R)k;
+    while (n < cap) u[n++] = (R)((long double)hi * tt_unit(r));
+    if (sorted)
+        for (size_t i = 1; i < n; i++) /* insertion sort of the finite tail (the specials stay first) */
+            for (size_t j = i; j > 12 && u[j - 1] > u[j]; j--) {
+                const R t = u[j];
+                u[j] = u[j - 1], u[j - 1] = t;
+            }
+    return n;
+}
+
+/* length_at and u_at_length on n parameters, on every ISA of the group, in place too. */
+static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref, tt_rng *r)
+{
+    enum { N = 96 };
+    const size_t nseg = tmk_curve_segments(c);
+    const long double length = ref->prefix[nseg];
+    R *u = guard_alloc(N * sizeof(R)), *s = guard_alloc(N * sizeof(R)), w[N], x[N];
+    for (int sorted = 0; sorted < 2; sorted++) {
+        const size_t n = F(params)(u, N, (R)nseg, nseg, r, sorted);
+        check_ok(what, API(length_at)(c, u, s, n));
+        memcpy(w, u, n * sizeof(R));
+        check_ok(what, API(length_at)(c, w, w, n));
+        if (!same_bits(s, w, n * sizeof(R))) fail("%s: length_at in place differs", what);
+        for (int q = 1; q < nrun; q++) {
+            select_isa(run[q]);
+            check_ok(what, API(length_at)(c, u, x, n));
+            if (!same_bits(s, x, n * sizeof(R))) fail("%s: length_at on %s differs from %s", what, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
+            select_isa(run[0]);
+        }
+        for (size_t i = 0; i < n; i++) {
+            const long double uc = F(clamp)(u[i], (long double)nseg);
+            const tc_expect e = tc_arclen_at(PREC, uc != uc ? 0 : ar_length_at(ref, uc), length, ref->mag, s[i], uc != uc);
+            note(PREC, TC_ARCLEN_AT, what, i, (long double)u[i], s[i], &e);
+        }
+        /* u_at_length on arc lengths of the same spread */
+        const size_t m = F(params)(s, N, (R)length, nseg, r, sorted);
+        for (size_t k = 1; k < nseg && k <= 4; k++) s[12 + k] = (R)ref->prefix[k]; /* joints */
+        check_ok(what, API(u_at_length)(c, s, u, m));
+        memcpy(w, s, m * sizeof(R));
+        check_ok(what, API(u_at_length)(c, w, w, m));
+        if (!same_bits(u, w, m * sizeof(R))) fail("%s: u_at_length in place differs", what);
+        for (int q = 1; q < nrun; q++) {
+            select_isa(run[q]);
+            check_ok(what, API(u_at_length)(c, s, x, m));
+            if (!same_bits(u, x, m * sizeof(R))) fail("%s: u_at_length on %s differs from %s", what, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
+            select_isa(run[0]);
+        }
+        for (size_t i = 0; i < m; i++) {
+            const long double t = F(clamp)(s[i], length);
+            if (t == t && !(u[i] >= 0 && u[i] <= (R)nseg)) {
+                fail("%s: u_at_length(%a) = %a is outside [0, nseg]", what, (double)s[i], (double)u[i]);
+                continue;
+            }
+            const long double ul = tc_ulp(PREC, u[i]);
+            const tc_expect e = tc_arclen_u(PREC, t, length, ref->mag, u[i], t != t ? 0 : ar_speed_near(ref, u[i], ul), t != t);
+            note(PREC, TC_ARCLEN_U, what, i, (long double)s[i], t != t ? (long double)u[i] : ar_length_at(ref, u[i]), &e);
+        }
+    }
+    guard_free(u, N * sizeof(R));
+    guard_free(s, N * sizeof(R));
+}
+
+/* The norm over the coordinates of tmk_curve_eval's value bound on the segments at and next to
+ * u (a sample may sit on either side of a joint). */
+static long double F(eval_bound)(const ar_curve *ref, long double u)
+{
+    long double best = 0;
+    const long double sf = floorl(u);
+    for (long k = (long)sf - 1; k <= (long)sf + 1; k++) {
+        if (k < 0 || k >= (long)ref->nseg) continue;
+        long double q = 0;
+        for (size_t d = 0; d < ref->dim; d++) {
+            const long double a[4] = {ref->a[k][0][d], ref->a[k][1][d], ref->a[k][2][d], ref->a[k][3][d]};
+            const long double b = tc_curve(PREC, 0, a, 0.5L).bound;
+            q += b * b;
+        }
+        best = sqrtl(q) > best ? sqrtl(q) : best;
+    }
+    return best;
+}
+
+/* sample_by_length: nout points, orders 0..nd; each layout (one array per order with padding,
+ * or the orders interleaved in an array of structs) equals tmk_curve_eval at u_at_length's u for
+ * the targets the kernel computes, bit for bit, and the values are within tc_arclen_sample's
+ * bound of the exact curve at the exact root; padding and the element after stay untouched. */
+/* Buffers for one layout: nd + 1 arrays of padded points, or one array of structs. */
+static void F(layout)(R *buf[3], R *o[3], size_t total, size_t dim, int aos)
+{
+    for (int k = 0; k < 3; k++) {
+        buf[k] = malloc(total * sizeof(R));
+        if (!buf[k]) abort();
+        for (size_t i = 0; i < total; i++) buf[k][i] = (R)-777.0;
+        o[k] = aos ? buf[0] + (size_t)k * dim : buf[k];
+    }
+}
+
+static int F(same_layout)(R *const a[3], R *const b[3], size_t total)
+{
+    for (int k = 0; k < 3; k++)
+        if (!same_bits(a[k], b[k], total * sizeof(R))) return 0;
+    return 1;
+}
+
+static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref, size_t nout, int nd, int aos)
+{
+    const size_t dim = tmk_curve_dim(c), nseg = tmk_curve_segments(c);
+    const size_t stride = aos ? (size_t)(nd + 1) * dim : dim + 2;
+    const size_t total = (nout - 1) * stride + (aos ? (size_t)(nd + 1) * dim : dim) + 3;
+    R *buf[3], *ref_buf[3], *o[3], *e[3];
+    F(layout)(buf, o, total, dim, aos);
+    F(layout)(ref_buf, e, total, dim, aos);
+    check_ok(what, API(sample_by_length)(c, nout, nd, o, stride));
+    /* The targets as the kernel forms them, u_at_length on them, the ends exact. */
+    const R len = (R)tmk_curve_length(c), step = len / (R)(nout - 1);
+    R *t = malloc(nout * sizeof(R)), *uu = malloc(nout * sizeof(R));
+    for (size_t i = 0; i < nout; i++) t[i] = (R)i * step;
+    check_ok(what, API(u_at_length)(c, t, uu, nout));
+    uu[0] = 0, uu[nout - 1] = (R)nseg;
+    check_ok(what, API(eval)(c, uu, nout, nd, e, stride));
+    if (!F(same_layout)(buf, ref_buf, total))
+        fail("%s: sample_by_length(nout %zu, nderiv %d, %s) differs from eval at u_at_length's u", what, nout, nd,
+             aos ? "interleaved" : "padded");
+    for (int q = 1; q < nrun; q++) {
+        R *b2[3], *o2[3];
+        F(layout)(b2, o2, total, dim, aos);
+        select_isa(run[q]);
+        check_ok(what, API(sample_by_length)(c, nout, nd, o2, stride));
+        select_isa(run[0]);
+        if (!F(same_layout)(buf, b2, total))
+            fail("%s: sample_by_length on %s differs from %s", what, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
+        for (int k = 0; k < 3; k++) free(b2[k]);
+    }
+    /* the positions, against the exact curve at the exact root (once per size: the layouts are
+     * the same bits) */
+    const long double length = ref->prefix[nseg];
+    for (size_t i = 0; i < nout && nd == 0 && !aos; i++) {
+        const long double target = length * (long double)i / (long double)(nout - 1);
+        const int end = i == 0 || i == nout - 1;
+        const long double us = i == 0 ? 0 : i == nout - 1 ? (long double)nseg : ar_u_at(ref, target);
+        long double sf = floorl(us);
+        if (sf > (long double)nseg - 1) sf = (long double)nseg - 1;
+        const size_t sg = (size_t)sf;
+        const long double tau = us - sf;
+        long double dist = 0;
+        for (size_t d = 0; d < dim; d++) {
+            const long double cv = ((ref->a[sg][3][d] * tau + ref->a[sg][2][d]) * tau + ref->a[sg][1][d]) * tau + ref->a[sg][0][d];
+            const long double df = (long double)o[0][i * stride + d] - cv;
+            dist += df * df;
+        }
+        const long double ul = tc_ulp(PREC, us);
+        const tc_expect x = tc_arclen_sample(PREC, length, ref->mag, us, ar_speed_near(ref, us, 2 * ul), F(eval_bound)(ref, us), end);
+        note(PREC, TC_ARCLEN_SAMPLE, what, i, target, sqrtl(dist), &x);
+    }
+    free(t);
+    free(uu);
+    for (int k = 0; k < 3; k++) free(buf[k]), free(ref_buf[k]);
+}
+
+/* One curve in this precision: its length (f64 pass only), the arrays, and sampling. */
+static void F(curve)(const char *what, const tmk_curve *c, const ar_curve *ref, tt_rng *r, int big)
+{
+    if (PREC == TC_F64) {
+        const tc_expect e = tc_arclen_length(ref->prefix[ref->nseg], ref->mag);
+        note(TC_F64, TC_ARCLEN_LENGTH, what, 0, 0, tmk_curve_length(c), &e);
+    }
+    F(arrays)(what, c, ref, r);
+    if (big) return;
+    static const size_t nouts[] = {2, 3, 17, 70};
+    for (size_t k = 0; k < sizeof nouts / sizeof nouts[0]; k++)
+        for (int nd = 0; nd <= 2; nd++)
+            for (int aos = 0; aos < 2; aos++) F(sample)(what, c, ref, nouts[k], nd, aos);
+}
+
+/* Bad inputs: each refused call returns its status in tmk.h's order and writes nothing. */
+static void F(bad)(const tmk_curve *c, const tmk_curve *plain)
+{
+    R u[8] = {0, 1, 0.5, 2, 0.25, 3, 0.125, 1.5}, s[8], o[64], o2[64];
+    R *outs[3] = {o, o + 3, o + 6};
+    const size_t dim = tmk_curve_dim(c);
+    for (int i = 0; i < 64; i++) o[i] = o2[i] = (R)-5.0;
+    for (int i = 0; i < 8; i++) s[i] = (R)-5.0;
+#define BAD(call, want)                                                                        \
+    do {                                                                                       \
+        const tmk_status st_ = (call);                                                         \
+        if (st_ != (want)) fail("%s bad input: %s returned %s, want %s", PNAME, #call, tmk_status_string(st_), \
+                                tmk_status_string(want));                                      \
+    } while (0)
+    BAD(API(length_at)(NULL, NULL, NULL, 0), TMK_OK);
+    BAD(API(length_at)(NULL, u, s, 4), TMK_ERR_NULL);
+    BAD(API(length_at)(c, NULL, s, 4), TMK_ERR_NULL);
+    BAD(API(length_at)(c, u, NULL, 4), TMK_ERR_NULL);
+    BAD(API(length_at)(plain, NULL, s, 4), TMK_ERR_NULL); /* NULL before the flag */
+    BAD(API(length_at)(plain, u, s, 4), TMK_ERR_INVALID);
+    BAD(API(length_at)(plain, u, u + 1, 4), TMK_ERR_INVALID); /* the flag before the overlap */
+    BAD(API(length_at)(c, u, s, SIZE_MAX / 2), TMK_ERR_SIZE);
+    BAD(API(length_at)(c, u, u + 1, 4), TMK_ERR_OVERLAP);
+    BAD(API(length_at)(c, u + 3, u, 4), TMK_ERR_OVERLAP);
+    BAD(API(u_at_length)(NULL, NULL, NULL, 0), TMK_OK);
+    BAD(API(u_at_length)(NULL, u, s, 4), TMK_ERR_NULL);
+    BAD(API(u_at_length)(c, NULL, s, 4), TMK_ERR_NULL);
+    BAD(API(u_at_length)(c, u, NULL, 4), TMK_ERR_NULL);
+    BAD(API(u_at_length)(plain, u, s, 4), TMK_ERR_INVALID);
+    BAD(API(u_at_length)(c, u, s, SIZE_MAX / 4), TMK_ERR_SIZE);
+    BAD(API(u_at_length)(c, u + 1, u, 4), TMK_ERR_OVERLAP);
+    BAD(API(sample_by_length)(NULL, 0, 7, NULL, 0), TMK_OK);
+    BAD(API(sample_by_length)(NULL, 4, 0, outs, dim), TMK_ERR_NULL);
+    BAD(API(sample_by_length)(c, 4, 0, NULL, dim), TMK_ERR_NULL);
+    BAD(API(sample_by_length)(plain, 4, 0, NULL, dim), TMK_ERR_NULL);
+    BAD(API(sample_by_length)(plain, 4, 0, outs, dim), TMK_ERR_INVALID);
+    BAD(API(sample_by_length)(c, 4, 3, outs, dim), TMK_ERR_INVALID);
+    BAD(API(sample_by_length)(c, 4, -1, outs, dim), TMK_ERR_INVALID);
+    BAD(API(sample_by_length)(c, 4, 0, outs, dim - 1), TMK_ERR_INVALID);
+    BAD(API(sample_by_length)(c, 1, 3, outs, dim), TMK_ERR_INVALID); /* INVALID before SIZE */
+    R *nul[3] = {o, NULL, NULL};
+    BAD(API(sample_by_length)(c, 4, 1, nul, dim), TMK_ERR_NULL);
+    BAD(API(sample_by_length)(c, 1, 1, nul, dim), TMK_ERR_NULL); /* NULL before SIZE */
+    BAD(API(sample_by_length)(c, 1, 0, outs, dim), TMK_ERR_SIZE);
+    BAD(API(sample_by_length)(c, SIZE_MAX / 2, 0, outs, dim), TMK_ERR_SIZE);
+    R *same[3] = {o, o, o};
+    BAD(API(sample_by_length)(c, 1, 1, same, dim), TMK_ERR_SIZE); /* SIZE before OVERLAP */
+    BAD(API(sample_by_length)(c, 4, 1, same, dim), TMK_ERR_OVERLAP);
+    R *near[3] = {o, o + dim - 1, NULL};
+    BAD(API(sample_by_length)(c, 4, 1, near, 2 * dim), TMK_ERR_OVERLAP);
+#undef BAD
+    if (!same_bits(o, o2, sizeof o)) fail("%s bad input: a refused sample_by_length wrote", PNAME);
+    for (int i = 0; i < 8; i++)
+        if (s[i] != (R)-5.0) fail("%s bad input: a refused call wrote s", PNAME);
+    const R u0[8] = {0, 1, 0.5, 2, 0.25, 3, 0.125, 1.5};
+    if (!same_bits(u, u0, sizeof u)) fail("%s bad input: a refused call wrote u", PNAME);
+}
+
+#undef PNAME
+#undef API
+#undef F
+#undef C_CAT
+#undef C_CAT_
