@@ -521,12 +521,12 @@ void tmk_curve_arclen_free(tmk_curve *curve)
     curve->arclen = NULL;
 }
 
-size_t tmk_curve_arclen_pieces(const tmk_curve *curve, int f64)
-{
-    return curve && curve->arclen ? (f64 ? curve->arclen->t64.npieces : curve->arclen->t32.npieces) : 0;
-}
-
+size_t tmk_curve_arclen_pieces(const tmk_curve *curve) { return curve && curve->arclen ? curve->arclen->t64.npieces : 0; }
 size_t tmk_curve_arclen_bytes(const tmk_curve *curve) { return curve && curve->arclen ? curve->arclen->bytes : 0; }
+const tmk_arclen_f32 *tmk_curve_arclen_f32(const tmk_curve *curve) { return curve->arclen ? &curve->arclen->t32 : NULL; }
+const tmk_arclen_f64 *tmk_curve_arclen_f64(const tmk_curve *curve) { return curve->arclen ? &curve->arclen->t64 : NULL; }
+const float *tmk_curve_coef_f32(const tmk_curve *curve) { return curve->coef_f32; }
+const double *tmk_curve_coef_f64(const tmk_curve *curve) { return curve->coef_f64; }
 
 /* ---- entry points ------------------------------------------------------------------------------ */
 

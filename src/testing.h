@@ -32,10 +32,15 @@ void tmk_basis_round_f64(const tmk_basis *m, double md[16]);
 const float *tmk_lut_rows_f32(const tmk_lut *lut);
 const double *tmk_lut_rows_f64(const tmk_lut *lut);
 
-/* curve_arclen.c: the pieces of a curve's arc-length table for f32 or f64 (f64 != 0) and the
- * bytes of its arc-length block; 0 for a curve without TMK_CURVE_ARC_LENGTH. */
-size_t tmk_curve_arclen_pieces(const tmk_curve *curve, int f64);
+/* curve_arclen.c: the pieces of a curve's arc-length tables (the two have the same) and the bytes
+ * they take; 0 for a curve without TMK_CURVE_ARC_LENGTH. The tables and the coefficients as the
+ * kernels take them (tables NULL without the flag). */
+size_t tmk_curve_arclen_pieces(const tmk_curve *curve);
 size_t tmk_curve_arclen_bytes(const tmk_curve *curve);
+const tmk_arclen_f32 *tmk_curve_arclen_f32(const tmk_curve *curve);
+const tmk_arclen_f64 *tmk_curve_arclen_f64(const tmk_curve *curve);
+const float *tmk_curve_coef_f32(const tmk_curve *curve);
+const double *tmk_curve_coef_f64(const tmk_curve *curve);
 
 #ifdef __cplusplus
 }

@@ -135,6 +135,59 @@ static void rules(const tmk_basis *m)
 CT_CURVE(float, f32, TC_F32)
 CT_CURVE(double, f64, TC_F64)
 
+
+/* Arc length: the curve (3t, 3t^2) as a Bezier segment on (0,0) (1,0) (2,1) (3,3), whose arc
+ * length 3 (t sqrt(1 + 4t^2) / 2 + asinh(2t) / 4) and speed 3 sqrt(1 + 4t^2) are known in closed
+ * form; every arc-length path's result must be accepted and its bound bite. */
+static long double ct_L(long double t) { return 3.0L * (t * sqrtl(1 + 4 * t * t) / 2 + asinhl(2 * t) / 4); }
+static long double ct_v(long double t) { return 3.0L * sqrtl(1 + 4 * t * t); }
+static long double ct_root(long double target)
+{
+    long double a = 0, b = 1;
+    for (int i = 0; i < 90; i++) {
+        const long double m = (a + b) / 2;
+        if (ct_L(m) < target) a = m;
+        else b = m;
+    }
+    return (a + b) / 2;
+}
+#define CT_ARCLEN(S, SFX, PREC)                                                                         \
+    static void arclen_##SFX(void)                                                                      \
+    {                                                                                                   \
+        const S p[8] = {0, 0, 1, 0, 2, 1, 3, 3};                                                        \
+        const tmk_curve_spec sp = {TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 1, 2, TMK_CURVE_ARC_LENGTH}; \
+        tmk_curve *c = NULL;                                                                            \
+        expect(tmk_curve_create_##SFX(&sp, p, 4, 2, &c) == TMK_OK, "arc-length curve created", PREC, TC_ARCLEN_AT); \
+        if (!c) return;                                                                                 \
+        const long double L = ct_L(1), mag = 12;                                                        \
+        tc_expect x = tc_arclen_length(L, mag);                                                        \
+        if (PREC == TC_F64) probe(PREC, TC_ARCLEN_LENGTH, tmk_curve_length(c), &x);                     \
+        S u[5] = {(S)0.1, (S)0.3, (S)0.5, (S)0.7, (S)0.95}, s[5], w[5], o[10];                          \
+        S *outs[1] = {o};                                                                               \
+        expect(tmk_curve_length_at_##SFX(c, u, s, 5) == TMK_OK, "length_at", PREC, TC_ARCLEN_AT);      \
+        for (int i = 0; i < 5; i++) {                                                                   \
+            x = tc_arclen_at(PREC, ct_L(u[i]), L, mag, s[i], 0);                                        \
+            probe(PREC, TC_ARCLEN_AT, s[i], &x);                                                        \
+            s[i] = (S)(L * (i + 0.5L) / 5);                                                             \
+        }                                                                                               \
+        expect(tmk_curve_u_at_length_##SFX(c, s, w, 5) == TMK_OK, "u_at_length", PREC, TC_ARCLEN_U);   \
+        for (int i = 0; i < 5; i++) {                                                                   \
+            x = tc_arclen_u(PREC, s[i], L, mag, w[i], ct_v(w[i]), 0);                                   \
+            probe(PREC, TC_ARCLEN_U, ct_L(w[i]), &x);                                                   \
+        }                                                                                               \
+        x = tc_arclen_at(PREC, 0, L, mag, NAN, 1);                                                      \
+        expect(tc_ok(NAN, &x) && !tc_ok(0.0L, &x), "NaN u demands NaN", PREC, TC_ARCLEN_AT);            \
+        expect(tmk_curve_sample_by_length_##SFX(c, 5, 0, outs, 2) == TMK_OK, "sample", PREC, TC_ARCLEN_SAMPLE); \
+        for (int i = 1; i < 4; i++) {                                                                   \
+            const long double us = ct_root(L * i / 4), dx = o[2 * i] - 3 * us, dy = o[2 * i + 1] - 3 * us * us; \
+            x = tc_arclen_sample(PREC, L, mag, us, ct_v(us), tc_curve(PREC, 0, (const long double[4]){0, 3, 3, 0}, us).bound * 2, 0); \
+            probe(PREC, TC_ARCLEN_SAMPLE, sqrtl(dx * dx + dy * dy), &x);                                \
+        }                                                                                               \
+        tmk_curve_destroy(c);                                                                           \
+    }
+CT_ARCLEN(float, f32, TC_F32)
+CT_ARCLEN(double, f64, TC_F64)
+
 CT_BODY(float, f32, TC_F32)
 CT_BODY(double, f64, TC_F64)
 
@@ -158,9 +211,11 @@ int main(int argc, char **argv)
         curve_f32(&r);
         curve_f64(&r);
     }
+    arclen_f32();
+    arclen_f64();
     for (int p = 0; p < TC_NPATHS; p++)
         for (int q = 0; q < 2; q++)
-            if (tc_ld_resolves((tc_prec)q) && checked[p][q] == 0) {
+            if (tc_ld_resolves((tc_prec)q) && checked[p][q] == 0 && !(p == TC_ARCLEN_LENGTH && q == TC_F32)) {
                 printf("FAIL path %d (%s) never checked\n", p, q ? "f64" : "f32");
                 failures++;
             }

@@ -94,6 +94,38 @@ static const char *isa_name;
 FM_BODY(float, f32, tmk_knots_f32, tmk_basis_round_f32)
 FM_BODY(double, f64, tmk_knots_f64, tmk_basis_round_f64)
 
+
+/* The arc-length kernels on one curve, against the model's, every call bit for bit. */
+#define FM_ARCLEN(S, SFX)                                                                       \
+    static void arclen_##SFX(tt_rng *r)                                                        \
+    {                                                                                          \
+        enum { NA = 300, NPT = 60 };                                                           \
+        static S pts[3 * NPT], u[NA], s[NA], out[NA], ref[NA], smp[3][3 * NA], msmp[3][3 * NA]; \
+        for (int i = 0; i < 3 * NPT; i++) pts[i] = (S)(i >= 3 ? pts[i - 3] : 0) + (S)tt_mag(r, -2, 0); \
+        const tmk_curve_spec sp = {TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, NULL, 1, 3, TMK_CURVE_ARC_LENGTH}; \
+        tmk_curve *c = NULL;                                                                   \
+        if (tmk_curve_create_##SFX(&sp, pts, NPT, 3, &c) != TMK_OK) { failures++; return; }    \
+        const tmk_arclen_##SFX *tab = tmk_curve_arclen_##SFX(c);                               \
+        const tmk_kernels_##SFX##_part *md = &tmk_part_##SFX##_model;                          \
+        for (int i = 0; i < NA; i++) {                                                         \
+            u[i] = (S)(tt_unit(r) * (NPT - 2) - 0.5);                                          \
+            s[i] = (S)(tt_unit(r) * 1.1 * (double)tab->length - 0.05);                         \
+        }                                                                                      \
+        tmk_curve_length_at_##SFX(c, u, out, NA);                                              \
+        md->arclen_at(tab, u, ref, NA);                                                        \
+        SAME_BITS(S, #SFX " length_at", out, ref, NA);                                         \
+        tmk_curve_u_at_length_##SFX(c, s, out, NA);                                            \
+        md->arclen_u(tab, s, ref, NA);                                                         \
+        SAME_BITS(S, #SFX " u_at_length", out, ref, NA);                                       \
+        S *o[3] = {smp[0], smp[1], smp[2]}, *mo[3] = {msmp[0], msmp[1], msmp[2]};              \
+        tmk_curve_sample_by_length_##SFX(c, NA, 2, o, 3);                                      \
+        md->arclen_sample(tab, tmk_curve_coef_##SFX(c), 3, NA, 2, mo, 3);                      \
+        for (int k = 0; k < 3; k++) SAME_BITS(S, #SFX " sample_by_length", smp[k], msmp[k], 3 * NA); \
+        tmk_curve_destroy(c);                                                                  \
+    }
+FM_ARCLEN(float, f32)
+FM_ARCLEN(double, f64)
+
 int main(int argc, char **argv)
 {
     const uint64_t seed = tt_seed(argc, argv);
@@ -134,8 +166,10 @@ int main(int argc, char **argv)
             run_f32(&b[i], names[i], &r);
             run_f64(&b[i], names[i], &r);
         }
+        arclen_f32(&r);
+        arclen_f64(&r);
         if (expect_same) {
-            printf("  %s (fused): every strategy, kind and type equals the fmaf/fma model\n", isa_name);
+            printf("  %s (fused): every strategy, kind and type (and arc length) equals the fmaf/fma model\n", isa_name);
             ran++;
         } else if (differences == 0) {
             printf("FAIL %s (not fused): every result equals the fused model\n", isa_name);
