@@ -65,38 +65,48 @@ extern "C" {
               size_t n, int nderiv, S *const *out, size_t out_stride)
 
 /* Arc length (src/curve_arclen.c builds the tables at create, from the double coefficients). The
- * curve is split into pieces, each a dyadic interval [a, a + h] of one segment's tau (h = 2^-k),
- * pieces in u order. Piece p's row (TMK_ARCLEN_WIDTH elements, four-element chunks for vf_fetch4),
- * with x = 2 (tau - a) / h - 1 in [-1, 1]:
- *   [0] seg  [1] a  [2] cum = arc length from u = 0 to the piece's start  [3] 2/h
- *   [TMK_ARCLEN_OFF_P ..] c_0 .. c_DP: L(seg + tau) - cum ~ c_0 + c_1 x + ... + c_DP x^DP
- *   [TMK_ARCLEN_OFF_H] h/2  [+1] a + h/2  [+2] 2/P(1) (0 for a piece of length 0)
+ * curve is split into pieces, each an interval [a, a + h] of one segment's tau, pieces in u order.
+ * Piece p's row (TMK_ARCLEN_WIDTH elements, four-element chunks for vf_fetch4), with
+ * x = 2 (tau - a) / h - 1 in [-1, 1]:
+ *   [0] cum = arc length from u = 0 to the piece's start  [1] 2/P(1) (0 for a piece of length 0)
+ *   [2] h/2  [3] seg + a + h/2 (the piece's middle in u)
  *   [TMK_ARCLEN_OFF_Q ..] q_0 .. q_DQ: x ~ q_0 + q_1 e + ... + q_DQ e^DQ, e = 2 (s - cum) / P(1) - 1
+ *   [TMK_ARCLEN_OFF_P ..] c_0 .. c_DP: L(seg + tau) - cum ~ c_0 + c_1 x + ... + c_DP x^DP
+ *   [TMK_ARCLEN_OFF_A] a  [+1] 2/h
+ * so that u at length reads the first TMK_ARCLEN_OFF_A elements and length at u all but the q.
  * first[s] is segment s's first piece (first[nseg] = npieces); length is the table's total; the
  * grid starts the search for an arc length near its piece, whatever the order of the inputs. DP,
  * DQ and the Newton steps after the inverse are per element type. */
 #define TMK_ARCLEN_DP_f32 7
 #define TMK_ARCLEN_DQ_f32 3
+#define TMK_ARCLEN_NEWTON_f32 1
 #define TMK_ARCLEN_DP_f64 21
 #define TMK_ARCLEN_DQ_f64 5
-#define TMK_ARCLEN_NEWTON_f32 1
 #define TMK_ARCLEN_NEWTON_f64 2
-#define TMK_ARCLEN_OFF_P 4
-#define TMK_ARCLEN_OFF_H(dp) (5 + (dp))
-#define TMK_ARCLEN_OFF_Q(dp) (8 + (dp))
-#define TMK_ARCLEN_WIDTH(dp, dq) (((size_t)(9 + (dp) + (dq)) + 3) / 4 * 4)
-#define TMK_ARCLEN_TAB(S, name)                                                                 \
+#define TMK_ARCLEN_OFF_Q 4
+#define TMK_ARCLEN_OFF_P(dq) (5 + (dq))
+#define TMK_ARCLEN_OFF_A(dp, dq) (6 + (dq) + (dp))
+#define TMK_ARCLEN_WIDTH(dp, dq) (((size_t)(8 + (dp) + (dq)) + 3) / 4 * 4)
+/* A grid cell: the piece p at the cell's start (less a margin for the rounding of the cell
+ * index) and the starts c1 <= c2 of the next two pieces (+inf if none) up to its end (plus the
+ * margin), so the piece of an arc length s in the cell is p + (s >= c1) + (s >= c2); bit 31 of p
+ * set: more pieces start there, search. */
+#define TMK_ARCLEN_CELL_SEARCH 0x80000000u
+#define TMK_ARCLEN_CELL(S, name) typedef struct name { uint32_t p; S c1, c2; } name
+TMK_ARCLEN_CELL(float, tmk_arclen_cell_f32);
+TMK_ARCLEN_CELL(double, tmk_arclen_cell_f64);
+#define TMK_ARCLEN_TAB(S, CELL, name)                                                           \
     typedef struct name {                                                                      \
         const S *rows;         /* npieces rows, then a sentinel row (a = cum = +inf) */        \
         const uint32_t *first; /* nseg + 1 */                                                  \
-        const uint32_t *grid;  /* ngrid cells: the piece at arc length g * length / ngrid */   \
+        const CELL *grid;      /* ngrid cells, cell g from arc length g * length / ngrid */    \
         size_t npieces, ngrid;                                                                 \
         S length, grid_scale;  /* grid_scale = ngrid / length (0 for length 0) */              \
         S grid_last;           /* ngrid - 1 rounded down to S (ngrid <= 2^30) */               \
         S nseg_down, last_down; /* nseg, nseg - 1 as TMK_CURVE_SIG takes them */               \
     } name
-TMK_ARCLEN_TAB(float, tmk_arclen_f32);
-TMK_ARCLEN_TAB(double, tmk_arclen_f64);
+TMK_ARCLEN_TAB(float, tmk_arclen_cell_f32, tmk_arclen_f32);
+TMK_ARCLEN_TAB(double, tmk_arclen_cell_f64, tmk_arclen_f64);
 #define TMK_ARCLEN(sfx) TMK_XCAT(tmk_arclen_, sfx)
 /* s[i] = arc length at u[i]; u[i] from s[i]; and nout >= 2 samples at arc lengths i * length /
  * (nout - 1) through the curve kernel (coeffs and dim as TMK_CURVE_SIG). s may equal u exactly. */

@@ -36,9 +36,11 @@ struct tmk_arclen {
     size_t bytes;
     float *rows32;
     double *rows64;
+    tmk_arclen_cell_f32 *grid32;
+    tmk_arclen_cell_f64 *grid64;
     tmk_arclen_f32 t32;
     tmk_arclen_f64 t64;
-    uint32_t first[]; /* nseg + 1, then the grid: both tables have the same pieces */
+    uint32_t first[]; /* nseg + 1, shared: both tables have the same pieces */
 };
 
 enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 5 };
@@ -242,14 +244,14 @@ static int grow(ctx *cx)
 }
 
 /* A row of kernel_abi.h's layout into r (width W, degrees DP and DQ, element type T). */
-#define FILL_ROW(T, r, W, DP, DQ, c, q)                                                           \
+#define FILL_ROW(T, r, W, DP, DQ, c, q)                                                          \
     do {                                                                                         \
         for (size_t i_ = 0; i_ < (W); i_++) (r)[i_] = (T)0;                                      \
-        (r)[0] = (T)cx->seg, (r)[1] = (T)a, (r)[2] = (T)cum, (r)[3] = (T)(2.0 / h);              \
-        for (int j_ = 0; j_ <= (DP); j_++) (r)[TMK_ARCLEN_OFF_P + j_] = (T)(c)[j_];              \
-        (r)[TMK_ARCLEN_OFF_H(DP)] = (T)(0.5 * h), (r)[TMK_ARCLEN_OFF_H(DP) + 1] = (T)(a + 0.5 * h); \
-        (r)[TMK_ARCLEN_OFF_H(DP) + 2] = (T)(len > 0.0 ? 2.0 / len : 0.0);                        \
-        for (int j_ = 0; j_ <= (DQ); j_++) (r)[TMK_ARCLEN_OFF_Q(DP) + j_] = (T)(q)[j_];          \
+        (r)[0] = (T)cum, (r)[1] = (T)(len > 0.0 ? 2.0 / len : 0.0), (r)[2] = (T)(0.5 * h);       \
+        (r)[3] = (T)((double)cx->seg + a + 0.5 * h);                                             \
+        for (int j_ = 0; j_ <= (DQ); j_++) (r)[TMK_ARCLEN_OFF_Q + j_] = (T)(q)[j_];              \
+        for (int j_ = 0; j_ <= (DP); j_++) (r)[TMK_ARCLEN_OFF_P(DQ) + j_] = (T)(c)[j_];          \
+        (r)[TMK_ARCLEN_OFF_A(DP, DQ)] = (T)a, (r)[TMK_ARCLEN_OFF_A(DP, DQ) + 1] = (T)(2.0 / h);  \
     } while (0)
 
 /* Appends the piece [a, a + h] of length len to both tables. */
@@ -444,6 +446,22 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
     for (int k = 1; k <= NP; k++) cx->rk[k] = 1.0 / k;
 }
 
+/* The grid of a table (rows of width W, element T; np pieces, the rows' cum as stored): cell g's
+ * first piece at (g - m) cells and the next two starts up to (g + 1 + m), or the search flag. */
+#define FILL_GRID(T, grid, ng, rows, W, m)                                                         \
+    do {                                                                                           \
+        const double w_ = length / (double)(ng);                                                   \
+        for (size_t g_ = 0, p_ = 0; g_ < (ng); g_++) {                                             \
+            const double lo_ = ((double)g_ - (m)) * w_, hi_ = ((double)g_ + 1.0 + (m)) * w_;      \
+            while (p_ + 1 < np && (double)(rows)[(p_ + 1) * (W)] <= lo_) p_++;                     \
+            size_t k_ = 0;                                                                         \
+            while (k_ < 3 && p_ + 1 + k_ < np && (double)(rows)[(p_ + 1 + k_) * (W)] <= hi_) k_++; \
+            (grid)[g_].p = (uint32_t)p_ | (k_ > 2 ? TMK_ARCLEN_CELL_SEARCH : 0u);                  \
+            (grid)[g_].c1 = k_ >= 1 ? (rows)[(p_ + 1) * (W)] : (T)INFINITY;                        \
+            (grid)[g_].c2 = k_ >= 2 ? (rows)[(p_ + 2) * (W)] : (T)INFINITY;                        \
+        }                                                                                          \
+    } while (0)
+
 tmk_status tmk_curve_arclen_build(tmk_curve *curve)
 {
     const size_t nseg = curve->nseg, pad = curve->pad;
@@ -471,38 +489,43 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     if (cx->nomem || !grow(cx)) goto fail;
     const size_t np = cx->n;
     /* The sentinel row after the last piece: a = cum = +inf, so searches stop before it. */
-    for (size_t i = 0; i < W32; i++) cx->r32[np * W32 + i] = i == 1 || i == 2 ? INFINITY : 0.0f;
-    for (size_t i = 0; i < W64; i++) cx->r64[np * W64 + i] = i == 1 || i == 2 ? INFINITY : 0.0;
+    const size_t a32 = TMK_ARCLEN_OFF_A(TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32);
+    const size_t a64 = TMK_ARCLEN_OFF_A(TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64);
+    for (size_t i = 0; i < W32; i++) cx->r32[np * W32 + i] = i == 0 || i == a32 ? INFINITY : 0.0f;
+    for (size_t i = 0; i < W64; i++) cx->r64[np * W64 + i] = i == 0 || i == a64 ? INFINITY : 0.0;
     /* Shrinking in place, usually; a failure leaves the larger block, which is as good. */
     float *r32 = realloc(cx->r32, (np + 1) * W32 * sizeof(float));
     if (r32) cx->r32 = r32;
     double *r64 = realloc(cx->r64, (np + 1) * W64 * sizeof(double));
     if (r64) cx->r64 = r64;
-    /* Two grid cells a piece: cell g starts at arc length g * length / ngrid, grid[g] is the last
-     * piece whose cum <= that (from the double lengths; the f32 search checks and corrects). */
-    const size_t ngrid = np < ((size_t)1 << 29) ? 2 * np : (size_t)1 << 30, nfirst = nseg + 1;
+    const size_t nfirst = nseg + 1, ng32 = np < ((size_t)1 << 28) ? 4 * np : (size_t)1 << 30;
+    const size_t ng64 = np < ((size_t)1 << 29) ? 2 * np : (size_t)1 << 30;
     const double length = cx->sum + cx->comp;
-    struct tmk_arclen *al2 = realloc(al, sizeof *al + (nfirst + ngrid) * sizeof(uint32_t));
-    if (!al2) goto fail;
-    al = al2;
-    al->first[nseg] = (uint32_t)np;
-    uint32_t *grid = al->first + nfirst;
-    for (size_t g = 0, p = 0; g < ngrid; g++) {
-        const double sg = length * (double)g / (double)ngrid;
-        while (p + 1 < np && cx->r64[(p + 1) * W64 + 2] <= sg) p++;
-        grid[g] = (uint32_t)p;
+    struct tmk_arclen *al2 = realloc(al, sizeof *al + nfirst * sizeof(uint32_t));
+    tmk_arclen_cell_f32 *g32 = malloc(ng32 * sizeof *g32);
+    tmk_arclen_cell_f64 *g64 = malloc(ng64 * sizeof *g64);
+    if (al2) al = al2;
+    if (!al2 || !g32 || !g64) {
+        free(g32), free(g64);
+        goto fail;
     }
+    al->first[nseg] = (uint32_t)np;
+    /* Cell g covers [g - m, g + 1 + m] cells of arc length, the margin m covering the rounding of
+     * the cell index (in float: s * scale is within ngrid 2^-23 cells). */
+    FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22);
+    FILL_GRID(double, g64, ng64, cx->r64, W64, 0.0625);
+    al->grid32 = g32, al->grid64 = g64;
     al->rows32 = cx->r32;
     al->rows64 = cx->r64;
     al->length = length;
-    al->bytes = sizeof *al + (nfirst + ngrid) * sizeof(uint32_t) +
+    al->bytes = sizeof *al + nfirst * sizeof(uint32_t) + ng32 * sizeof *g32 + ng64 * sizeof *g64 +
                 (np + 1) * (W32 * sizeof(float) + W64 * sizeof(double));
     const float l32 = (float)length;
-    al->t32 = (tmk_arclen_f32){al->rows32, al->first, grid, np, ngrid, l32,
-                               l32 > 0.0f ? (float)((double)ngrid / (double)l32) : 0.0f,
-                               tmk_round_down_f32(ngrid - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
-    al->t64 = (tmk_arclen_f64){al->rows64, al->first, grid, np, ngrid, length,
-                               length > 0.0 ? (double)ngrid / length : 0.0, tmk_round_down_f64(ngrid - 1),
+    al->t32 = (tmk_arclen_f32){al->rows32, al->first, g32, np, ng32, l32,
+                               l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f,
+                               tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
+    al->t64 = (tmk_arclen_f64){al->rows64, al->first, g64, np, ng64, length,
+                               length > 0.0 ? (double)ng64 / length : 0.0, tmk_round_down_f64(ng64 - 1),
                                tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1)};
     curve->arclen = al;
     free(cx);
@@ -516,7 +539,10 @@ fail:
 
 void tmk_curve_arclen_free(tmk_curve *curve)
 {
-    if (curve->arclen) free(curve->arclen->rows32), free(curve->arclen->rows64);
+    if (curve->arclen) {
+        free(curve->arclen->rows32), free(curve->arclen->rows64);
+        free(curve->arclen->grid32), free(curve->arclen->grid64);
+    }
     free(curve->arclen);
     curve->arclen = NULL;
 }
