@@ -187,7 +187,7 @@ static double horner(const double *q, int n, double x)
 /* Newton's divided differences through (e_m, x_m), m = 0..n, then the monomial coefficients q. */
 static void interp(const double *e, const double *x, int n, double *q)
 {
-    double d[MAXDQ + 1], r[MAXDQ + 1][MAXDQ + 1] = {{0}};
+    double d[MAXDQ + 1], r[MAXDQ + 1][MAXDQ + 1];
     for (int l = 1; l <= n; l++) /* the denominators first: independent divisions pipeline */
         for (int m = l; m <= n; m++) r[l][m] = 1.0 / (e[m] - e[m - l]);
     for (int m = 0; m <= n; m++) d[m] = x[m], q[m] = 0.0;
@@ -246,7 +246,7 @@ static int grow(ctx *cx)
 /* A row of kernel_abi.h's layout into r (width W, degrees DP and DQ, element type T). */
 #define FILL_ROW(T, r, W, DP, DQ, c, q)                                                          \
     do {                                                                                         \
-        for (size_t i_ = 0; i_ < (W); i_++) (r)[i_] = (T)0;                                      \
+        for (size_t i_ = TMK_ARCLEN_OFF_A(DP, DQ) + 2; i_ < (W); i_++) (r)[i_] = (T)0;           \
         (r)[0] = (T)cum, (r)[1] = (T)(len > 0.0 ? 2.0 / len : 0.0), (r)[2] = (T)(0.5 * h);       \
         (r)[3] = (T)((double)cx->seg + a + 0.5 * h);                                             \
         for (int j_ = 0; j_ <= (DQ); j_++) (r)[TMK_ARCLEN_OFF_Q + j_] = (T)(q)[j_];              \
@@ -303,7 +303,7 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
         st[i] = !(len > 0.25 * cx->tol_l[i]) || !isfinite(len) ? LINEAR : err[i] <= cx->tol_l[i] || forced ? POLY : FAIL;
         if (st[i] == FAIL) return 0;
     }
-    double c[2][NP] = {{0}}, q[2][MAXDQ + 1] = {{0}}, y[NP];
+    double c[2][NP], q[2][MAXDQ + 1] = {{0}}, y[NP]; /* (q: a forced piece may skip its fit) */
     if (st[0] == POLY || st[1] == POLY) {
         /* 2 L(x_j) / len - 1 at the nodes, the right half by symmetry: the integral to x_{20-j}
          * is the whole less the integral to x_j of the reflected speed (the odd part negated). */
