@@ -53,36 +53,34 @@ static inline void T_FN(curve1_vec)(const T_S *TMK_RESTRICT coeffs, T_V useg, T_
     }
 }
 
-/* Several coordinates: point g = i + l (l < rem) of a vector of samples, nq quads a point. A quad
- * that reaches past dim is stored whole when stride == dim and g is not the last point (the extra
- * elements are the next point's first coordinates, which its own stores overwrite next), else
- * element by element. */
+/* Several coordinates: the points of a vector of rem samples from sample i, nq quads a point.
+ * whole (a constant where inlined): every quad may be stored whole -- the output is contiguous
+ * (stride == dim) and none of these points is the last, so a quad's elements past dim are the
+ * next point's first coordinates, which that point's own stores overwrite next. Otherwise the
+ * last quad stores only its dim - 4q elements. */
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
 static inline void T_FN(curveq_vec)(const T_S *TMK_RESTRICT coeffs, size_t dim, size_t nq,
                                     T_V useg, T_V ulast, const T_S *u, size_t i, size_t rem,
-                                    size_t n, int nd, T_S *const *out, size_t stride)
+                                    int whole, int nd, T_S *const *out, size_t stride)
 {
     size_t off[T_L];
     const size_t pad = 4 * nq;
     T_S tau[T_L];
     T_O(storeu)(tau, T_FN(spline_t)(T_FN(load_u)(u + i, rem), useg, ulast, 4 * pad, off));
-    const int contiguous = stride == dim;
     for (size_t l = 0; l < rem; l++) {
         const T_S *c = coeffs + off[l];
         const T_Q t = T_QO(set1)(tau[l]);
         const size_t g = i + l;
-        const int whole = contiguous && g + 1 < n;
         for (size_t q = 0; q < nq; q++) {
             T_Q r[3];
             T_CURVE_ORDERS(T_QO, T_Q, T_QO(loadu)(c + 4 * q), T_QO(loadu)(c + pad + 4 * q),
                            T_QO(loadu)(c + 2 * pad + 4 * q), T_QO(loadu)(c + 3 * pad + 4 * q), t, nd, r);
-            const size_t left = dim - 4 * q;
             for (int o = 0; o <= nd; o++) {
                 T_S *p = out[o] + g * stride + 4 * q;
-                if (left >= 4 || whole) T_QO(storeu)(p, r[o]);
-                else T_QO(store_n)(p, r[o], left);
+                if (whole || q + 1 < nq) T_QO(storeu)(p, r[o]);
+                else T_QO(store_n)(p, r[o], dim - 4 * q);
             }
         }
     }
@@ -96,11 +94,17 @@ static inline void T_FN(curve_loop)(const T_S *TMK_RESTRICT coeffs, size_t dim, 
                                     T_V ulast, const T_S *u, size_t n, int nd, T_S *const *out,
                                     size_t stride)
 {
-    for (size_t i = 0; i < n; i += T_L) {
-        const size_t rem = n - i < T_L ? n - i : T_L;
-        if (dim == 1) T_FN(curve1_vec)(coeffs, useg, ulast, u, i, rem, nd, out, stride);
-        else T_FN(curveq_vec)(coeffs, dim, nq, useg, ulast, u, i, rem, n, nd, out, stride);
+    size_t i = 0;
+    if (dim == 1) {
+        for (; i < n; i += T_L)
+            T_FN(curve1_vec)(coeffs, useg, ulast, u, i, n - i < T_L ? n - i : T_L, nd, out, stride);
+        return;
     }
+    if (stride == dim)
+        for (; i + T_L < n; i += T_L)
+            T_FN(curveq_vec)(coeffs, dim, nq, useg, ulast, u, i, T_L, 1, nd, out, stride);
+    for (; i < n; i += T_L)
+        T_FN(curveq_vec)(coeffs, dim, nq, useg, ulast, u, i, n - i < T_L ? n - i : T_L, 0, nd, out, stride);
 }
 
 static TMK_CURVE_SIG(T_FN(curve), T_S)
