@@ -85,7 +85,7 @@ typedef enum tmk_status {
     TMK_ERR_OVERLAP = 3,     /* an output partially overlaps an input or another output */
     TMK_ERR_UNSUPPORTED = 4, /* ISA not built in, not supported by this CPU, or unknown */
     TMK_ERR_NOMEM = 5,
-    TMK_ERR_DOMAIN = 6,      /* a basis entry is NaN or infinite where a finite one is required */
+    TMK_ERR_DOMAIN = 6,      /* a basis entry or curve point is NaN or infinite where a finite one is required */
     TMK_ERR_INVALID = 7      /* an argument is outside its documented set of values */
 } tmk_status;
 

@@ -17,7 +17,7 @@ const char *tmk_status_string(tmk_status status)
     case TMK_ERR_OVERLAP: return "an output overlaps an input or another output";
     case TMK_ERR_UNSUPPORTED: return "instruction set not built in, not supported here, or unknown";
     case TMK_ERR_NOMEM: return "out of memory";
-    case TMK_ERR_DOMAIN: return "a basis entry is NaN or infinite";
+    case TMK_ERR_DOMAIN: return "a basis entry or point coordinate is NaN or infinite";
     case TMK_ERR_INVALID: return "an argument is outside its documented set of values";
     }
     return "unknown tmk_status";

@@ -326,6 +326,18 @@ size_t tmk_curve_segments(const tmk_curve *curve) { return curve ? curve->nseg :
 
 size_t tmk_curve_dim(const tmk_curve *curve) { return curve ? curve->dim : 0; }
 
+const float *tmk_curve_coefficients_f32(const tmk_curve *curve, size_t *pad)
+{
+    if (pad) *pad = curve ? curve->pad : 0;
+    return curve ? curve->coef_f32 : NULL;
+}
+
+const double *tmk_curve_coefficients_f64(const tmk_curve *curve, size_t *pad)
+{
+    if (pad) *pad = curve ? curve->pad : 0;
+    return curve ? curve->coef_f64 : NULL;
+}
+
 /* ---- overlaps of strided outputs ---------------------------------------------------------------- */
 
 int tmk_points_meet_range(const tmk_points_span *a, const void *lo, size_t len)

@@ -32,6 +32,11 @@ void tmk_basis_round_f64(const tmk_basis *m, double md[16]);
 const float *tmk_lut_rows_f32(const tmk_lut *lut);
 const double *tmk_lut_rows_f64(const tmk_lut *lut);
 
+/* curve.c: a curve's coefficients in either element type, in the layout of TMK_CURVE_SIG, with
+ * the row length (TMK_CURVE_PAD of its dim); NULL for NULL. */
+const float *tmk_curve_coefficients_f32(const tmk_curve *curve, size_t *pad);
+const double *tmk_curve_coefficients_f64(const tmk_curve *curve, size_t *pad);
+
 #ifdef __cplusplus
 }
 #endif
