@@ -34,10 +34,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 #   with the most arithmetic; the outer loop may test whether to skip the inner one (batched: the
 #   weights of a pass, then the channel loop). Reported twice: the inner loop, and the outer loop
 #   without it.
-# PATH: the innermost loop without call or indirect jump with the most arithmetic, whose body may
-#   branch (the tails of a loop that handles its partial vector inside it, e.g. the spline
-#   loops); counted along its shortest path from the header back to it that stores the expected
-#   full vectors (the full-vector path: a partial vector costs extra instructions).
+# PATH: the loop without call or indirect jump with the most arithmetic outside its inner loops,
+#   whose body may branch (a loop that handles its partial vector inside it, e.g. the spline
+#   loops, whose tails may even loop over lanes); counted along its shortest path from the header
+#   back to it that stays out of inner loops and stores the expected full vectors (the
+#   full-vector path: a partial vector costs extra instructions).
 FLAT, NEST, PATH = "flat", "nest", "path"
 
 
@@ -397,6 +398,7 @@ class Function:
             L["calls"] = sum(self.ins[i].call for i in body)
             L["inds"] = sum(self.ins[i].ind for i in body)
             L["war"] = sum(self.ar[i] for i in body)
+            L["oar"] = sum(self.ar[i] for i in L["own"])
             forks = 0
             for i in sorted(L["own"]):
                 s = self.succ[i]
@@ -481,15 +483,16 @@ class Function:
                 if best is None or C["war"] > self.loops[self.loops[best]["ch"][0]]["war"]:
                     best = a
             else:
-                if L["ch"] or L["calls"] or L["inds"] or L["nlat"] != 1:
+                if L["calls"] or L["inds"] or L["nlat"] != 1:
                     continue
-                if best is None or L["war"] > self.loops[best]["war"]:
+                if best is None or L["oar"] > self.loops[best]["oar"]:
                     best = a
         return best
 
     def _paths(self, L, limit=4096):
-        """The paths from the header of L back to it, each a list of instruction indices."""
-        body, h, out = L["body"], L["hdr"], []
+        """The paths from the header of L back to it that stay out of its inner loops, each a list
+        of instruction indices."""
+        body, h, out = L["own"], L["hdr"], []
         stack = [(h, [h])]
         while stack and len(out) < limit:
             x, path = stack.pop()
@@ -522,9 +525,10 @@ class Function:
                 return None, None, (f"the loop {self.segs(L['body'])} calls a function (a helper left "
                                     f"out of line), so its instructions are not all in the loop")
         if best is None:
-            what = {FLAT: "", NEST: " holding one single-path inner loop", PATH: " without calls"}[shape]
-            return None, None, f"{len(self.loops)} loops, none with a single path{what}" if shape != PATH \
-                else f"{len(self.loops)} loops, no innermost one without calls"
+            if shape == PATH:
+                return None, None, f"{len(self.loops)} loops, none without calls and with one latch"
+            what = " holding one single-path inner loop" if shape == NEST else ""
+            return None, None, f"{len(self.loops)} loops, none with a single path{what}"
         B = self.loops[best]
         if shape == PATH:
             paths = [p for p in self._paths(B) if self.count(self.vs, p) == expect]
