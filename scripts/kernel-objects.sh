@@ -1,20 +1,28 @@
 # kernel-objects.sh -- what insn-count.sh and mca.sh share: their packages and the two release builds whose kernel objects they read.
 # Sourced after lib.sh, from the root of the tree. Sets KO_BUILD and KO_BUILD_ARM.
 
-# kernel_objects [EXTRA PACKAGES...] -- installs what is missing (gcc, meson, ninja, binutils, the
-# AArch64 cross toolchain, Debian's python3, and the extra packages), then builds the library twice
+# kernel_objects [EXTRA PACKAGES...] -- installs what is missing (gcc with libc6-dev, meson, ninja,
+# binutils, the AArch64 cross toolchain with qemu-user, which meson's sanity check of a cross file with
+# an exe_wrapper runs, Debian's python3, and the extra packages), then builds the library twice
 # with -Dtests=false -Dbench=disabled -Dbuildtype=release: native x86-64 (sse2, avx2, avx512) in
 # TMK_INSN_BUILD (default build/insn) and cross AArch64 with cross/aarch64-linux-gnu.ini (neon) in
 # TMK_INSN_BUILD_ARM (default build/insn-aarch64). TMK_INSN_JOBS (default 2) caps ninja's jobs.
 kernel_objects() {
-  need_pkgs gcc meson ninja-build binutils gcc-aarch64-linux-gnu binutils-aarch64-linux-gnu \
-    libc6-dev-arm64-cross python3 "$@"
+  need_pkgs gcc libc6-dev meson ninja-build binutils gcc-aarch64-linux-gnu binutils-aarch64-linux-gnu \
+    libc6-dev-arm64-cross qemu-user python3 "$@"
   KO_BUILD=${TMK_INSN_BUILD:-build/insn}
   KO_BUILD_ARM=${TMK_INSN_BUILD_ARM:-build/insn-aarch64}
   local opts=(-Dtests=false -Dbench=disabled -Dbuildtype=release)
   # setup_build runs a bare "ninja -C DIR": a function of the same name caps its jobs (shared machines).
   ninja() { command ninja -j"${TMK_INSN_JOBS:-2}" "$@"; }
-  setup_build "$KO_BUILD" "${opts[@]}" >&2
-  setup_build "$KO_BUILD_ARM" --cross-file cross/aarch64-linux-gnu.ini "${opts[@]}" >&2
+  setup_build "$KO_BUILD" "${opts[@]}" >&2 || ko_failed "$KO_BUILD"
+  setup_build "$KO_BUILD_ARM" --cross-file cross/aarch64-linux-gnu.ini "${opts[@]}" >&2 || ko_failed "$KO_BUILD_ARM"
   unset -f ninja
+}
+
+# setup_build sends meson's messages to /dev/null: say where the build stopped.
+ko_failed() {
+  echo "kernel-objects: building $1 failed; the end of its meson log:" >&2
+  tail -n 15 "$1/meson-logs/meson-log.txt" >&2 2>/dev/null || true
+  exit 1
 }

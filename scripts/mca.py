@@ -230,7 +230,7 @@ def report(results, rows, ver, full):
     gcc = tl.run(["gcc", "--version"]).splitlines()[0]
     agcc = tl.run(["aarch64-linux-gnu-gcc", "--version"]).splitlines()[0]
     head = [f"Modeled cycles per sample: a static model ({MCA}, {ver}), not a measurement. Each kernel's",
-            f"steady-state loop (scripts/tmk_loops.py, the loops insn_count.py counts) in the -Dbuildtype=release",
+            "steady-state loop (scripts/tmk_loops.py, the loops insn_count.py counts) in the -Dbuildtype=release",
             f"objects ({gcc}; neon: {agcc}), {ITERATIONS} iterations per",
             "loop; cycles per sample = total cycles / (iterations x samples a pass). The model takes every load",
             "as an L1 hit and knows nothing of caches, frequency licences, 4 KiB aliasing or move elimination.",

@@ -23,6 +23,7 @@ import os
 import re
 import shlex
 import subprocess
+import sys
 from dataclasses import dataclass, field
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -63,6 +64,10 @@ LOOPS = [
     Entry("spline_{k}", "tmk_spline_{k}_{sfx}_{isa}", PATH, "1", ("general",)),
     Entry("sample", "tmk_sample_{sfx}_{isa}", FLAT, "1"),
 ]
+
+# Read from every object beside those LOOPS names (the reports print them).
+CONSTANTS = ("VF_LANES", "VD_LANES", "VF_BATCH_UNROLL", "VD_BATCH_UNROLL", "TMK_UNROLL_DIRECT",
+             "TMK_UNROLL_DIRECT_STREAM", "TMK_UNROLL_LUT")
 
 # The ISAs the reports cover, each with its build (native x86-64 or cross AArch64) and the
 # disassembler, and on x86 the full vector register prefix (vector stores are counted by it).
@@ -244,7 +249,7 @@ def load_isa(name, build):
     entry = compile_entry(build, name)
     isa = Isa(name, arch, vreg, os.path.join(build, entry["output"]), entry)
     names = sorted({n for e in LOOPS for s in ("VF", "VD") for n in [e.vectors.replace("{V}", s)]
-                    if not n.isdigit()} | {"VF_LANES", "VD_LANES"})
+                    if not n.isdigit()} | set(CONSTANTS))
     isa.consts, isa.kinds = probe(entry, names)
     dis = run([OBJDUMP[arch], "-d", "--no-show-raw-insn", isa.obj])
     isa.funcs = parse_objdump(dis, arch)
@@ -428,7 +433,7 @@ class Function:
                       f"arith {L['war']}, vector stores {self.count(self.vs, body)} (own {self.count(self.vs, own)}), "
                       f"stack {self.count(self.stk, body)} (own {self.count(self.stk, own)}), forks {forks}, "
                       f"latches {L['nlat']}, calls {L['calls']}, parent {0 if L['par'] is None else L['par'] + 1}, "
-                      f"inner loops {len(L['ch'])}", file=__import__("sys").stderr)
+                      f"inner loops {len(L['ch'])}", file=sys.stderr)
         self.loops = loops
         if self.verbose:
             # A backward branch outside every natural loop: a block placed out of line, or a loop
@@ -442,7 +447,7 @@ class Function:
                     nodd += 1
             if nodd:
                 print(f"  {self.sym}: {nodd} backward branches close no natural loop (blocks placed "
-                      f"out of line, or loops with two entries)", file=__import__("sys").stderr)
+                      f"out of line, or loops with two entries)", file=sys.stderr)
 
     # -- helpers over sets of instruction indices
     @staticmethod
@@ -534,8 +539,8 @@ class Function:
             paths = [p for p in self._paths(B) if self.count(self.vs, p) == expect]
             if not paths:
                 main = self.part(sorted(B["body"]), "loop")
-                return main, None, (f"no path through loop {main.segs} stores {expect} full vectors "
-                                    f"(the source says {expect})")
+                return main, None, (f"no path through loop {main.segs} outside its inner loops stores "
+                                    f"{expect} full vectors, as the source says a pass does")
             return self.part(min(paths, key=len), "path"), None, None
         L = B if shape == FLAT else self.loops[B["ch"][0]]
         main = self.part(sorted(L["body"]), "loop")
