@@ -78,6 +78,11 @@ ref_lib = static_library('tmk_reference', 'src/reference.c',
 
 tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/dispatch.c', 'src/kind.c', 'src/lut.c')
 
+# -Dpython=enabled builds the Python module, which links the static library in: its install (a
+# wheel, through meson-python) must carry the module alone, so the C library's own install targets
+# are off then.
+python_only = get_option('python').enabled()
+
 tmk_lib = both_libraries('tmk', tmk_src,
   objects: kernel_objects + ref_lib.extract_all_objects(recursive: false),
   c_args: have_args + native_args,
@@ -86,9 +91,11 @@ tmk_lib = both_libraries('tmk', tmk_src,
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),
   soversion: '0',
-  install: true)
+  install: not python_only)
 
-install_headers('include/tmk.h')
+if not python_only
+  install_headers('include/tmk.h')
+endif
 
 tmk_dep = declare_dependency(link_with: tmk_lib.get_static_lib(), include_directories: inc,
   dependencies: m_dep)
@@ -96,11 +103,13 @@ tmk_shared_dep = declare_dependency(link_with: tmk_lib.get_shared_lib(), include
 meson.override_dependency('tmk', tmk_dep)
 
 pkg = import('pkgconfig')
-pkg.generate(tmk_lib.get_shared_lib(),
-  name: 'tmk',
-  filebase: 'tmk',
-  description: 'Cubic curves in matrix form over structure-of-arrays batches, with SIMD dispatch',
-  libraries_private: m_dep)
+if not python_only
+  pkg.generate(tmk_lib.get_shared_lib(),
+    name: 'tmk',
+    filebase: 'tmk',
+    description: 'Cubic curves in matrix form over structure-of-arrays batches, with SIMD dispatch',
+    libraries_private: m_dep)
+endif
 
 # CMake package config, so that find_package(tmk) works against an install (templates in cmake/).
 cmake_conf = configuration_data({
@@ -114,7 +123,7 @@ cmake_conf = configuration_data({
 })
 foreach f : ['tmkConfig.cmake', 'tmkConfigVersion.cmake']
   configure_file(input: 'cmake' / f + '.in', output: f, configuration: cmake_conf,
-    install_dir: get_option('datadir') / 'cmake' / 'tmk')
+    install: not python_only, install_dir: get_option('datadir') / 'cmake' / 'tmk')
 endforeach
 
 if get_option('tests')
@@ -123,4 +132,7 @@ if get_option('tests')
 endif
 if get_option('bench').allowed()
   subdir('bench')
+endif
+if get_option('python').enabled()
+  subdir('python')
 endif

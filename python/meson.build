@@ -1,0 +1,15 @@
+# python/meson.build -- the Python extension module tmk (-Dpython=enabled): the C library linked in statically, only PyInit_tmk exported.
+py = import('python').find_installation(pure: false)
+# numpy's headers, from the numpy of the Python that builds (in a venv with
+# --system-site-packages, Debian's python3-numpy).
+numpy_inc = run_command(py, ['-c', 'import numpy; print(numpy.get_include())'], check: true).stdout().strip()
+
+py.extension_module('tmk',
+  'module.c', 'args.c', 'basis.c', 'eval.c',
+  include_directories: include_directories(numpy_inc),
+  dependencies: [tmk_dep, py.dependency()],
+  gnu_symbol_visibility: 'hidden',
+  # the static library's TMK_API symbols are default-visibility: keep them out of the module's
+  # dynamic symbol table, so that it cannot clash with (or stand in for) a libtmk.so in the process
+  link_args: cc.get_supported_link_arguments('-Wl,--exclude-libs,ALL'),
+  install: true)
