@@ -302,13 +302,12 @@ int tmkpy_knots(PyObject *obj, const tmkpy_call *c, const char *argname, npy_int
                 const void *ptr[4], PyArrayObject *keep[4])
 {
     for (int j = 0; j < 4; j++) keep[j] = NULL;
-    if (!PyArray_Check(obj) && (PyList_Check(obj) || PyTuple_Check(obj)) && PySequence_Size(obj) == 4) {
+    if ((PyList_Check(obj) || PyTuple_Check(obj)) && PySequence_Fast_GET_SIZE(obj) == 4) {
         /* four separate arrays: each used in place when it fits */
+        static const char *const names[4] = {"k[0]", "k[1]", "k[2]", "k[3]"};
         for (int j = 0; j < 4; j++) {
-            char name[64];
-            snprintf(name, sizeof name, "%s[%d]", argname, j);
             PyObject *item = PySequence_Fast_GET_ITEM(obj, j);
-            if (tmkpy_input(item, c, name, 1, &n, &keep[j])) {
+            if (tmkpy_input(item, c, names[j], 1, &n, &keep[j])) {
                 tmkpy_release(keep, j);
                 return -1;
             }

@@ -378,24 +378,31 @@ static PyObject *py_spline_sample(PyObject *self, PyObject *const *args, Py_ssiz
     npy_intp nseg;
     if (spline_shape(fname, npoints, step, &nseg)) goto fail;
     /* the sample numbers j of j / per_segment must be exact in the element type */
-    const double per_max = c.typenum == NPY_FLOAT ? 16777216.0 : 9007199254740992.0;
+    const long long per_max = c.typenum == NPY_FLOAT ? 1LL << 24 : 1LL << 53;
     const npy_intp esize = c.typenum == NPY_FLOAT ? 4 : 8;
-    if ((double)per > per_max || nseg > (NPY_MAX_INTP / esize - 1) / per) {
-        PyErr_Format(PyExc_ValueError, "%s: per_segment = %zd is out of range (at most %.0f, and segments * per_segment + 1 "
+    if ((long long)per > per_max || nseg > (NPY_MAX_INTP / esize - 1) / per) {
+        PyErr_Format(PyExc_ValueError, "%s: per_segment = %zd is out of range (at most %lld, and segments * per_segment + 1 "
                      "samples must fit in memory)", fname, per, per_max);
         goto fail;
     }
     const npy_intp nout = nseg * per + 1;
     const npy_intp oshape[2] = {nch, nout};
     if (tmkpy_output(v[4], &c, batched ? 2 : 1, batched ? oshape : &nout, &out)) goto fail;
-    if (batched && v[4] && v[4] != Py_None) {
-        /* one call a channel: out's rows must not overlap each other or any channel's points, which
-         * tmk only checks against the points of the row's own call */
+    if (batched && v[4] && v[4] != Py_None && nch > 0) {
+        /* one call a channel: a row of out must not overlap another row, nor any channel's
+         * points (tmk checks only the points of the row's own call); rows are contiguous */
         char *olo, *ohi, *plo, *phi;
         tmkpy_extent(out, &olo, &ohi);
         tmkpy_extent(pts, &plo, &phi);
-        const npy_intp rs = PyArray_STRIDE(out, 0), rowbytes = nout * esize;
-        if ((olo < phi && plo < ohi && nch > 0) || (nch > 1 && (rs < 0 ? -rs : rs) < rowbytes)) {
+        const npy_intp rs = PyArray_STRIDE(out, 0), obytes = nout * esize, pbytes = npoints * esize;
+        int bad = nch > 1 && (rs < 0 ? -rs : rs) < obytes;
+        if (olo < phi && plo < ohi)
+            for (npy_intp i = 0; i < nch && !bad; i++)
+                for (npy_intp j = 0; j < nch && !bad; j++) {
+                    const char *o = tmkpy_row(out, i), *p = tmkpy_row(pts, j);
+                    bad = o < p + pbytes && p < o + obytes;
+                }
+        if (bad) {
             PyErr_Format(PyExc_ValueError, "%s: out overlaps points, or its rows overlap each other: %s (%s)",
                          fname, tmk_status_string(TMK_ERR_OVERLAP), tmkpy_status_name(TMK_ERR_OVERLAP));
             goto fail;

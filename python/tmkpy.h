@@ -53,9 +53,9 @@ int tmkpy_input_nd(PyObject *obj, const tmkpy_call *c, const char *argname, int 
  * contiguous last axis, else ValueError. *arr: new reference. */
 int tmkpy_output(PyObject *obj, const tmkpy_call *c, int ndim, const npy_intp *shape,
                  PyArrayObject **arr);
-/* The knots of one channel: a (4, n) array, or a sequence of four arrays of n; row pointers into
- * ptr, the arrays that hold them into keep (new references or NULL; release with
- * tmkpy_release). */
+/* The knots of one channel: a (4, n) array, or a sequence of four arrays of n (named k[0] .. k[3]
+ * in messages); row pointers into ptr, the arrays that hold them into keep (new references or
+ * NULL; release with tmkpy_release). */
 int tmkpy_knots(PyObject *obj, const tmkpy_call *c, const char *argname, npy_intp n,
                 const void *ptr[4], PyArrayObject *keep[4]);
 void tmkpy_release(PyArrayObject **arrs, int n);
