@@ -27,6 +27,10 @@
 #                   and 2^22; every spline row (random u too, a Bezier step-3 chain, 16 per
 #                   segment, f64); n = 1, 4, 16 rows; the interleaved rounds on every ISA
 #   --long          steadier numbers: 0.2 s a row, 3 repetitions, 61 rounds (about 5 times longer)
+#   --python        also build the Python module (a fresh build/python-venv, as the README's route)
+#                   and run bench/python_bench.py; without it, that bench runs when
+#                   build/python-venv already holds the module (scripts/test.d/45-python.sh makes
+#                   it); --no-python skips it
 #   --isa=LIST      e.g. --isa=avx2,avx512         (or TMK_BENCH_ISA=avx2,avx512)
 #   --sizes=LIST    e.g. --sizes=512,1024,2^22     (or TMK_BENCH_SIZES=...)
 #   --channels=LIST, --entries=LIST, --f64_sizes=LIST, --rounds=R, --round_ms=X, --max_gib=X
@@ -44,13 +48,22 @@ build=${TMK_BENCH_BUILD:-build/bench}
 setup_build "$build" -Dbench=enabled -Dtests=false
 
 args=(--benchmark_min_time=0.1)
+long= python=auto
 for a in "$@"; do
-  [ "$a" = "--long" ] && args=(--benchmark_min_time=0.2 --benchmark_repetitions=3 --rounds=61)
+  [ "$a" = "--long" ] && args=(--benchmark_min_time=0.2 --benchmark_repetitions=3 --rounds=61) && long=--long
+  [ "$a" = "--python" ] && python=yes
+  [ "$a" = "--no-python" ] && python=no
 done
+venv=$TMK_ROOT/build/python-venv
+if [ "$python" = yes ]; then
+  . python/venv.sh
+  need_pkgs "${TMK_PYTHON_PKGS[@]}"
+  tmk_python_venv "$venv" "$build/python-pip.log"
+fi
 [ -n "${TMK_BENCH_ISA:-}" ] && args+=("--isa=$TMK_BENCH_ISA")
 [ -n "${TMK_BENCH_SIZES:-}" ] && args+=("--sizes=$TMK_BENCH_SIZES")
 for a in "$@"; do
-  [ "$a" = "--long" ] || args+=("$a")   # after the defaults, so the caller's flags win
+  case "$a" in --long|--python|--no-python) ;; *) args+=("$a") ;; esac   # after the defaults, so the caller's flags win
 done
 
 t_built=$(date +%s)
@@ -62,6 +75,15 @@ rm -f "$report" "$json" "$png"
 if [ -s "$report" ] && [ -s "$json" ]; then
   /usr/bin/python3 bench/plot.py --bench "$json" --report "$report" -o "$png"
   echo "summary: $build/summary.txt  JSON: $json $report  plot: $png"
+fi
+# The Python module's bench (issue 15), when the module is there and the C bench ran (not for
+# --help and the like): against the C call of this build.
+if [ "$python" != no ] && [ -s "$report" ] && [ -x "$venv/bin/python" ] && (cd / && "$venv/bin/python" -c 'import tmk' 2>/dev/null); then
+  echo
+  "$venv/bin/python" bench/python_bench.py --libtmk "$build/libtmk.so" $long | tee "$build/python_summary.txt"
+  echo "python summary: $build/python_summary.txt"
+elif [ "$python" = auto ] && [ -s "$report" ]; then
+  echo "(Python bench not run: no module in build/python-venv; --python builds it)"
 fi
 t_end=$(date +%s)
 echo "time: $((t_end - t_start)) s in all, $((t_end - t_built)) s running"

@@ -224,6 +224,10 @@ def test_isa_functions(clib):
 
 
 def test_version(clib):
+    import os
+    venv = os.environ.get("TMK_PYTHON_VENV")
+    if venv:  # 45-python: the module under test is the one pip installed, not a build tree's
+        assert os.path.realpath(tmk.__file__).startswith(os.path.realpath(venv) + os.sep), tmk.__file__
     assert tmk.__version__ == clib.version()
     assert tmk.SPECIALIZE_MIN_N == 128 and tmk.LUT_MAX_ENTRIES == 1 << 20
 

@@ -1,0 +1,57 @@
+# 45-python -- the Python module: pip install into a fresh venv (Debian packages only, offline), then its pytest suite against the C library (ctypes) and the README's Python example.
+. python/venv.sh
+need_pkgs "${TMK_PYTHON_PKGS[@]}"
+failed=
+# libtmk.so of a separate release build: the tests hold the module to it bit for bit
+setup_build build/test-python -Dtests=false -Dbench=disabled
+libtmk=$TMK_ROOT/build/test-python/libtmk.so
+venv=$TMK_ROOT/build/python-venv
+py=$venv/bin/python
+
+check "python3 -m venv --system-site-packages + pip install --no-build-isolation . (offline)" \
+  tmk_python_venv "$venv" build/test-python/pip.log || exit 1
+
+wheel_files() {
+  local files other
+  files=$("$venv/bin/pip" show -f tmk | sed -n 's/^  //p')
+  other=$(grep -vE '^tmk-[0-9.]+\.dist-info/|^tmk\.cpython-[^/]*\.so$' <<< "$files" || true)
+  [ -z "$other" ] || { echo "      installed besides the module: $other"; return 1; }
+  grep -qE '^tmk\.cpython-[^/]*\.so$' <<< "$files" || { echo "      no module installed: $files"; return 1; }
+}
+check "the wheel carries only the module (no libtmk, headers, pkg-config or CMake files)" wheel_files || failed=1
+
+exports() {
+  local so syms
+  so=$("$py" -c 'import tmk; print(tmk.__file__)') || return 1
+  syms=$(nm -D --defined-only "$so" | awk 'NF >= 3 { print $3 }')
+  [ "$syms" = "PyInit_tmk" ] || { echo "      exported: $syms"; return 1; }
+}
+check "the module exports only PyInit_tmk (tmk linked in statically, hidden)" exports || failed=1
+
+version=$(meson introspect --projectinfo build/test-python | sed -n 's/.*"version": *"\([^"]*\)".*/\1/p')
+check "import tmk in the venv; tmk.__version__ == $version" \
+  sh -c "cd / && '$py' -c 'import tmk, sys; sys.exit(tmk.__version__ != \"$version\")'" || failed=1
+
+# The README's Python example, verbatim: the first python block of its "## Python" section.
+readme_example() {
+  local ex=build/test-python/readme_example.py
+  awk '/^## Python/ { s = 1; next } s && /^## / { exit } s && /^```python/ { b = 1; next } b && /^```/ { exit } b' \
+    README.md > "$ex"
+  [ -s "$ex" ] || { echo "      no python block in README's Python section"; return 1; }
+  (cd build/test-python && "$py" readme_example.py) | sed 's/^/      /'
+  [ "${PIPESTATUS[0]}" -eq 0 ]
+}
+check "README's Python example runs" readme_example || failed=1
+
+# pytest's counts join the tallies; its exit status decides.
+log=build/test-python/pytest.log
+TMK_LIBTMK=$libtmk TMK_PYTHON_VENV=$venv "$py" -m pytest python/tests -q -p no:cacheprovider -rfEs \
+  > "$log" 2>&1 && rc=0 || rc=$?
+{ grep -vE '^\.|^\[|^$' "$log" || true; } | tail -40
+summary=$(tail -1 "$log")
+echo "pytest: $summary"
+p=$(grep -oE '[0-9]+ passed' <<< "$summary" | grep -oE '[0-9]+' || echo 0)
+f=$(( $(grep -oE '[0-9]+ failed' <<< "$summary" | grep -oE '[0-9]+' || echo 0) + $(grep -oE '[0-9]+ errors?' <<< "$summary" | grep -oE '[0-9]+' || echo 0) ))
+tally "$p" "$f"
+[ "$rc" -eq 0 ] && [ "$p" -gt 0 ] || failed=1
+[ -z "${failed:-}" ]
