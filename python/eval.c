@@ -182,7 +182,7 @@ static PyObject *lut_tp_new(PyTypeObject *type, PyObject *args, PyObject *kwds)
     if (!PyArg_ParseTupleAndKeywords(args, kwds, "OO:Lut", names, &bo, &eo)) return NULL;
     tmk_basis b;
     Py_ssize_t entries;
-    if (tmkpy_basis_arg(bo, "tmk.Lut", "basis", &b) || tmkpy_size_arg(eo, "tmk.Lut", "entries", 0, 0, &entries))
+    if (tmkpy_basis_arg(bo, "tmk.Lut", "basis", &b) || tmkpy_size_arg(eo, "tmk.Lut", "entries", 2, 0, &entries))
         return NULL;
     tmk_lut *lut = NULL;
     const tmk_status s = tmk_lut_create(&b, (size_t)entries, &lut);

@@ -4,9 +4,9 @@
 
 #include <stdlib.h>
 
-/* Measured with bench/python_bench.py --gil (README, Python section): releasing and retaking the
- * GIL costs about as much as 2000 f32 samples of the fastest kernel; from 8192 samples on it is
- * at most a few percent of the call, and other threads can run. */
+/* From bench/python_bench.py's GIL table (AMD EPYC, AVX2): releasing and retaking an uncontended
+ * GIL adds 40-90 ns to a call, a fifth of a one-sample call; from 8192 samples (2.5 us and more
+ * for the fastest f32 kernel here) it is a few percent of the call, and other threads can run. */
 Py_ssize_t tmkpy_gil_min_n = 8192;
 
 const char *tmkpy_status_name(tmk_status s)
@@ -202,6 +202,8 @@ static struct PyModuleDef tmk_module = {
     .m_size = -1,
 };
 
+/* Each file of the module contributes a table of functions or a type (tmkpy.h); a new one (the
+ * curve objects of issues 12-13, when their C API lands) adds its line here. */
 PyMODINIT_FUNC PyInit_tmk(void)
 {
     import_array();

@@ -1,15 +1,19 @@
 # 45-python -- the Python module: pip install into a fresh venv (Debian packages only, offline), then its pytest suite against the C library (ctypes) and the README's Python example.
 . python/venv.sh
+t0=$(date +%s)
 need_pkgs "${TMK_PYTHON_PKGS[@]}"
 failed=
 # libtmk.so of a separate release build: the tests hold the module to it bit for bit
+t1=$(date +%s)
 setup_build build/test-python -Dtests=false -Dbench=disabled
+t2=$(date +%s)
 libtmk=$TMK_ROOT/build/test-python/libtmk.so
 venv=$TMK_ROOT/build/python-venv
 py=$venv/bin/python
 
 check "python3 -m venv --system-site-packages + pip install --no-build-isolation . (offline)" \
   tmk_python_venv "$venv" build/test-python/pip.log || exit 1
+t3=$(date +%s)
 
 wheel_files() {
   local files other
@@ -45,6 +49,7 @@ check "README's Python example runs" readme_example || failed=1
 
 # pytest's counts join the tallies; its exit status decides.
 log=build/test-python/pytest.log
+t4=$(date +%s)
 TMK_LIBTMK=$libtmk TMK_PYTHON_VENV=$venv "$py" -m pytest python/tests -q -p no:cacheprovider -rfEs \
   > "$log" 2>&1 && rc=0 || rc=$?
 { grep -vE '^\.|^\[|^$' "$log" || true; } | tail -40
@@ -53,5 +58,6 @@ echo "pytest: $summary"
 p=$(grep -oE '[0-9]+ passed' <<< "$summary" | grep -oE '[0-9]+' || echo 0)
 f=$(( $(grep -oE '[0-9]+ failed' <<< "$summary" | grep -oE '[0-9]+' || echo 0) + $(grep -oE '[0-9]+ errors?' <<< "$summary" | grep -oE '[0-9]+' || echo 0) ))
 tally "$p" "$f"
+echo "45-python: packages $((t1 - t0)) s, C library $((t2 - t1)) s, venv + pip install $((t3 - t2)) s, pytest $(( $(date +%s) - t4 )) s"
 [ "$rc" -eq 0 ] && [ "$p" -gt 0 ] || failed=1
 [ -z "${failed:-}" ]
