@@ -2,9 +2,10 @@
 
     build/python-venv/bin/python bench/python_bench.py [--libtmk build/bench/libtmk.so] [--long]
 
-scripts/bench.sh runs it when the module is built (build/python-venv). Every comparison a target
-makes is timed in interleaved rounds (each round times every contender once, in a rotated order)
-and read from the medians, so that the shared machine's drift hits both sides alike.
+scripts/bench.sh runs it when the module is built (build/python-venv). Every contender is timed in
+interleaved rounds (each round samples every contender in turn, the order rotated); the table shows
+medians. A target's two sides are then timed again alone, alternately, and its ratio is the median
+of the side-by-side ratios, so that the shared machine's drift hits both sides alike.
 """
 import argparse
 import ctypes as C
@@ -42,7 +43,7 @@ class Contender:
     long calls catches every preemption, while the median of single calls does not."""
 
     def __init__(self, name, stmt, g, n):
-        self.name, self.n = name, n
+        self.name, self.n, self.stmt, self.g = name, n, stmt, g
         self.timer = timeit.Timer(stmt, globals=g)
         self.number = 1
         self.samples = []
@@ -62,6 +63,19 @@ class Contender:
     @property
     def sec(self):
         return statistics.median(self.samples)
+
+
+def paired_ratio(a, b):
+    """Median over the rounds of a's time / b's, each ratio from samples taken next to each other:
+    a drift of the machine's speed between rounds cancels."""
+    return statistics.median(x / y for x, y in zip(a.samples, b.samples))
+
+
+def contest(a, b, rounds, min_time):
+    """a and b again, alone, sampled alternately: the ratio a target reads."""
+    x, y = Contender(a.name, a.stmt, a.g, a.n), Contender(b.name, b.stmt, b.g, b.n)
+    interleave([x, y], rounds, min_time, reps=1)
+    return paired_ratio(x, y)
 
 
 def interleave(contenders, rounds, min_time, reps=3):
@@ -262,8 +276,11 @@ def main():
 
     # ---- targets
     print()
-    print("==== Targets (issue 15), computed from this run (medians of the interleaved rounds)")
+    print(f"==== Targets (issue 15), computed from this run: each ratio from {3 * rounds} rounds of its two sides alone,"
+          " sampled alternately (the median of the side-by-side ratios)")
     lines = []
+
+    crounds = 3 * rounds
 
     def target(text, value, fmt, op, limit, limit_fmt):
         ok = value >= limit if op == ">=" else value <= limit
@@ -272,19 +289,19 @@ def main():
 
     big = rows[10 ** 6]
     target("spline_eval B-spline, 1000 coefficients, 10^6 random u, f64: speed-up vs scipy BSpline",
-           big["scipy BSpline f64"].sec / big["tmk.spline_eval B-spline f64"].sec, "{:.1f}x", ">=", 40, "{:.0f}x")
+           contest(big["scipy BSpline f64"], big["tmk.spline_eval B-spline f64"], crounds, min_time), "{:.1f}x", ">=", 40, "{:.0f}x")
     target("spline_eval Catmull-Rom, 1000 points, 10^6 random u, f32: speed-up vs the vectorised numpy version",
-           big["numpy Catmull-Rom spline f32"].sec / big["tmk.spline_eval Catmull-Rom f32"].sec, "{:.1f}x", ">=", 20,
+           contest(big["numpy Catmull-Rom spline f32"], big["tmk.spline_eval Catmull-Rom f32"], crounds, min_time), "{:.1f}x", ">=", 20,
            "{:.0f}x")
     if "C tmk_eval_f32 (ctypes)" in big:
         target("tmk.eval f32 (out=) at n=10^6: time / the C call's (tmk_eval_f32 through ctypes)",
-               big["tmk.eval f32, out="].sec / big["C tmk_eval_f32 (ctypes)"].sec, "{:.2f}", "<=", 1.3, "{:.2f}")
+               contest(big["tmk.eval f32, out="], big["C tmk_eval_f32 (ctypes)"], crounds, min_time), "{:.2f}", "<=", 1.3, "{:.2f}")
     else:
         print("  [15 ] tmk.eval at n=10^6 vs the C call: not measured (no libtmk.so: pass --libtmk)")
         lines.append(None)
     one = rows[1]
     target("tmk.eval f32 (out=) at n=1: time per call / np.add(a, b, out=c) on one-element arrays",
-           one["tmk.eval f32, out="].sec / one["np.add(a, b, out=c), 1 element"].sec, "{:.2f}", "<=", 1.5, "{:.2f}")
+           contest(one["tmk.eval f32, out="], one["np.add(a, b, out=c), 1 element"], crounds, min_time), "{:.2f}", "<=", 1.5, "{:.2f}")
     if dask_line:
         thr = dask_line["threads"]
         print(f"  [15 ] dask threaded scheduler, 2 workers, 10^7 samples in chunks of 10^6: {thr[0] * 1e3:.1f} ms "
