@@ -6,7 +6,6 @@
 /* Pointer arrays of the batched calls: on the stack for the usual few channels. */
 #define SMALL_CHANNELS 16
 
-typedef PyObject *(*fastcall)(PyObject *, PyObject *const *, Py_ssize_t, PyObject *);
 #define FASTCALL(f) (PyCFunction)(void (*)(void))(f), METH_FASTCALL | METH_KEYWORDS
 
 /* ---- eval, eval_reference -------------------------------------------------------------------- */

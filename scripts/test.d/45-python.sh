@@ -3,9 +3,10 @@
 t0=$(date +%s)
 need_pkgs "${TMK_PYTHON_PKGS[@]}"
 failed=
-# libtmk.so of a separate release build: the tests hold the module to it bit for bit
+# A separate release build (-O3, warnings as errors, the module included): its libtmk.so is what
+# the tests hold the pip-installed module to, bit for bit, through ctypes
 t1=$(date +%s)
-setup_build build/test-python -Dtests=false -Dbench=disabled
+setup_build build/test-python --werror -Dtests=false -Dbench=disabled -Dpython=enabled
 t2=$(date +%s)
 libtmk=$TMK_ROOT/build/test-python/libtmk.so
 venv=$TMK_ROOT/build/python-venv
