@@ -4,8 +4,9 @@
 
 scripts/bench.sh runs it when the module is built (build/python-venv). Every contender is timed in
 interleaved rounds (each round samples every contender in turn, the order rotated); the table shows
-medians. A target's two sides are then timed again alone, alternately, and its ratio is the median
-of the side-by-side ratios, so that the shared machine's drift hits both sides alike.
+medians of CPU time (this thread's: other jobs on a shared machine do not count, though they still
+share its caches and memory). A target's two sides are then timed again alone, alternately, and its
+ratio is that of their medians. The load average is printed at the start and the end.
 """
 import argparse
 import ctypes as C
@@ -35,16 +36,25 @@ def cpu_name():
     return platform.processor() or "unknown CPU"
 
 
+def loadavg():
+    try:
+        with open("/proc/loadavg") as f:
+            return " ".join(f.read().split()[:3])
+    except OSError:
+        return "?"
+
+
 # ---- timing ----------------------------------------------------------------------------------
 
 class Contender:
-    """One timed statement. A sample is the mean of `number` back-to-back executions, number
-    calibrated to min_time for short calls and 1 for long ones: on a shared machine a batch of
-    long calls catches every preemption, while the median of single calls does not."""
+    """One timed statement, in the CPU time of this thread (time.thread_time): on a shared machine
+    wall time counts the other jobs' turns, which hit a 1 s scipy call always and a 1 ms tmk call
+    now and then, and would skew every ratio. A sample is the mean of `number` back-to-back
+    executions, calibrated to min_time (single executions for calls of 0.2 ms and more)."""
 
     def __init__(self, name, stmt, g, n):
         self.name, self.n, self.stmt, self.g = name, n, stmt, g
-        self.timer = timeit.Timer(stmt, globals=g)
+        self.timer = timeit.Timer(stmt, globals=g, timer=time.thread_time)
         self.number = 1
         self.samples = []
 
@@ -65,17 +75,11 @@ class Contender:
         return statistics.median(self.samples)
 
 
-def paired_ratio(a, b):
-    """Median over the rounds of a's time / b's, each ratio from samples taken next to each other:
-    a drift of the machine's speed between rounds cancels."""
-    return statistics.median(x / y for x, y in zip(a.samples, b.samples))
-
-
 def contest(a, b, rounds, min_time):
     """a and b again, alone, sampled alternately: the ratio a target reads."""
     x, y = Contender(a.name, a.stmt, a.g, a.n), Contender(b.name, b.stmt, b.g, b.n)
     interleave([x, y], rounds, min_time, reps=1)
-    return paired_ratio(x, y)
+    return x.sec / y.sec
 
 
 def interleave(contenders, rounds, min_time, reps=3):
@@ -160,6 +164,7 @@ def main():
     rounds = a.rounds or (21 if a.long else 7)
     min_time = 0.02 if a.long else 0.01
     t_start = time.time()
+    load0 = loadavg()
     import scipy
     from scipy.interpolate import BSpline, CubicHermiteSpline
 
@@ -167,7 +172,7 @@ def main():
           f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}")
     print(f"  module {tmk.__file__}")
     print(f"  ISA {tmk.isa_active()}; Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}; "
-          f"{rounds} interleaved rounds, medians; the module is built by meson-python 0.12 (-O2)")
+          f"{rounds} interleaved rounds; the module is built by meson-python 0.12 (-O2)")
     rng = np.random.default_rng(1)
     sizes = [1, 16, 1024, 10 ** 6]
     cr, bs, he = tmk.catmull_rom(), tmk.bspline(), tmk.hermite()
@@ -224,7 +229,7 @@ def main():
 
     names = list(rows[10 ** 6].keys()) + [x for x in rows[1] if x not in rows[10 ** 6]]
     print()
-    print("ns per sample (n = 1: microseconds per call); medians of the interleaved rounds")
+    print("ns per sample (n = 1: microseconds per call), CPU time; medians of the interleaved rounds")
     print(f"  {'':40}{'n=1 us/call':>13}{'n=16':>10}{'n=1024':>10}{'n=10^6':>10}")
     for name in names:
         cells = []
@@ -277,7 +282,7 @@ def main():
     # ---- targets
     print()
     print(f"==== Targets (issue 15), computed from this run: each ratio from {3 * rounds} rounds of its two sides alone,"
-          " sampled alternately (the median of the side-by-side ratios)")
+          " sampled alternately (medians)")
     lines = []
 
     crounds = 3 * rounds
@@ -311,7 +316,7 @@ def main():
     npass = sum(1 for x in lines if x is True)
     nmiss = sum(1 for x in lines if x is False)
     print(f"  {npass} PASS, {nmiss} MISS, {sum(1 for x in lines if x is None)} not measured")
-    print(f"python bench: {time.time() - t_start:.0f} s")
+    print(f"python bench: {time.time() - t_start:.0f} s; load average {loadavg()} (at the start: {load0})")
     return 0 if all(checks) else 1
 
 

@@ -4,9 +4,10 @@
 
 #include <stdlib.h>
 
-/* From bench/python_bench.py's GIL table (AMD EPYC, AVX2): releasing and retaking an uncontended
- * GIL adds 40-90 ns to a call, a fifth of a one-sample call; from 8192 samples (2.5 us and more
- * for the fastest f32 kernel here) it is a few percent of the call, and other threads can run. */
+/* From bench/python_bench.py's GIL table (AMD EPYC, AVX2, in CPU time): releasing and retaking an
+ * uncontended GIL adds 10-15 ns to a call, 5% of a one-sample call, under 1% from 8192 samples
+ * (2.5 us for the fastest f32 kernel here). Below that, other threads gain little from the release,
+ * and a contended GIL can make retaking it cost a switch interval (5 ms), so small calls keep it. */
 Py_ssize_t tmkpy_gil_min_n = 8192;
 
 const char *tmkpy_status_name(tmk_status s)
