@@ -30,7 +30,7 @@
 #   --python        also build the Python module (a fresh build/python-venv, as the README's route)
 #                   and run bench/python_bench.py; without it, that bench runs when
 #                   build/python-venv already holds the module (scripts/test.d/45-python.sh makes
-#                   it); --no-python skips it
+#                   it; the Python bench takes about 2 minutes more); --no-python skips it
 #   --isa=LIST      e.g. --isa=avx2,avx512         (or TMK_BENCH_ISA=avx2,avx512)
 #   --sizes=LIST    e.g. --sizes=512,1024,2^22     (or TMK_BENCH_SIZES=...)
 #   --channels=LIST, --entries=LIST, --f64_sizes=LIST, --rounds=R, --round_ms=X, --max_gib=X
