@@ -1,4 +1,4 @@
-// calls.hpp -- a row's inputs, its call, and its one correctness check, shared by the rows and the interleaved rounds.
+// calls.hpp -- a row's inputs and its call, written once for the timed rows, their checks and the interleaved rounds.
 #ifndef TMK_BENCH_CALLS_HPP
 #define TMK_BENCH_CALLS_HPP
 #include <benchmark/benchmark.h>
@@ -15,7 +15,7 @@
 #include <vector>
 #include "testing.h"
 #include "peers.hpp"
-#include "rows.hpp"
+#include "row.hpp"
 
 namespace tb {
 
@@ -113,7 +113,41 @@ class Pool {
     }
     void clear() { bufs_.clear(), n_ = 0; }
 };
-inline Pool pool;
+
+// The lookup tables the table rows call, by basis and entries, made on first use and kept for
+// the whole run.
+class Luts {
+    std::map<std::pair<int, size_t>, tmk_lut *> luts_;
+
+  public:
+    Luts() = default;
+    Luts(const Luts &) = delete;
+    Luts &operator=(const Luts &) = delete;
+    ~Luts()
+    {
+        for (auto &l : luts_) tmk_lut_destroy(l.second);
+    }
+    const tmk_lut *get(Basis b, size_t entries)
+    {
+        tmk_lut *&l = luts_[{(int)b, entries}];
+        if (!l) {
+            const tmk_basis m = basis_of(b);
+            if (tmk_lut_create(&m, entries, &l) != TMK_OK) {
+                std::fprintf(stderr, "tmk_bench: tmk_lut_create(%zu entries) failed\n", entries);
+                std::exit(2);
+            }
+        }
+        return l;
+    }
+};
+
+// What the rows and the interleaved rounds share while they run: main owns one for the whole
+// run and passes it to whatever makes a row's inputs or checks a row.
+struct Session {
+    Pool pool;
+    Luts luts;
+    std::set<std::string> checked; // rows whose outputs were checked (once a run each)
+};
 
 // One row's arrays: t and the knots (or u and the control values), and the outputs.
 template <class S> struct Io {
@@ -121,10 +155,11 @@ template <class S> struct Io {
     std::vector<typename Api<S>::Knots> ch;
     std::vector<const S *> pts; // spline control values, one array per channel
     std::vector<S *> out;
+    const tmk_lut *lut = nullptr; // table rows
     std::vector<std::shared_ptr<Buffer>> keep;
 };
 
-template <class S> Io<S> io_for(const Row &r)
+template <class S> Io<S> io_for(Session &session, const Row &r)
 {
     Io<S> io;
     if (r.kind == Kind::fma_peak) return io;
@@ -133,36 +168,22 @@ template <class S> Io<S> io_for(const Row &r)
         return b->get<S>();
     };
     if (r.is_spline()) {
-        if (r.kind != Kind::spline_sample) io.t = hold(pool.spline_u<S>(r.n, r.nseg(), r.sorted));
+        if (r.kind != Kind::spline_sample) io.t = hold(session.pool.spline_u<S>(r.n, r.nseg(), r.sorted));
         for (size_t c = 0; c < r.nch; c++) {
-            io.pts.push_back(hold(pool.points<S>(r.n, r.npoints, c)));
-            io.out.push_back(hold(pool.output<S>(r.n, c)));
+            io.pts.push_back(hold(session.pool.points<S>(r.n, r.npoints, c)));
+            io.out.push_back(hold(session.pool.output<S>(r.n, c)));
         }
         return io;
     }
-    io.t = hold(pool.input<S>(r.n, 0));
+    io.t = hold(session.pool.input<S>(r.n, 0));
     for (size_t c = 0; c < r.nch; c++) {
         typename Api<S>::Knots k;
-        for (int j = 0; j < 4; j++) k.k[j] = hold(pool.input<S>(r.n, 1 + 4 * c + (size_t)j));
+        for (int j = 0; j < 4; j++) k.k[j] = hold(session.pool.input<S>(r.n, 1 + 4 * c + (size_t)j));
         io.ch.push_back(k);
-        io.out.push_back(hold(pool.output<S>(r.n, c)));
+        io.out.push_back(hold(session.pool.output<S>(r.n, c)));
     }
+    if (r.kind == Kind::table) io.lut = session.luts.get(r.basis, r.entries);
     return io;
-}
-
-inline std::map<std::pair<int, size_t>, tmk_lut *> luts; // by basis and entries, kept for the whole run
-
-inline const tmk_lut *lut_for(Basis b, size_t entries)
-{
-    tmk_lut *&l = luts[{(int)b, entries}];
-    if (!l) {
-        const tmk_basis m = basis_of(b);
-        if (tmk_lut_create(&m, entries, &l) != TMK_OK) {
-            std::fprintf(stderr, "tmk_bench: tmk_lut_create(%zu entries) failed\n", entries);
-            std::exit(2);
-        }
-    }
-    return l;
 }
 
 // ---- Calls -------------------------------------------------------------------------------------
@@ -186,7 +207,7 @@ inline double cpu_seconds()
 // Builds row r's call (returning its tmk_status) and hands it to visit, so that the timed loop,
 // the correctness check, a dependency's quick measurement and the interleaved rounds all run
 // exactly the same code, inlined into each loop.
-template <class S, class Visit> void with_call(const Model &model, const Row &r, const Io<S> &io, Visit &&visit)
+template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Visit &&visit)
 {
     typedef Api<S> A;
     const tmk_basis m = basis_of(r.basis);
@@ -208,7 +229,7 @@ template <class S, class Visit> void with_call(const Model &model, const Row &r,
         Row served = r;
         served.kind = r.kind == Kind::direct_general ? Kind::direct : Kind::batched;
         const int was = tmk_specialize(0);
-        with_call(model, served, io, visit);
+        with_call(served, io, visit);
         tmk_specialize(was);
         return;
     }
@@ -218,7 +239,7 @@ template <class S, class Visit> void with_call(const Model &model, const Row &r,
         return;
     }
     case Kind::table: {
-        const tmk_lut *lut = lut_for(r.basis, r.entries);
+        const tmk_lut *lut = io.lut;
         visit([&, lut] { return A::lut(lut, t, k, out, n); });
         return;
     }
@@ -261,9 +282,9 @@ template <class S, class Visit> void with_call(const Model &model, const Row &r,
         tmk_basis_round_f32(&m, mf);
         switch (r.kind) {
         case Kind::fma_peak: {
-            const FmaPeak p = model.peaks[(size_t)r.peak];
+            const FmaPeak p = r.peak;
             visit([p] {
-                benchmark::DoNotOptimize(p.run(1 << 12));
+                benchmark::DoNotOptimize(p.run(fma_peak_iters));
                 return TMK_OK;
             });
             break;
@@ -301,104 +322,6 @@ template <class S, class Visit> void with_call(const Model &model, const Row &r,
         default: break;
         }
     }
-}
-
-// ---- Correctness ---------------------------------------------------------------------------------
-
-[[noreturn]] inline void wrong(const Row &r, size_t c, size_t i, const std::string &inputs, double got,
-                               double want, double tol, const char *against)
-{
-    std::fprintf(stderr,
-                 "\ntmk_bench: %s is WRONG: channel %zu, sample %zu (%s):\n"
-                 "  got %.17g, %s %.17g, distance %.3g > %.3g allowed by tmk.h's contract.\n"
-                 "  A benchmark of a wrong kernel is worthless: fix the kernel, then measure.\n",
-                 r.name().c_str(), c, i, inputs.c_str(), got, against, want, std::fabs(got - want), tol);
-    std::exit(3);
-}
-
-inline std::string describe(const char *what, long double x, const double k[4])
-{
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s=%.17Lg, knots %.17g %.17g %.17g %.17g", what, x, k[0], k[1], k[2], k[3]);
-    return buf;
-}
-
-// Spline rows against an independent long double evaluation of the formula: u clamped to
-// [0, nseg], segment s = min(floor(u), nseg - 1), t = u - s (spline_sample: sample s*ps + j at the
-// real t = j/ps, the last one the end), within the segment contract (sample: plus its extra term).
-template <class S> void check_spline(const Row &r, const Io<S> &io)
-{
-    const tmk_basis m = basis_of(r.basis);
-    const size_t nseg = r.nseg(), step = r.step(), ps = r.per_segment;
-    const Contract cc = contract(r.prec);
-    for (size_t c = 0; c < r.nch; c++)
-        for (size_t i = 0; i < r.n; i++) {
-            size_t s;
-            long double t;
-            double extra = 0;
-            if (r.kind == Kind::spline_sample) {
-                const bool end = i == r.n - 1;
-                s = end ? nseg - 1 : i / ps;
-                t = end ? 1.0L : (long double)(i % ps) / (long double)ps;
-            } else {
-                const long double u = std::min<long double>(std::max<long double>(io.t[i], 0), (long double)nseg);
-                s = std::min((size_t)std::floor(u), nseg - 1);
-                t = u - (long double)s;
-            }
-            const S *p = io.pts[c] + s * step;
-            const double kd[4] = {(double)p[0], (double)p[1], (double)p[2], (double)p[3]};
-            if (r.kind == Kind::spline_sample) extra = cc.sample_rel * column_sum(m, kd);
-            const long double want = exact_value(m, t, p);
-            const double got = io.out[c][i], tol = direct_bound(m, (double)t, kd, r.prec) + extra;
-            if (!(std::fabs((long double)got - want) <= tol))
-                wrong(r, c, i, describe(r.kind == Kind::spline_sample ? "t" : "u", r.kind == Kind::spline_sample ? t : io.t[i], kd),
-                      got, (double)want, tol, "exact value");
-        }
-}
-
-// One call on outputs poisoned with NaN (so a call that writes nothing cannot pass on what an
-// earlier row left there), then every output sample: splines and the reference against the exact
-// value, the other strategies against the reference (the reference itself checked against the
-// exact value), within the distance tmk.h's contract allows both of them.
-template <class S> void check_row(const Model &model, const Row &r, const Io<S> &io)
-{
-    for (S *o : io.out) std::fill(o, o + r.n, (S)NAN);
-    with_call(model, r, io, [&](auto &&call) { expect_ok(call(), r); });
-    if (r.is_spline()) return check_spline(r, io);
-    const tmk_basis m = basis_of(r.basis);
-    const double e = r.kind == Kind::table ? tmk_lut_weight_error(lut_for(r.basis, r.entries)) : 0;
-    const size_t block = 4096;
-    std::vector<S> ref(block);
-    for (size_t c = 0; c < io.ch.size(); c++) {
-        const typename Api<S>::Knots &k = io.ch[c];
-        for (size_t b = 0; b < r.n; b += block) {
-            const size_t len = std::min(block, r.n - b);
-            const typename Api<S>::Knots kb = {{k.k[0] + b, k.k[1] + b, k.k[2] + b, k.k[3] + b}};
-            expect_ok(Api<S>::reference(&m, io.t + b, kb, ref.data(), len), r);
-            for (size_t i = b; i < b + len; i++) {
-                const double kd[4] = {(double)k.k[0][i], (double)k.k[1][i], (double)k.k[2][i], (double)k.k[3][i]};
-                const double got = io.out[c][i];
-                const double own = r.kind == Kind::table ? table_bound(m, e, kd, r.prec) : direct_bound(m, io.t[i], kd, r.prec);
-                if (r.kind == Kind::reference) {
-                    const S ks[4] = {k.k[0][i], k.k[1][i], k.k[2][i], k.k[3][i]};
-                    const double want = (double)exact_value(m, io.t[i], ks);
-                    if (!(std::fabs(got - want) <= own)) wrong(r, c, i, describe("t", io.t[i], kd), got, want, own, "exact value");
-                } else {
-                    const double tol = own + direct_bound(m, io.t[i], kd, r.prec);
-                    if (!(std::fabs(got - ref[i - b]) <= tol))
-                        wrong(r, c, i, describe("t", io.t[i], kd), got, ref[i - b], tol, "reference");
-                }
-            }
-        }
-    }
-}
-
-inline std::set<std::string> checked; // rows checked in this process
-
-// Checks r once per process (limits compute nothing to check).
-template <class S> void check_once(const Model &model, const Row &r, const Io<S> &io)
-{
-    if (!r.is_limit() && checked.insert(r.name()).second) check_row(model, r, io);
 }
 
 } // namespace tb

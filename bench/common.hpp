@@ -1,11 +1,9 @@
-// common.hpp -- what the harness's files share: bases by name, random inputs, aligned buffers, bounds.
+// common.hpp -- what the harness's files share: bases by name, random inputs, aligned buffers, precisions.
 #ifndef TMK_BENCH_COMMON_HPP
 #define TMK_BENCH_COMMON_HPP
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <utility>
 #include "tmk.h"
 
 namespace tb {
@@ -13,6 +11,7 @@ namespace tb {
 // Catmull-Rom runs everywhere; the others at one size, to show what the basis does to the cost.
 enum class Basis { catmull_rom, bezier, bspline, hermite, catmull_rom_deriv };
 const Basis other_bases[] = {Basis::bezier, Basis::bspline, Basis::hermite, Basis::catmull_rom_deriv};
+const Basis all_bases[] = {Basis::catmull_rom, Basis::bezier, Basis::bspline, Basis::hermite, Basis::catmull_rom_deriv};
 inline const char *basis_name(Basis b)
 {
     switch (b) {
@@ -80,57 +79,6 @@ struct Buffer {
 // Element precision of a row: float32 or float64 entry points.
 enum class Prec { f32, f64 };
 template <class S> constexpr Prec prec_of() { return sizeof(S) == 4 ? Prec::f32 : Prec::f64; }
-
-// tmk.h's accuracy constants for one precision: the direct-path factor and floor, the table's
-// rounding factor, and spline_sample's extra term for t = j * (1/per_segment).
-struct Contract {
-    double rel, floor, table_rel, sample_rel;
-};
-inline Contract contract(Prec p)
-{
-    return p == Prec::f64 ? Contract{0x1p-49, 0x1p-1060, 0x1p-48, 0x1p-50} : Contract{0x1p-20, 0x1p-140, 0x1p-19, 0x1p-21};
-}
-
-// tmk.h's accuracy contract for one sample, as a distance from the exact value.
-inline double direct_bound(const tmk_basis &m, double t, const double k[4], Prec p = Prec::f32)
-{
-    double s = 0;
-    for (int j = 0; j < 4; j++) {
-        double terms = 0, q = 1;
-        for (int r = 3; r >= 0; r--, q *= std::fabs(t)) terms += q * std::fabs(m.m[r][j]);
-        s += std::fabs(k[j]) * terms;
-    }
-    const Contract c = contract(p);
-    return c.rel * s + c.floor;
-}
-// sum_j |k_j| sum_r |M_rj|: the scale of the table's and spline_sample's extra terms.
-inline double column_sum(const tmk_basis &m, const double k[4])
-{
-    double s = 0;
-    for (int j = 0; j < 4; j++) {
-        double col = 0;
-        for (int r = 0; r < 4; r++) col += std::fabs(m.m[r][j]);
-        s += std::fabs(k[j]) * col;
-    }
-    return s;
-}
-inline double table_bound(const tmk_basis &m, double e, const double k[4], Prec p = Prec::f32)
-{
-    const double sk = std::fabs(k[0]) + std::fabs(k[1]) + std::fabs(k[2]) + std::fabs(k[3]);
-    const Contract c = contract(p);
-    return e * sk + c.table_rel * column_sum(m, k) + c.floor;
-}
-// The exact value for the given inputs and the double basis, in long double: its rounding error
-// is far below an ulp of the terms, for float and (x86's 64-bit long double, or quad) for double.
-template <class S> long double exact_value(const tmk_basis &m, long double t, const S k[4])
-{
-    long double v = 0;
-    for (int j = 0; j < 4; j++) {
-        long double w = ((m.m[0][j] * t + m.m[1][j]) * t + m.m[2][j]) * t + m.m[3][j];
-        v += w * k[j];
-    }
-    return v;
-}
 
 } // namespace tb
 #endif

@@ -1,17 +1,14 @@
 // interleave.cpp -- the target comparisons timed as interleaved rounds: variants in turn, round after round, medians.
+#include "interleave.hpp"
+#include <algorithm>
 #include <cstdio>
 #include <functional>
-#include "calls.hpp"
+#include <map>
+#include <memory>
+#include "check.hpp"
 
 namespace tb {
 namespace {
-
-Row variant(Kind k, size_t n, tmk_isa isa, Basis b = Basis::catmull_rom, size_t nch = 1, Prec p = Prec::f32)
-{
-    Row r{k};
-    r.n = n, r.isa = isa, r.basis = b, r.nch = nch, r.prec = p;
-    return r;
-}
 
 // One contest's variant: its row, and k of its calls timed (CPU seconds) on arrays it holds.
 struct Variant {
@@ -20,16 +17,16 @@ struct Variant {
     long calls = 1;
 };
 
-Variant make_variant(const Model &model, const Row &r)
+Variant make_variant(Session &session, const Row &r)
 {
     Variant v{r, nullptr};
     by_prec(r, [&](auto zero) {
         typedef decltype(zero) S;
-        auto io = std::make_shared<const Io<S>>(io_for<S>(r));
-        v.run = [&model, r, io](long k) {
+        auto io = std::make_shared<const Io<S>>(io_for<S>(session, r));
+        v.run = [r, io](long k) {
             if (r.is_tmk()) tmk_isa_select(r.isa);
             double t = 0;
-            with_call(model, r, *io, [&](auto &&call) {
+            with_call(r, *io, [&](auto &&call) {
                 const double t0 = cpu_seconds();
                 for (long i = 0; i < k; i++) {
                     call();
@@ -40,7 +37,7 @@ Variant make_variant(const Model &model, const Row &r)
             return t;
         };
         if (r.is_tmk()) tmk_isa_select(r.isa);
-        check_once(model, r, *io);
+        check_once(session, r, *io);
     });
     return v;
 }
@@ -64,18 +61,18 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
     for (size_t n : {(size_t)1, (size_t)4, (size_t)16}) {
         std::vector<Row> c;
         for (tmk_isa isa : isas)
-            for (Kind k : {Kind::direct, Kind::direct_general}) c.push_back(variant(k, n, isa));
+            for (Kind k : {Kind::direct, Kind::direct_general}) c.push_back(mk(k, n, isa));
         out.push_back(c);
     }
     auto f64_beside = [&](std::vector<Row> &c, size_t n, tmk_isa isa) {
         if (std::find(cfg.f64_sizes.begin(), cfg.f64_sizes.end(), n) != cfg.f64_sizes.end())
-            c.push_back(variant(Kind::direct, n, isa, Basis::catmull_rom, 1, Prec::f64));
+            c.push_back(mk(Kind::direct, n, isa, 1, 0, Basis::catmull_rom, Prec::f64));
     };
     for (size_t n : {(size_t)512, (size_t)4096, (size_t)65536}) {
         std::vector<Row> c;
         for (tmk_isa isa : isas) {
-            for (Kind k : {Kind::direct, Kind::direct_general}) c.push_back(variant(k, n, isa));
-            for (Kind k : {Kind::batched, Kind::batched_general}) c.push_back(variant(k, n, isa, Basis::catmull_rom, 4));
+            for (Kind k : {Kind::direct, Kind::direct_general}) c.push_back(mk(k, n, isa));
+            for (Kind k : {Kind::batched, Kind::batched_general}) c.push_back(mk(k, n, isa, 4));
         }
         for (tmk_isa isa : isas) f64_beside(c, n, isa); // after the float rows: one pool group each
         out.push_back(c);
@@ -84,9 +81,9 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
     for (tmk_isa isa : isas)
         for (Basis b : {Basis::catmull_rom, Basis::bezier, Basis::bspline, Basis::hermite, Basis::catmull_rom_deriv})
             for (Kind k : {Kind::direct, Kind::direct_general, Kind::kernel, Kind::kernel_general})
-                l1.push_back(variant(k, 1024, isa, b));
+                l1.push_back(mk(k, 1024, isa, 1, 0, b));
 #ifdef TMK_BENCH_HAVE_GLM
-    l1.push_back(variant(Kind::glm, 1024, TMK_ISA_SCALAR));
+    l1.push_back(mk(Kind::glm, 1024));
 #endif
     for (tmk_isa isa : isas) f64_beside(l1, 1024, isa);
     out.push_back(l1);
@@ -104,19 +101,19 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
     for (auto &kv : by_direct) out.push_back(kv.second);
     std::vector<Row> mem;
     const size_t big = (size_t)1 << 24;
-    for (tmk_isa isa : isas) mem.push_back(variant(Kind::direct, big, isa));
+    for (tmk_isa isa : isas) mem.push_back(mk(Kind::direct, big, isa));
     for (tmk_isa isa : isas)
         for (Kind k : {Kind::batched, Kind::batched_general}) {
-            const Row b = variant(k, big, isa, Basis::catmull_rom, 4);
+            const Row b = mk(k, big, isa, 4);
             if (b.bytes() <= cfg.max_bytes) mem.push_back(b);
         }
-    mem.push_back(variant(Kind::stream, big, TMK_ISA_SCALAR));
-    if (stream_nontemporal_supported()) mem.push_back(variant(Kind::stream_nt, big, TMK_ISA_SCALAR));
+    mem.push_back(mk(Kind::stream, big));
+    if (stream_nontemporal_supported()) mem.push_back(mk(Kind::stream_nt, big));
     if (mem.front().bytes() <= cfg.max_bytes) out.push_back(mem);
     return out;
 }
 
-void run_interleaved(const Config &cfg, const Model &model, const std::vector<Row> &rows, Results &res)
+void run_interleaved(const Config &cfg, Session &session, const std::vector<Row> &rows, Results &res)
 {
     if (cfg.rounds <= 0 || cfg.contest_isas.empty()) return;
     const double batch_s = cfg.round_ms * 1e-3;
@@ -125,7 +122,7 @@ void run_interleaved(const Config &cfg, const Model &model, const std::vector<Ro
         std::vector<Variant> vs;
         for (const Row &r : contest) {
             if (r.is_tmk() && !tmk_isa_available(r.isa)) continue;
-            vs.push_back(make_variant(model, r));
+            vs.push_back(make_variant(session, r));
             Variant &v = vs.back();
             // Calls per batch: doubled until a batch takes batch_s (after a warm-up call).
             v.run(1);
@@ -143,7 +140,7 @@ void run_interleaved(const Config &cfg, const Model &model, const std::vector<Ro
         std::fprintf(stderr, " %zu", contest.front().n);
     }
     std::fprintf(stderr, "\n");
-    pool.clear();
+    session.pool.clear();
 }
 
 } // namespace tb

@@ -43,8 +43,18 @@ if glm_dep.found()
   bench_deps += glm_dep
 endif
 
-tmk_bench = executable('tmk_bench', 'main.cpp', 'report.cpp', 'counts.cpp', 'limits.cpp', 'interleave.cpp',
+# tests/contract.h is the one statement of tmk.h's accuracy contract: the rows' checks and the
+# accuracy report ask it (bench/oracle.hpp) instead of restating a bound.
+contract_inc = include_directories('../tests')
+
+# A row family a file (family_*.cpp, listed in matrix.cpp); the report a part a file.
+tmk_bench = executable('tmk_bench',
+  'main.cpp', 'row.cpp', 'model.cpp', 'results.cpp', 'run.cpp', 'interleave.cpp', 'matrix.cpp',
+  'family_strategies.cpp', 'family_targets.cpp', 'family_splines.cpp',
+  'report.cpp', 'tables.cpp', 'tradeoff.cpp', 'targets.cpp', 'json.cpp', 'format.cpp',
+  'counts.cpp', 'limits.cpp',
   cpp_args: bench_args,
+  include_directories: contract_inc,
   dependencies: bench_deps,
   link_with: peer_libs,
   override_options: cpp17)

@@ -1,0 +1,26 @@
+// matrix.cpp -- the row families of a run, in the order they are asked, and the order rows run in.
+#include "matrix.hpp"
+#include <algorithm>
+
+namespace tb {
+
+std::vector<Row> Matrix::ordered() const
+{
+    std::vector<Row> v = rows_;
+    std::stable_sort(v.begin(), v.end(), [](const Row &a, const Row &b) {
+        return a.n != b.n ? a.n < b.n : a.prec < b.prec;
+    });
+    return v;
+}
+
+// A family asked earlier places its rows first within each (n, precision) group; a row a later
+// family wants again keeps its first place.
+std::vector<Row> wanted_rows(const Config &cfg, const Model &model)
+{
+    static Family *const families[] = {strategy_rows, target_rows, spline_rows};
+    Matrix m;
+    for (Family *f : families) f(m, cfg, model);
+    return m.ordered();
+}
+
+} // namespace tb

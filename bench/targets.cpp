@@ -1,0 +1,234 @@
+// targets.cpp -- the issues' goals as one table, and each target line computed from this run: PASS, MISS or not measured.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+#include "parts.hpp"
+
+namespace tb {
+namespace {
+
+// What a target line measures; targets() computes the value of each.
+enum class G {
+    general_fma,
+    general_speedup,
+    general_speedup_sse2,
+    stream_share,
+    batched_512,
+    batched_large,
+    table_1000,
+    spline_eval,
+    spline_sample,
+    f64_l1,
+    served_catmull_rom,
+    served_other,
+    vs_glm,
+    small_n,
+};
+
+// The issues' goals, written here and nowhere else: what a line compares ({name}s are filled in
+// from the run: the ISA, n, ...), the goal, which side of it passes, and the unit.
+struct Goal {
+    G id;
+    const char *issue;
+    const char *what;
+    double goal;
+    bool at_most; // value <= goal passes; else value >= goal
+    Unit unit;
+};
+const Goal goals[] = {
+    // Issue 3: the general-matrix kernel (tmk_specialize(0)) against the FMA peak of its width
+    // and the reference; the served kernels against bandwidth and each other.
+    {G::general_fma, "3", "direct forced general, {isa}, n=1024: share of the {peak} bound (general formula)", 0.85,
+     false, Unit::percent},
+    {G::general_speedup, "3", "direct forced general, {isa}, n=1024: speed-up vs the reference", 40, false, Unit::times},
+    {G::general_speedup_sse2, "3", "direct forced general, sse2, n=1024: speed-up vs the reference", 3, false, Unit::times},
+    {G::stream_share, "3,8", "direct Catmull-Rom as served, {isa}, n=2^24: share of the streaming limit (same bytes)", 0.9,
+     false, Unit::percent},
+    {G::batched_512, "3", "batched 4 ch {how}, {isa}, n=512: time per channel-sample / direct's", 0.6, true, Unit::ratio},
+    {G::batched_large, "3", "batched 4 ch {how}, {isa}, n={n}: time per channel-sample / direct's (not slower; {tie} tie)",
+     tie, true, Unit::ratio},
+    {G::table_1000, "3", "table 1000 entries, {isa}, n=1024: time per sample", 0.7, true, Unit::ns},
+    // Issue 6: splines against direct SoA per sample, f64 against f32.
+    {G::spline_eval, "6", "spline_eval{ch} sorted u, {points} points, {isa}: throughput / direct's at n={n}", 0.5, false,
+     Unit::ratio},
+    {G::spline_sample, "6", "spline_sample 256 per segment, {segments} segments, {isa}: time per output / direct's at n={n}",
+     0.25, true, Unit::ratio},
+    {G::f64_l1, "6", "direct f64, {isa}, n={n} ({bytes} of f64 arrays): samples per second / f32's", 0.45, false, Unit::ratio},
+    // Issue 8: served kernels against the same call forced general, and glm.
+    {G::served_catmull_rom, "8", "{basis} as served ({kernel}) / forced general, {isa}, n=1024: speed", 1.6, false,
+     Unit::times},
+    {G::served_other, "8", "{basis} as served ({kernel}) / forced general, {isa}, n=1024: speed", 1.3, false, Unit::times},
+    {G::vs_glm, "8", "catmull_rom as served / glm::catmullRom loop, {isa}, n=1024: speed", 1.2, false, Unit::times},
+    {G::small_n, "8", "n={n}, {isa}: time with specialisation on / off (not slower; {tie} tie)", tie, true, Unit::ratio},
+};
+
+const Goal &goal(G id)
+{
+    for (const Goal &g : goals)
+        if (g.id == id) return g;
+    std::abort(); // every G has its line in goals
+}
+
+typedef std::vector<std::pair<const char *, std::string>> Vars;
+
+// what with each {name} replaced by its value in vars.
+std::string fill(const char *what, const Vars &vars)
+{
+    std::string s = what;
+    for (const auto &v : vars) {
+        const std::string key = std::string("{") + v.first + "}";
+        for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + v.second.size()))
+            s.replace(at, key.size(), v.second);
+    }
+    if (s.find('{') != std::string::npos) {
+        std::fprintf(stderr, "tmk_bench: target line \"%s\" has a name no value fills\n", s.c_str());
+        std::abort();
+    }
+    return s;
+}
+
+std::string unit_str(double x, Unit u)
+{
+    if (!std::isfinite(x)) return "-";
+    switch (u) {
+    case Unit::times: return fmt("%.2fx", x);
+    case Unit::percent: return fmt("%.0f%%", 100 * x);
+    case Unit::ns: return fmt("%.3f ns", x);
+    default: return fmt("%.2f", x);
+    }
+}
+
+} // namespace
+
+// Every target of the goals table, computed from this run's measurements. The issue-8 ratios
+// (and the n = 2^24 bandwidth share) come from the interleaved rounds when they ran.
+std::vector<Target> targets(const View &v)
+{
+    std::vector<Target> t;
+    const tmk_isa best = v.cfg.best();
+    const std::string b = tmk_isa_name(best), tie_pct = fmt("%.0f%%", 100 * (tie - 1));
+    // Lines computed with values() or ratio() name the rows they compare, so the table can say
+    // where the values came from; the others read the google-benchmark rows.
+    std::vector<Row> used;
+    auto add = [&](G id, Vars vars, double value) {
+        const Goal &g = goal(id);
+        bool rounds = !used.empty();
+        for (const Row &r : used) rounds = rounds && v.res.rounds.count(r.name());
+        vars.push_back({"tie", tie_pct});
+        t.push_back({g.issue, fill(g.what, vars), value, g.goal, g.at_most, g.unit, rounds ? "rounds" : "rows"});
+        used.clear();
+    };
+    // One kind of measurement a line: the interleaved rounds when every row the line compares ran
+    // there, else the google-benchmark rows for all of them (never one of each: the two are taken
+    // minutes apart on a shared machine, so a mixed ratio measures the machine as much as tmk).
+    auto values = [&](std::initializer_list<Row> rows) {
+        bool rounds = true;
+        for (const Row &r : rows) {
+            used.push_back(r);
+            rounds = rounds && v.res.rounds.count(r.name());
+        }
+        return [&v, rounds](const Row &r) { return rounds ? v.nsi(r) : v.ns(r); };
+    };
+    auto ratio = [&](const Row &a, const Row &b) {
+        used.push_back(a), used.push_back(b);
+        return v.ratio(a, b);
+    };
+    auto has = [&](tmk_isa isa) { return std::find(v.cfg.isas.begin(), v.cfg.isas.end(), isa) != v.cfg.isas.end(); };
+    const Row ref = mk(Kind::reference, 1024);
+
+    // Issue 3.
+    auto fma_share = [&](tmk_isa isa) {
+        const int p = v.model.peak_for(isa);
+        if (p < 0) return (double)NAN;
+        return v.model.direct.at(TMK_KIND_GENERAL).fma_class() * v.ns(fma_row(v.model.peaks[(size_t)p])) /
+               v.ns(mk(Kind::direct_general, 1024, isa));
+    };
+    auto peak_name = [&](tmk_isa isa) {
+        const int p = v.model.peak_for(isa);
+        return p < 0 ? std::string("FMA") : std::string(v.model.peaks[(size_t)p].name);
+    };
+    std::vector<tmk_isa> fma_isas = {best};
+    if (best != TMK_ISA_AVX2 && has(TMK_ISA_AVX2)) fma_isas.push_back(TMK_ISA_AVX2);
+    for (tmk_isa isa : fma_isas) add(G::general_fma, {{"isa", tmk_isa_name(isa)}, {"peak", peak_name(isa)}}, fma_share(isa));
+    add(G::general_speedup, {{"isa", b}}, v.ns(ref) / v.ns(mk(Kind::direct_general, 1024, best)));
+    if (has(TMK_ISA_SSE2))
+        add(G::general_speedup_sse2, {}, v.ns(ref) / v.ns(mk(Kind::direct_general, 1024, TMK_ISA_SSE2)));
+    const size_t big = (size_t)1 << 24;
+    {
+        const Row so = mk(Kind::stream, big), snt = mk(Kind::stream_nt, big), dr = mk(Kind::direct, big, best);
+        const auto val = values({so, snt, dr});
+        add(G::stream_share, {{"isa", b}}, std::min(val(so), val(snt)) / val(dr));
+    }
+    // Per channel-sample against direct per sample: as served, and as issue 3 wrote it, for the
+    // general kernel (forced general, where the batched call shares the weights t*M).
+    for (bool general : {false, true})
+        for (size_t n : v.cfg.matrix_sizes) {
+            if (n != 512 && n < 4096) continue;
+            const Row bt = mk(general ? Kind::batched_general : Kind::batched, n, best, 4);
+            const Row dr = mk(general ? Kind::direct_general : Kind::direct, n, best);
+            used.clear();
+            const double r = ratio(bt, dr);
+            if (!std::isfinite(r) && (general || n != 512)) continue;
+            const std::string how = general ? "forced general" : "as served";
+            if (n == 512)
+                add(G::batched_512, {{"how", how}, {"isa", b}}, r);
+            else
+                add(G::batched_large, {{"how", how}, {"isa", b}, {"n", count_str(n)}}, r);
+        }
+    add(G::table_1000, {{"isa", b}}, v.ns(mk(Kind::table, 1024, best, 1, 1000)));
+
+    // Issue 6.
+    for (const Row &r : v.rows) {
+        if (!r.is_spline() || r.isa != best || r.prec != Prec::f32 || r.basis != Basis::catmull_rom) continue;
+        used.clear();
+        const double d_over_s = ratio(direct_of_spline(r), r);
+        if (r.kind != Kind::spline_sample && r.sorted)
+            add(G::spline_eval,
+                {{"ch", r.kind == Kind::spline_batched ? fmt(" %zu ch", r.nch) : ""}, {"points", count_str(r.npoints)},
+                 {"isa", b}, {"n", count_str(r.n)}},
+                d_over_s);
+        if (r.kind == Kind::spline_sample && r.per_segment == 256)
+            add(G::spline_sample,
+                {{"segments", std::to_string(r.nseg())}, {"isa", b}, {"n", count_str(direct_of_spline(r).n)}},
+                1 / d_over_s);
+    }
+    // "At L1": n = 512 fits both precisions' arrays (12 and 24 KiB); n = 1024's f64 arrays are 48 KiB.
+    for (size_t n : v.cfg.f64_sizes) {
+        if (n > 1024) continue;
+        const Row d64 = mk(Kind::direct, n, best, 1, 0, Basis::catmull_rom, Prec::f64);
+        add(G::f64_l1, {{"isa", b}, {"n", std::to_string(n)}, {"bytes", bytes_str(d64.bytes())}},
+            ratio(mk(Kind::direct, n, best), d64));
+    }
+
+    // Issue 8.
+    for (Basis bs : all_bases) {
+        const Row d = mk(Kind::direct, 1024, best, 1, 0, bs), g = mk(Kind::direct_general, 1024, best, 1, 0, bs);
+        add(bs == Basis::catmull_rom ? G::served_catmull_rom : G::served_other,
+            {{"basis", basis_name(bs)}, {"kernel", tmk_kind_name(v.model.kind_of(d))}, {"isa", b}}, ratio(g, d));
+    }
+    add(G::vs_glm, {{"isa", b}}, ratio(mk(Kind::glm, 1024), mk(Kind::direct, 1024, best)));
+    for (size_t n : {(size_t)1, (size_t)4, (size_t)16})
+        add(G::small_n, {{"n", std::to_string(n)}, {"isa", b}}, ratio(mk(Kind::direct, n, best), mk(Kind::direct_general, n, best)));
+    return t;
+}
+
+void print_targets(const std::vector<Target> &ts, const View &v)
+{
+    std::printf("\n==== Targets (issues 3, 6, 8), computed from this run (rounds: medians of the %d interleaved rounds;\n"
+                "rows: the google-benchmark rows above)\n",
+                v.cfg.rounds);
+    size_t pass = 0, miss = 0;
+    for (const Target &t : ts) {
+        const char *verdict = !t.measured() ? "not measured" : t.pass() ? "PASS" : "MISS";
+        if (t.measured()) (t.pass() ? pass : miss)++;
+        std::printf("  [%-3s] %-96s %9s  %s %-8s %-6s %s\n", t.issue.c_str(), t.what.c_str(), unit_str(t.value, t.unit).c_str(),
+                    t.at_most ? "<=" : ">=", unit_str(t.goal, t.unit).c_str(), t.source, verdict);
+    }
+    std::printf("  %zu PASS, %zu MISS, %zu not measured\n", pass, miss, ts.size() - pass - miss);
+}
+
+} // namespace tb
