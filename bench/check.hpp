@@ -13,7 +13,7 @@ namespace tb {
 // The samples a row's check visits: every one up to 2^16 a channel; past that the first and the
 // last 2^15 (loop heads and tails, the streaming stores' peeled head and the start of their
 // aligned body) and every 127th between (a prime stride, so every lane and unroll position comes
-// round). The oracle works in long double at about 100 times a kernel's cost per sample: every
+// round). The oracle works in long double, hundreds of times a kernel's cost per sample: every
 // sample of the 2^24 rows would take far longer than timing them.
 template <class F> void for_checked(size_t n, F &&f)
 {

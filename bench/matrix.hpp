@@ -33,6 +33,12 @@ Family strategy_rows; // family_strategies.cpp: limits and the strategy matrix (
 Family target_rows;   // family_targets.cpp: the rows a target line names that the matrix may lack
 Family spline_rows;   // family_splines.cpp: whole splines, each after the direct row it is compared with
 
+// A new family: family_NAME.cpp defining NAME_rows, declared above, listed in matrix.cpp's
+// families and in bench/meson.build. A new kind of call also needs its Kind (row.hpp: the enum,
+// kind_name and the is_/has_ predicates), its call in calls.hpp's with_call, its contract path
+// in oracle.hpp (and its inputs in check.hpp's check_row), and for the roofline its counts in
+// Model::kind_of and fma_ops; the report reads it by building the same Row (mk).
+
 // Every family's rows, ordered for registration.
 std::vector<Row> wanted_rows(const Config &cfg, const Model &model);
 

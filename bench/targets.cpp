@@ -30,7 +30,10 @@ enum class G {
 };
 
 // The issues' goals, written here and nowhere else: what a line compares ({name}s are filled in
-// from the run: the ISA, n, ...), the goal, which side of it passes, and the unit.
+// from the run: the ISA, n, ...), the goal, which side of it passes, and the unit. A new target:
+// its G, its line here, and in targets() an add(G::..., {names}, value) that computes the value
+// from the rows (values() or ratio() when it compares rows, so the line says where they came
+// from); the rows it reads come from a row family (matrix.hpp).
 struct Goal {
     G id;
     const char *issue;
