@@ -61,7 +61,7 @@ TC_INLINE tc_consts tc_consts_of(tc_prec p)
         c.big = (long double)FLT_MAX / 64.0L, c.m_lo = 0x1p-100L, c.m_hi = 0x1p100L;
     } else {
         c.eps = 0x1p-49L, c.eps_table = 0x1p-48L, c.eps_sample = 0x1p-50L, c.tiny = 0x1p-1060L;
-        c.big = (long double)DBL_MAX / 64.0L, c.m_lo = 0.0L, c.m_hi = (long double)DBL_MAX / 64.0L;
+        c.big = (long double)DBL_MAX / 64.0L, c.m_lo = 0.0L, c.m_hi = INFINITY; /* any finite entry; see M */
     }
     return c;
 }
@@ -73,7 +73,11 @@ TC_INLINE tc_consts tc_consts_of(tc_prec p)
  *   C  every |k_j| and |M_rj| |k_j| below big at any t (coefficient-form kinds and sampling
  *      combine the knots first);
  *   R  the reference's |t|^3 < big (it forms t^3 first);
- *   M  (f64) every |M_rj| below big (Horner's M_0j t + M_1j). */
+ *   M  (f64) every |M_rj| below big (Horner's M_0j t + M_1j).
+ * Together with the terms |t|^(3-r) |M_rj| |k_j| < big (and f32's [m_lo, m_hi]) they are tmk.h's
+ * max(1,|t|)^(3-r) |M_rj| max(1,|k_j|) < big; apart, each bit drops only its own condition, so W is
+ * checked as |t|^(3-r) |M_rj| max(1,|k_j|) (the max(1,|t|) part is C's and M's) and f64's m_hi is
+ * infinite (M is the bound on f64 entries). */
 enum { TC_COND_W = 1, TC_COND_C = 2, TC_COND_R = 4, TC_COND_M = 8 };
 
 /* What one sample must give. applies: the inputs are in the contract's domain, so
@@ -108,8 +112,7 @@ TC_INLINE tc_expect tc_point_ex(tc_prec prec, tc_path path, const tmk_basis *m, 
     tc_expect x;
     x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = isnan(t) != 0;
     const long double pw[4] = {t * t * t, t * t, t, 1.0L};
-    const long double at = fabsl(t), mt = at > 1.0L ? at : 1.0L;
-    const long double pm[4] = {mt * mt * mt, mt * mt, mt, 1.0L};
+    const long double at = fabsl(t);
     long double v = 0.0L, S = 0.0L, K = 0.0L, A = 0.0L;
     int finite = isfinite(t) != 0;
     for (int j = 0; j < 4; j++) {
@@ -127,7 +130,7 @@ TC_INLINE tc_expect tc_point_ex(tc_prec prec, tc_path path, const tmk_basis *m, 
             am += aM;
             if (!table) {
                 if (!(fabsl(pw[r]) * aM * ak < c.big)) x.applies = 0;
-                if (!(drop & TC_COND_W) && !(pm[r] * aM * mk < c.big)) x.applies = 0;
+                if (!(drop & TC_COND_W) && !(fabsl(pw[r]) * aM * mk < c.big)) x.applies = 0;
                 if (!(drop & TC_COND_C) && !(aM * ak < c.big)) x.applies = 0;
                 if (aM != 0.0L && !(aM >= c.m_lo && aM <= c.m_hi)) x.applies = 0;
             }
@@ -182,14 +185,54 @@ TC_INLINE size_t tc_spline_segment(size_t nseg, long double u, long double *t)
     const long double uc = u < 0.0L ? 0.0L : u > (long double)nseg ? (long double)nseg : u;
     long double s = floorl(uc);
     if (s > (long double)(nseg - 1)) s = (long double)(nseg - 1);
-    *t = uc - s;
-    return (size_t)s;
+    /* s as an index, as tmk.h's t = u - s: u = -0 gives t = -0 (floorl(-0) is -0, and -0 - -0 is +0) */
+    const size_t si = (size_t)s;
+    *t = uc - (long double)si;
+    return si;
 }
 
 /* Sampling: output s*per_segment + j is segment s at the real t = j/per_segment. */
 TC_INLINE long double tc_sample_t(size_t j, size_t per_segment)
 {
     return (long double)j / (long double)per_segment;
+}
+
+/* The table's E = tmk_lut_weight_error (tmk.h) bounds the interpolation error alone: for t in
+ * [0,1] and every j, |w_j(t) - w^_j(t)| <= E, w_j(t) = sum_r t^(3-r) M_rj the exact weight and w^_j
+ * its linear interpolation between the exact rows at i/(entries-1); and E <= 1.5 h^2/8 max_j max_t
+ * |w_j''(t)| with h = 1/(entries-1). tc_lut_interp_error returns weight j's error at t (entries >=
+ * 2), *slack that of computing it in long double: E must reach error - slack. */
+TC_INLINE long double tc_lut_interp_error(const tmk_basis *m, size_t entries, int j, long double t,
+                                          long double *slack)
+{
+    const long double last = (long double)(entries - 1), x = t * last;
+    long double i = floorl(x);
+    if (i > last - 1.0L) i = last - 1.0L;
+    const long double f = x - i, t0 = i / last, t1 = (i + 1.0L) / last;
+    long double w = 0.0L, w0 = 0.0L, w1 = 0.0L, mag = 0.0L;
+    for (int r = 0; r < 4; r++) {
+        const long double M = (long double)m->m[r][j];
+        w = w * t + M, w0 = w0 * t0 + M, w1 = w1 * t1 + M;
+        mag += fabsl(M);
+    }
+    *slack = TC_LD_SLACK * 4.0L * mag;
+    return fabsl(w - (w0 + f * (w1 - w0)));
+}
+
+/* The largest E tmk.h allows for m and entries: 1.5 h^2/8 max_j max_t |w_j''(t)| (w_j'' = 6 M_0j t +
+ * 2 M_1j is linear, so largest at t = 0 or 1); INFINITY when that is past DBL_MAX (E, a double,
+ * cannot hold it). */
+TC_INLINE long double tc_lut_weight_error_max(const tmk_basis *m, size_t entries)
+{
+    const long double h = 1.0L / (long double)(entries - 1);
+    long double w2 = 0.0L;
+    for (int j = 0; j < 4; j++) {
+        const long double a0 = fabsl(2.0L * m->m[1][j]);
+        const long double a1 = fabsl(6.0L * m->m[0][j] + 2.0L * m->m[1][j]);
+        w2 = fmaxl(w2, fmaxl(a0, a1));
+    }
+    const long double cap = 1.5L * h * h / 8.0L * w2;
+    return cap <= (long double)DBL_MAX ? cap : INFINITY;
 }
 
 /* The verdict for one output: 1 when got meets x (NaN where NaN is due; within the bound where the

@@ -52,6 +52,86 @@ static void rules(const tmk_basis *m)
            TC_SPLINE_EVAL);
     expect(tc_spline_segment(5, -3.0L, &t) == 0 && t == 0.0L, "u < 0 clamps to 0", TC_F32, TC_SPLINE_EVAL);
     expect(tc_spline_segment(5, NAN, &t) == 0 && t != t, "NaN u: segment 0, t NaN", TC_F32, TC_SPLINE_EVAL);
+    expect(tc_spline_segment(5, -0.0L, &t) == 0 && t == 0.0L && signbit(t), "u = -0 gives t = -0 - 0 = -0", TC_F32,
+           TC_SPLINE_EVAL);
+}
+
+/* Each TC_COND_ bit drops exactly its own condition (the fuzzer's TMK_FUZZ_LITERAL letters w c r m
+ * rely on it): every case below lies outside the domain for one reason only, so it is admitted
+ * with that bit dropped and with no other. */
+static void drops(void)
+{
+    const tmk_basis cr = tmk_basis_catmull_rom(), bz = tmk_basis_bezier();
+    const tmk_basis dcr = tmk_basis_derivative(&cr);
+    tmk_basis huge = tmk_basis_bspline();
+    huge.m[0][1] = 0.9 * DBL_MAX; /* Horner's M_0j t + M_1j overflows at t ~ 0.12 */
+    const long double kw[4] = {0x1p-50L, 0x1p-50L, 0x1p-50L, 0x1p-50L};
+    const long double kc[4] = {1, 0x1p121L, 1, 1}; /* |M_11| |k_1| = 6 2^121, at t = 0 every term small */
+    const long double km[4] = {0x1p-10L, 0x1p-10L, 0x1p-10L, 0x1p-10L};
+    const long double kr[4] = {1, 2, 3, 4};
+    const struct {
+        unsigned bit;
+        tc_prec p;
+        tc_path path;
+        const tmk_basis *m;
+        long double t;
+        const long double *k;
+    } cases[] = {
+        {TC_COND_W, TC_F32, TC_DIRECT, &cr, 0x1p43L, kw}, /* weights near 2^81 on knots near 2^-50 */
+        {TC_COND_C, TC_F32, TC_DIRECT, &bz, 0.0L, kc},
+        {TC_COND_R, TC_F32, TC_REFERENCE, &dcr, 1e13L, kr}, /* |t|^3 = 1e39, but row 0 is zero */
+        {TC_COND_M, TC_F64, TC_DIRECT, &huge, 0.125L, km},
+    };
+    for (size_t q = 0; q < sizeof cases / sizeof cases[0]; q++)
+        for (unsigned bit = 1; bit <= TC_COND_M; bit <<= 1) {
+            const tc_expect x = tc_point_ex(cases[q].p, cases[q].path, cases[q].m, cases[q].t, cases[q].k, 0, bit);
+            char what[96];
+            snprintf(what, sizeof what, "gap %u %s with drop bit %u", cases[q].bit,
+                     bit == cases[q].bit ? "admitted" : "still refused", bit);
+            expect(x.applies == (bit == cases[q].bit) && !x.nan, what, cases[q].p, cases[q].path);
+        }
+    /* The table's W: a small knot times a large column sum (t in [0,1]). */
+    tmk_basis big = tmk_basis_bspline();
+    for (int r = 0; r < 4; r++) big.m[r][0] = 0x1p123;
+    const long double kt[4] = {0x1p-10L, 1, 1, 1};
+    expect(!tc_point(TC_F32, TC_TABLE, &big, 0.5L, kt, 0).applies &&
+               tc_point_ex(TC_F32, TC_TABLE, &big, 0.5L, kt, 0, TC_COND_W).applies,
+           "the table's W dropped by its bit", TC_F32, TC_TABLE);
+}
+
+/* The table's weight error: t^2 (M_10 = 1) interpolated between rows h apart is off by h^2/4 at a
+ * midpoint, exactly, and tmk.h allows E up to 1.5 h^2/8 |w''| = 1.5 h^2/4; a linear weight is
+ * interpolated exactly; a real table's E reaches the error at midpoints and stays within the cap. */
+static void table_error(void)
+{
+    tmk_basis sq = {{{0}}};
+    sq.m[1][0] = 1.0, sq.m[2][1] = 1.0, sq.m[3][2] = 1.0;
+    const size_t ent = 33;
+    const long double h = 1.0L / 32.0L;
+    long double sl, e = tc_lut_interp_error(&sq, ent, 0, 5.5L * h, &sl);
+    expect(fabsl(e - h * h / 4.0L) <= sl && sl < h * h * 0x1p-40L, "t^2's midpoint error is h^2/4", TC_F64, TC_TABLE);
+    e = tc_lut_interp_error(&sq, ent, 1, 0.3L, &sl);
+    expect(e <= sl, "a linear weight interpolates exactly", TC_F64, TC_TABLE);
+    expect(tc_lut_weight_error_max(&sq, ent) == 1.5L * h * h / 4.0L, "the cap is 1.5 h^2/8 max|w''|", TC_F64, TC_TABLE);
+    tmk_basis inf = sq;
+    inf.m[0][3] = DBL_MAX;
+    expect(tc_lut_weight_error_max(&inf, 2) == INFINITY, "a cap past DBL_MAX is infinite", TC_F64, TC_TABLE);
+    const tmk_basis cr = tmk_basis_catmull_rom();
+    tmk_lut *lut = NULL;
+    if (tmk_lut_create(&cr, ent, &lut) != TMK_OK) {
+        expect(0, "tmk_lut_create", TC_F64, TC_TABLE);
+        return;
+    }
+    const long double E = tmk_lut_weight_error(lut), cap = tc_lut_weight_error_max(&cr, ent);
+    long double worst = 0.0L;
+    for (size_t i = 0; i + 1 < ent; i++)
+        for (int j = 0; j < 4; j++) {
+            e = tc_lut_interp_error(&cr, ent, j, ((long double)i + 0.5L) * h, &sl);
+            expect(e <= E + sl, "Catmull-Rom's E bounds its midpoint errors", TC_F64, TC_TABLE);
+            worst = fmaxl(worst, e);
+        }
+    expect(E <= cap && worst > E / 1.5L, "Catmull-Rom's E within the cap, and near the error it bounds", TC_F64, TC_TABLE);
+    tmk_lut_destroy(lut);
 }
 
 #define CT_BODY(S, SFX, PREC)                                                                           \
@@ -119,6 +199,8 @@ int main(int argc, char **argv)
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) g.m[i][j] = tt_unit(&r) * 4 - 2;
     rules(&cr);
+    drops();
+    table_error();
     const tmk_basis bases[2] = {cr, g};
     for (int b = 0; b < 2; b++) {
         run_f32(&bases[b], &r);
