@@ -13,7 +13,7 @@ CC=clang setup_build "$fuzz_dir" -Dtests=false -Dbench=disabled -Dbuildtype=debu
   "-Dc_args=-fsanitize=fuzzer-no-link -fno-sanitize-recover=all"
 clang -std=c11 -O2 -g -Wall -Wextra -Werror -ffp-contract=off \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -Iinclude -Ikernels -Isrc fuzz/fuzz_eval.c "$fuzz_dir/libtmk.a" -lm -o "$fuzz_dir/fuzz_eval"
+  -Iinclude -Ikernels -Isrc -Itests fuzz/*.c "$fuzz_dir/libtmk.a" -lm -o "$fuzz_dir/fuzz_eval"
 rm -rf "$fuzz_dir/corpus"
 mkdir -p "$fuzz_dir/corpus"
 fuzz_log="$fuzz_dir/fuzz.log"
