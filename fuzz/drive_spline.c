@@ -183,7 +183,6 @@ static void decode_spline_values(fz_src *r, fz_case *c)
     if (c->want != TMK_OK || c->n < 2) c->overlap = 0;
 }
 
-
 static void sp_decode(fz_src *r, fz_case *c)
 {
     fz_decode_layout(r, c);
