@@ -119,7 +119,7 @@ FM_BODY(double, f64, tmk_knots_f64, tmk_basis_round_f64)
         SAME_BITS(S, #SFX " u_at_length", out, ref, NA);                                       \
         S *o[3] = {smp[0], smp[1], smp[2]}, *mo[3] = {msmp[0], msmp[1], msmp[2]};              \
         tmk_curve_sample_by_length_##SFX(c, NA, 2, o, 3);                                      \
-        md->arclen_sample(tab, tmk_curve_coef_##SFX(c), 3, NA, 2, mo, 3);                      \
+        md->arclen_sample(tab, tmk_curve_coefficients_##SFX(c, NULL), 3, NA, 2, mo, 3);                      \
         for (int k = 0; k < 3; k++) SAME_BITS(S, #SFX " sample_by_length", smp[k], msmp[k], 3 * NA); \
         tmk_curve_destroy(c);                                                                  \
     }
