@@ -1,6 +1,7 @@
-/* camera_path.c -- a closed centripetal Catmull-Rom camera path: positions and tangents in one pass, interleaved xyz. */
+/* camera_path.c -- a closed centripetal Catmull-Rom camera path: positions and tangents in one pass, interleaved xyz, then at constant speed. */
 /* Build against an installed tmk:  cc camera_path.c $(pkg-config --cflags --libs tmk) -lm -o camera_path
- * Prints the camera's position and unit view direction at a few parameters, then its extremes. */
+ * Prints the camera's position and unit view direction at a few parameters, then its extremes, then
+ * how evenly spaced NSAMPLES points are along the path: uniform in u, and by arc length. */
 #include <math.h>
 #include <stdio.h>
 #include <tmk.h>
@@ -16,7 +17,8 @@ int main(void)
      * ones; centripetal (alpha = 0.5) does not. */
     static const vec3 keys[NKEYS] = {{0, 2, 10}, {7, 2.5f, 7}, {7.5f, 3, 6}, {10, 2, 0}, {0, 1.5f, -10}, {-8, 2, 0}};
     tmk_curve_spec spec = {
-        .kind = TMK_CURVE_CATMULL_ROM, .ends = TMK_ENDS_CLOSED, .alpha = 0.5, .dim = 3, .flags = 0,
+        .kind = TMK_CURVE_CATMULL_ROM, .ends = TMK_ENDS_CLOSED, .alpha = 0.5, .dim = 3,
+        .flags = TMK_CURVE_ARC_LENGTH, /* also the arc-length tables, for the constant speed below */
     };
     tmk_curve *path = NULL;
     tmk_status s = tmk_curve_create_f32(&spec, &keys[0].x, NKEYS, sizeof(vec3) / sizeof(float), &path);
@@ -47,6 +49,25 @@ int main(void)
     }
     printf("height between %.3f and %.3f; the path closes: start (%.3f %.3f %.3f), end (%.3f %.3f %.3f)\n", lo, hi,
            frame[0][0], frame[0][1], frame[0][2], frame[NSAMPLES - 1][0], frame[NSAMPLES - 1][1], frame[NSAMPLES - 1][2]);
+    /* Constant speed: the same number of points, evenly spaced along the path. The gaps between
+     * neighbours show the difference (uniform u bunches points where the keys are close). */
+    float even[NSAMPLES][3];
+    float *pos[1] = {&even[0][0]};
+    if ((s = tmk_curve_sample_by_length_f32(path, NSAMPLES, 0, pos, 3)) != TMK_OK) {
+        fprintf(stderr, "tmk_curve_sample_by_length_f32: %s\n", tmk_status_string(s));
+        tmk_curve_destroy(path);
+        return 1;
+    }
+    float gu[2] = {INFINITY, 0}, ga[2] = {INFINITY, 0};
+    for (int i = 1; i < NSAMPLES; i++) {
+        const float *a = frame[i - 1], *b = frame[i], *c = even[i - 1], *e = even[i];
+        const float du = sqrtf((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+        const float da = sqrtf((e[0] - c[0]) * (e[0] - c[0]) + (e[1] - c[1]) * (e[1] - c[1]) + (e[2] - c[2]) * (e[2] - c[2]));
+        gu[0] = du < gu[0] ? du : gu[0], gu[1] = du > gu[1] ? du : gu[1];
+        ga[0] = da < ga[0] ? da : ga[0], ga[1] = da > ga[1] ? da : ga[1];
+    }
+    printf("length %.3f; gaps between neighbours: uniform u %.3f to %.3f, by arc length %.3f to %.3f\n",
+           tmk_curve_length(path), gu[0], gu[1], ga[0], ga[1]);
     tmk_curve_destroy(path);
     return 0;
 }

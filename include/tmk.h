@@ -340,7 +340,7 @@ typedef struct tmk_curve_spec {
  * nseg >= 2^31, (N-1)*stride + dim overflowing -> TMK_ERR_SIZE; a non-finite point coordinate or
  * basis entry -> TMK_ERR_DOMAIN; coincident points with alpha > 0 -> TMK_ERR_INVALID; then
  * TMK_ERR_NOMEM. *curve = NULL on failure (when curve is not NULL). create allocates one block
- * (two with TMK_CURVE_ARC_LENGTH), freed by destroy. */
+ * (six with TMK_CURVE_ARC_LENGTH, and temporary ones it frees), freed by destroy. */
 TMK_API tmk_status tmk_curve_create_f32(const tmk_curve_spec *spec, const float *points,
                                         size_t npoints, size_t stride, tmk_curve **curve);
 TMK_API tmk_status tmk_curve_create_f64(const tmk_curve_spec *spec, const double *points,
@@ -374,22 +374,24 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * Euclidean norm (over the dim coordinates) of d/du.
  *
  * Method. At create, from the double coefficients whatever the create's precision, each segment
- * is split into dyadic pieces of tau; on each the speed |C'| is sampled at 21 Chebyshev-Lobatto
- * points, and the arc length over the piece stored as a polynomial in the piece's variable
- * (degree 21 for f64, from the interpolant through all 21 points; degree 7 for f32, from the one
- * through every other point, truncated), with a polynomial of its inverse (degree 5 and 3). A
- * piece is halved until the error estimate (f32: the difference to the 21-point interpolant,
- * integrated; f64: the Chebyshev tail, extrapolated from its decay) is below a quarter of the
- * bound, the polynomial's coefficients are small enough for its rounding, and the inverse is close
- * enough everywhere on the piece that the Newton steps below converge to the bound. Where the
- * speed's square root is not smooth (cusps, isolated zeros) pieces shrink there only, until a
+ * is split into pieces of tau (halved, or cut a quarter of the way towards an end where the speed
+ * falls steeply, as it does before a sharp turn); on each the speed |C'| is sampled at 21
+ * Chebyshev-Lobatto points, and the arc length over the piece stored as a polynomial in the
+ * piece's variable (degree 21 for f64, from the interpolant through all 21 points; degree 7 for
+ * f32, from the one through every other point, truncated), with a polynomial of its inverse
+ * (degree 5 and 3). A piece is split until its error estimate (f32: the difference to the
+ * 21-point interpolant, integrated; f64: the Chebyshev tail, extrapolated from its decay) is
+ * within a quarter of the bound, its coefficients are small enough for their rounding, and the
+ * inverse is close enough on the piece that the Newton steps below converge to the bound. Where
+ * the speed's square root is not smooth (cusps, isolated zeros) pieces shrink there only, until a
  * piece's whole length is within the bound. Piece lengths (21-point Clenshaw-Curtis) are summed
  * with Neumaier's compensation into the prefix sums, so 10^6 segments lose nothing visible.
  * Evaluation is a table look-up and a polynomial: length_at finds the piece in segment floor(u)
  * and evaluates its polynomial at the exactly computed piece variable; u_at_length finds the
- * piece from a uniform grid over the arc length (sorted and random s alike), evaluates the
- * inverse polynomial and takes Newton steps on the arc-length polynomial (one for f32, two for
- * f64), clamped to the piece. Evaluation allocates nothing and is thread-safe.
+ * piece from a uniform grid over the arc length whose cells know their pieces (sorted and random
+ * s alike), evaluates the inverse polynomial and takes Newton steps on the arc-length polynomial
+ * (one for f32, two for f64), clamped to the piece. Evaluation allocates nothing and is
+ * thread-safe.
  *
  * Accuracy (against the exact arc length of the curve from the given points; length = the exact
  * total length), under tmk_curve_eval's conditions:
@@ -406,7 +408,10 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * Results agree bit for bit within each fusedness group of ISAs (scalar = sse2, avx2 = avx512 =
  * neon), whatever the order or position of the samples.
  *
- * Cost (measured, see README): create with the flag adds ARCLEN-COST.
+ * Cost (measured on the development VM, see README): the pieces a segment, and so create's added
+ * time and memory, depend on how smooth the curve is: Catmull-Rom alpha 0.5, dim 3, 10^3 points
+ * on a smooth path one piece a segment, about 1.3-2.4 us and 470 bytes a point; points uniform in
+ * a cube 3.9 pieces, 4-6 us and 1.8 KB a point. Without the flag create costs what it did.
  *
  * Checks, in tmk_curve_eval's order: n == 0 (nout == 0) -> TMK_OK whatever else; NULL curve, u,
  * s or out -> TMK_ERR_NULL; a curve without the flag -> TMK_ERR_INVALID; (sample_by_length)

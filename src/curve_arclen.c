@@ -7,28 +7,32 @@
 #include "curve.h"
 
 /*
- * Method. Each segment's tau in [0, 1] is split into dyadic pieces [a, a + h], h = 2^-k, one tree
- * for both tables. On a piece the speed v = |C'| (per coordinate from the double coefficients) is
- * sampled at the 21 Chebyshev-Lobatto points; its Chebyshev interpolants through all of them
- * ("fine", degree 20) and through every other one ("coarse", degree 10) give the arc length over
- * the piece as polynomials in x = 2 (tau - a)/h - 1: degree 21 for the f64 table, 11 for f32 (the
- * f32 bound is 2^19 times looser, and its evaluation the fast one). A piece is kept when, for
- * both tables:
- *   - the error estimate is within tol_l: f32, the coarse-fine difference, integrated (its
- *     antiderivative's Chebyshev coefficients bound it), plus the fine's own; f64 (fine), the
- *     fine coefficients' tail extrapolated from its geometric decay;
+ * Method. Each segment's tau in [0, 1] is split into pieces [a, a + h], one tree for both tables.
+ * On a piece the speed v = |C'| (per coordinate from the double coefficients) is sampled at the
+ * 21 Chebyshev-Lobatto points; its Chebyshev interpolants through all of them ("fine", degree 20)
+ * and through every other one ("coarse", degree 10) give the arc length over the piece as
+ * polynomials in x = 2 (tau - a)/h - 1: degree 21 for the f64 table (the fine one), 7 for f32
+ * (the coarse one truncated: the f32 bound is 2^19 times looser, and its evaluation the fast
+ * one). A piece is kept when, for both tables:
+ *   - the error estimate is within tol_l: f32, the coarse-truncated minus fine difference,
+ *     integrated (its antiderivative's Chebyshev coefficients bound it), plus the fine's own;
+ *     f64, the fine coefficients' tail extrapolated from its geometric decay; a tail at the
+ *     rounding of the speed itself counts as converged;
  *   - sum |c_j| <= cabs (Horner's rounding stays well below the bound);
  *   - the inverse x(e) of degree DQ, interpolated at DQ + 1 nodes (where x and the arc length are
- *     known), is close enough to every node's x that the run time's Newton steps converge there
- *     and end within tol_u / 4 (see inverse());
- * else it is halved. A cheap look at the coarse coefficients alone rejects the pieces that are
- * clearly too long before the other ten speeds are computed. Where the speed's square root is not
- * smooth (cusps, isolated zeros), pieces shrink there only, until their whole length is below
+ *     known), is close enough to the other nodes' x that the run time's Newton steps converge
+ *     there and end within tol_u / 4 (see inverse());
+ * else it is split: in the middle, or a quarter of the way towards an end where the speed falls
+ * steeply (a near-cusp just beyond it, the usual case before a curve's sharp turn), at a point with
+ * few bits (exact in float). A cheap look at the coarse coefficients alone rejects the pieces that
+ * are clearly too long before the other ten speeds are computed. Where the speed's square root is
+ * not smooth (cusps, isolated zeros) pieces shrink there only, until their whole length is below
  * tol_l / 4: then P is linear and any x in the piece is within the bound. A depth limit and a
- * per-segment budget bound the work on inputs outside tmk.h's conditions (such pieces are linear
- * too). A piece's length is the fine interpolant's integral (Clenshaw-Curtis, 21 points), summed
- * with Neumaier's compensation into the prefix sums. Tolerances are relative to a lower bound of
- * the length (three chords a segment), as tmk.h's bounds are relative to the length.
+ * per-segment budget bound the work on inputs outside tmk.h's conditions (such pieces keep the
+ * polynomials they have). A piece's length is the fine interpolant's integral (Clenshaw-Curtis, 21
+ * points), summed with Neumaier's compensation into the prefix sums. Tolerances are relative to a
+ * lower bound of the length (three chords a segment), as tmk.h's bounds are relative to the length.
+ * The grids (kernel_abi.h) let u at length find a piece with one load.
  */
 
 struct tmk_arclen {
