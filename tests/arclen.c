@@ -244,25 +244,8 @@ int main(int argc, char **argv)
     sigaction(SIGBUS, &sa, NULL);
     printf("arclen: seed %llu (repeat with TMK_SEED=%llu), scale %g\n", (unsigned long long)seed,
            (unsigned long long)seed, scale);
-    if (want) {
-        const tmk_isa isa = tt_isa_parse(want);
-        if (isa == TMK_ISA_COUNT) {
-            fprintf(stderr, "arclen: unknown ISA '%s'\n", want);
-            return 2;
-        }
-        if (!tmk_isa_available(isa)) {
-            if (isa == TMK_ISA_SCALAR) return 1;
-            printf("arclen: %s cannot run on this machine: SKIP\n", want);
-            return 77;
-        }
-        run[nrun++] = isa;
-        for (int i = 0; i < TMK_ISA_COUNT; i++)
-            if (i != (int)isa && tmk_isa_available((tmk_isa)i) && tt_isa_fused((tmk_isa)i) == tt_isa_fused(isa))
-                run[nrun++] = (tmk_isa)i;
-    } else {
-        for (int i = 0; i < TMK_ISA_COUNT; i++)
-            if (tmk_isa_available((tmk_isa)i)) run[nrun++] = (tmk_isa)i;
-    }
+    const int st = tt_isa_group("arclen", want, run, &nrun);
+    if (st >= 0) return st;
     select_isa(run[0]);
     tt_rng rng;
     tt_rng_seed(&rng, seed);

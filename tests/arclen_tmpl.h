@@ -29,25 +29,37 @@ static size_t F(params)(R *u, size_t cap, R hi, size_t nseg, tt_rng *r, int sort
     return n;
 }
 
+/* One array call (length_at or u_at_length: the same signature) into out, then in place, then on
+ * the other ISAs of the group: every one the same bits. */
+static void F(array_call)(const char *what, const char *name,
+                          tmk_status (*fn)(const tmk_curve *, const R *, R *, size_t), const tmk_curve *c,
+                          const R *in, R *out, size_t n)
+{
+    enum { N = 96 };
+    R w[N];
+    check_ok(what, fn(c, in, out, n));
+    memcpy(w, in, n * sizeof(R));
+    check_ok(what, fn(c, w, w, n));
+    if (!same_bits(out, w, n * sizeof(R))) fail("%s: %s in place differs", what, name);
+    for (int q = 1; q < nrun; q++) {
+        select_isa(run[q]);
+        check_ok(what, fn(c, in, w, n));
+        select_isa(run[0]);
+        if (!same_bits(out, w, n * sizeof(R)))
+            fail("%s: %s on %s differs from %s", what, name, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
+    }
+}
+
 /* length_at and u_at_length on n parameters, on every ISA of the group, in place too. */
 static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref, tt_rng *r)
 {
     enum { N = 96 };
     const size_t nseg = tmk_curve_segments(c);
     const long double length = ref->prefix[nseg];
-    R *u = guard_alloc(N * sizeof(R)), *s = guard_alloc(N * sizeof(R)), w[N], x[N];
+    R *u = guard_alloc(N * sizeof(R)), *s = guard_alloc(N * sizeof(R));
     for (int sorted = 0; sorted < 2; sorted++) {
         const size_t n = F(params)(u, N, (R)nseg, nseg, r, sorted);
-        check_ok(what, API(length_at)(c, u, s, n));
-        memcpy(w, u, n * sizeof(R));
-        check_ok(what, API(length_at)(c, w, w, n));
-        if (!same_bits(s, w, n * sizeof(R))) fail("%s: length_at in place differs", what);
-        for (int q = 1; q < nrun; q++) {
-            select_isa(run[q]);
-            check_ok(what, API(length_at)(c, u, x, n));
-            if (!same_bits(s, x, n * sizeof(R))) fail("%s: length_at on %s differs from %s", what, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
-            select_isa(run[0]);
-        }
+        F(array_call)(what, "length_at", API(length_at), c, u, s, n);
         for (size_t i = 0; i < n; i++) {
             const long double uc = F(clamp)(u[i], (long double)nseg);
             const tc_expect e = tc_arclen_at(PREC, uc != uc ? 0 : ar_length_at(ref, uc), length, ref->mag, s[i], uc != uc);
@@ -56,16 +68,7 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
         /* u_at_length on arc lengths of the same spread */
         const size_t m = F(params)(s, N, (R)length, nseg, r, sorted);
         for (size_t k = 1; k < nseg && k <= 4; k++) s[12 + k] = (R)ref->prefix[k]; /* joints */
-        check_ok(what, API(u_at_length)(c, s, u, m));
-        memcpy(w, s, m * sizeof(R));
-        check_ok(what, API(u_at_length)(c, w, w, m));
-        if (!same_bits(u, w, m * sizeof(R))) fail("%s: u_at_length in place differs", what);
-        for (int q = 1; q < nrun; q++) {
-            select_isa(run[q]);
-            check_ok(what, API(u_at_length)(c, s, x, m));
-            if (!same_bits(u, x, m * sizeof(R))) fail("%s: u_at_length on %s differs from %s", what, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
-            select_isa(run[0]);
-        }
+        F(array_call)(what, "u_at_length", API(u_at_length), c, s, u, m);
         for (size_t i = 0; i < m; i++) {
             const long double t = F(clamp)(s[i], length);
             if (t == t && !(u[i] >= 0 && u[i] <= (R)nseg)) {

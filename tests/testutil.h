@@ -171,6 +171,35 @@ static inline int tt_in_list(const char *list, tmk_isa isa)
     return 0;
 }
 
+/* The ISAs a per-ISA test program runs: with want (its --isa argument), that one and then the
+ * other available ISAs of its fusedness group, else every available one. Returns -1 to go on,
+ * else the exit status: 2 for an unknown name, 77 (skip) when want cannot run here, 1 when
+ * even scalar cannot. */
+static inline int tt_isa_group(const char *prog, const char *want, tmk_isa run[TMK_ISA_COUNT], int *nrun)
+{
+    *nrun = 0;
+    if (!want) {
+        for (int i = 0; i < TMK_ISA_COUNT; i++)
+            if (tmk_isa_available((tmk_isa)i)) run[(*nrun)++] = (tmk_isa)i;
+        return -1;
+    }
+    const tmk_isa isa = tt_isa_parse(want);
+    if (isa == TMK_ISA_COUNT) {
+        fprintf(stderr, "%s: unknown ISA '%s'\n", prog, want);
+        return 2;
+    }
+    if (!tmk_isa_available(isa)) {
+        if (isa == TMK_ISA_SCALAR) return 1;
+        printf("%s: %s cannot run on this machine: SKIP\n", prog, want);
+        return 77;
+    }
+    run[(*nrun)++] = isa;
+    for (int i = 0; i < TMK_ISA_COUNT; i++)
+        if (i != (int)isa && tmk_isa_available((tmk_isa)i) && tt_isa_fused((tmk_isa)i) == tt_isa_fused(isa))
+            run[(*nrun)++] = (tmk_isa)i;
+    return -1;
+}
+
 /* ---- CHECK: count a check, and print and count a failure (for programs that define TT_WANT_CHECK) */
 #ifdef TT_WANT_CHECK
 static int failures, checks;
