@@ -17,38 +17,16 @@
 #define _POSIX_C_SOURCE 200809L
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
 #include <signal.h>
-#include <stdarg.h>
 #include <sys/mman.h>
+#define TT_WANT_FAIL
 #include "testutil.h"
 #include "contract.h"
 #include "arclen_ref.h"
 
-static long failures;
-static const char *cur_isa = "-";
 static tmk_isa run[TMK_ISA_COUNT];
 static int nrun, guard_on = 1;
 static double worst[2][TC_NPATHS];
 static long checked[2][TC_NPATHS];
-
-static void fail(const char *fmt, ...)
-{
-    failures++;
-    if (failures > 40 && !getenv("TMK_TEST_VERBOSE")) return;
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "FAIL [%s] ", cur_isa);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
-
-static void on_fault(int sig)
-{
-    static const char msg[] = "FAIL: fault (an access outside the arrays: guard page) on ";
-    (void)sig;
-    if (write(2, msg, sizeof msg - 1) < 0 || write(2, cur_isa, strlen(cur_isa)) < 0 || write(2, "\n", 1) < 0) _exit(1);
-    _exit(1);
-}
 
 static void check_ok(const char *what, tmk_status st)
 {
@@ -224,24 +202,10 @@ static void run_case(const acase *k, size_t n, int big, tt_rng *r)
 
 int main(int argc, char **argv)
 {
-    const char *want = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--isa") == 0 && i + 1 < argc) want = argv[++i];
-        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) i++;
-        else {
-            fprintf(stderr, "usage: arclen [--isa scalar|sse2|avx2|avx512|neon] [--seed N]\n");
-            return 2;
-        }
-    }
+    const char *want;
+    if (tt_isa_args(argc, argv, "arclen", &want, &guard_on)) return 2;
     const uint64_t seed = tt_seed(argc, argv);
     const double scale = tt_scale();
-    const char *ge = getenv("TMK_TEST_GUARD");
-    guard_on = !(ge && strcmp(ge, "0") == 0);
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_fault;
-    sigaction(SIGSEGV, &sa, NULL);
-    sigaction(SIGBUS, &sa, NULL);
     printf("arclen: seed %llu (repeat with TMK_SEED=%llu), scale %g\n", (unsigned long long)seed,
            (unsigned long long)seed, scale);
     const int st = tt_isa_group("arclen", want, run, &nrun);

@@ -21,32 +21,9 @@
 #define _POSIX_C_SOURCE 200809L
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
 #include <signal.h>
-#include <stdarg.h>
 #include <sys/mman.h>
+#define TT_WANT_FAIL
 #include "testutil.h"
-
-static long failures;
-static const char *cur_isa = "-";
-
-static void fail(const char *fmt, ...)
-{
-    failures++;
-    if (failures > 30) return;
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "FAIL [%s] ", cur_isa);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
-
-static void on_fault(int sig)
-{
-    static const char msg[] = "FAIL: fault (an access outside the arrays: guard page) on ";
-    (void)sig;
-    if (write(2, msg, sizeof msg - 1) < 0 || write(2, cur_isa, strlen(cur_isa)) < 0 || write(2, "\n", 1) < 0) _exit(1);
-    _exit(1);
-}
 
 #define EXPECT_OK(call)                                                                      \
     do {                                                                                     \
@@ -202,25 +179,11 @@ static void make_bases(tt_rng *r)
 
 int main(int argc, char **argv)
 {
-    const char *want = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--isa") == 0 && i + 1 < argc) want = argv[++i];
-        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) i++;
-        else {
-            fprintf(stderr, "usage: curves [--isa scalar|sse2|avx2|avx512|neon] [--seed N]\n");
-            return 2;
-        }
-    }
+    const char *want;
+    if (tt_isa_args(argc, argv, "curves", &want, &guard_on)) return 2;
     const uint64_t seed = tt_seed(argc, argv);
     const double scale = tt_scale();
     ld_slack = 64.0L * tt_ld_epsilon();
-    const char *ge = getenv("TMK_TEST_GUARD");
-    guard_on = !(ge && strcmp(ge, "0") == 0);
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_fault;
-    sigaction(SIGSEGV, &sa, NULL);
-    sigaction(SIGBUS, &sa, NULL);
     printf("curves: seed %llu (repeat with TMK_SEED=%llu), scale %g\n", (unsigned long long)seed,
            (unsigned long long)seed, scale);
     if (tt_ld_epsilon() > 0x1p-60L) {
@@ -233,25 +196,8 @@ int main(int argc, char **argv)
 
     tmk_isa run[TMK_ISA_COUNT];
     int nrun = 0;
-    if (want) {
-        const tmk_isa isa = tt_isa_parse(want);
-        if (isa == TMK_ISA_COUNT) {
-            fprintf(stderr, "curves: unknown ISA '%s'\n", want);
-            return 2;
-        }
-        if (!tmk_isa_available(isa)) {
-            if (isa == TMK_ISA_SCALAR) return 1;
-            printf("curves: %s cannot run on this machine: SKIP\n", want);
-            return 77;
-        }
-        run[nrun++] = isa;
-        for (int i = 0; i < TMK_ISA_COUNT; i++)
-            if (i != (int)isa && tmk_isa_available((tmk_isa)i) && tt_isa_fused((tmk_isa)i) == tt_isa_fused(isa))
-                run[nrun++] = (tmk_isa)i;
-    } else {
-        for (int i = 0; i < TMK_ISA_COUNT; i++)
-            if (tmk_isa_available((tmk_isa)i)) run[nrun++] = (tmk_isa)i;
-    }
+    const int st = tt_isa_group("curves", want, run, &nrun);
+    if (st >= 0) return st;
     tt_rng rng;
     tt_rng_seed(&rng, seed);
     make_bases(&rng);

@@ -200,6 +200,60 @@ static inline int tt_isa_group(const char *prog, const char *want, tmk_isa run[T
     return -1;
 }
 
+/* ---- fail and on_fault for programs that define TT_WANT_FAIL: count and print a failure (the
+ * first 40, all with TMK_TEST_VERBOSE set), tagged with the ISA under test; say where a guard page
+ * was hit (install on_fault for SIGSEGV and SIGBUS) rather than just dying. */
+#ifdef TT_WANT_FAIL
+#include <signal.h>
+#include <stdarg.h>
+static long failures;
+static const char *cur_isa = "-";
+
+static void fail(const char *fmt, ...)
+{
+    failures++;
+    if (failures > 40 && !getenv("TMK_TEST_VERBOSE")) return;
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "FAIL [%s] ", cur_isa);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+static void on_fault(int sig)
+{
+    static const char msg[] = "FAIL: fault (an access outside the arrays: guard page) on ";
+    (void)sig;
+    if (write(2, msg, sizeof msg - 1) < 0 || write(2, cur_isa, strlen(cur_isa)) < 0 || write(2, "\n", 1) < 0) _exit(1);
+    _exit(1);
+}
+
+/* The per-ISA programs' command line, [--isa NAME] [--seed N]: *isa gets NAME or NULL; 0, or 2
+ * after printing the usage. Installs on_fault, and says whether guard pages are on
+ * (TMK_TEST_GUARD=0 turns them off for emulators). */
+static int tt_isa_args(int argc, char **argv, const char *prog, const char **isa, int *guard)
+{
+    *isa = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--isa") == 0 && i + 1 < argc) *isa = argv[++i];
+        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) i++;
+        else {
+            fprintf(stderr, "usage: %s [--isa scalar|sse2|avx2|avx512|neon] [--seed N]\n", prog);
+            return 2;
+        }
+    }
+    const char *ge = getenv("TMK_TEST_GUARD");
+    *guard = !(ge && strcmp(ge, "0") == 0);
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_fault;
+    sigaction(SIGSEGV, &sa, NULL);
+    sigaction(SIGBUS, &sa, NULL);
+    return 0;
+}
+#endif
+
 /* ---- CHECK: count a check, and print and count a failure (for programs that define TT_WANT_CHECK) */
 #ifdef TT_WANT_CHECK
 static int failures, checks;
