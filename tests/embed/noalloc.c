@@ -257,6 +257,9 @@ static double *td, *kd[4], *od;
 static float pts_f[40], uf[300], sample_f[300];
 static double pts_d[40], ud[300], sample_d[300];
 static tmk_lut *lut;
+static tmk_curve *arc; /* a curve with TMK_CURVE_ARC_LENGTH, for the arc-length calls */
+static float arc_out_f[3 * 300];
+static double arc_out_d[3 * 300];
 static int bad_status; /* calls that returned another status than they should (counted silently) */
 
 static void setup_inputs(void)
@@ -283,6 +286,10 @@ static void setup_inputs(void)
     for (int i = 0; i < 300; i++) uf[i] = (float)(ud[i] = (double)(i % 37) * 0.25 - 0.5);
     const tmk_basis b = tmk_basis_catmull_rom();
     if (tmk_lut_create(&b, 257, &lut) != TMK_OK) exit(2);
+    const tmk_curve_spec sp = {TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, NULL, 1, 3, TMK_CURVE_ARC_LENGTH};
+    static float kp[3 * 13];
+    for (int i = 0; i < 3 * 13; i++) kp[i] = (float)((i * 7) % 11) + 0.25f * (float)i; /* no repeats */
+    if (tmk_curve_create_f32(&sp, kp, 13, 3, &arc) != TMK_OK) exit(2);
 }
 
 /* Every evaluation entry point once per size and layout, plus a few calls that are refused;
@@ -327,6 +334,18 @@ static void evaluate_all(const tmk_basis *m, int big)
     bad_status += tmk_spline_eval_batched_f64(m, 1, ppd, 40, ud, pod, 1, 300) != TMK_OK;
     bad_status += tmk_spline_sample_f32(m, 1, pts_f, 40, 8, sample_f, 37 * 8 + 1) != TMK_OK;
     bad_status += tmk_spline_sample_f64(m, 3, pts_d, 40, 16, sample_d, 13 * 16 + 1) != TMK_OK;
+    /* Arc length: the length, both ways, constant-speed sampling, and a refused overlap. */
+    float *aof[2] = {arc_out_f, arc_out_f + 3};
+    double *aod[1] = {arc_out_d};
+    (void)tmk_curve_length(arc);
+    bad_status += tmk_curve_length_at_f32(arc, uf, sample_f, 300) != TMK_OK;
+    bad_status += tmk_curve_length_at_f64(arc, ud, sample_d, 300) != TMK_OK;
+    bad_status += tmk_curve_u_at_length_f32(arc, uf, sample_f, 300) != TMK_OK;
+    bad_status += tmk_curve_u_at_length_f64(arc, ud, ud, 300) != TMK_OK; /* in place */
+    bad_status += tmk_curve_sample_by_length_f32(arc, 150, 1, aof, 6) != TMK_OK;
+    bad_status += tmk_curve_sample_by_length_f64(arc, 300, 0, aod, 3) != TMK_OK;
+    bad_status += tmk_curve_u_at_length_f32(arc, uf, uf + 1, 100) == TMK_OK; /* must be refused */
+    for (int i = 0; i < 300; i++) ud[i] = (double)(i % 37) * 0.25 - 0.5;     /* (restored) */
     /* Refused calls: partial overlap, NULL, a bad shape. */
     bad_status += tmk_eval_f32(m, tf, k, tf + 1, 100) == TMK_OK; /* must be refused */
     bad_status += tmk_eval_f64(m, NULL, kk, od, 100) == TMK_OK; /* must be refused */
@@ -414,6 +433,7 @@ int main(void)
     }
     tmk_specialize(1);
     tmk_lut_destroy(lut);
+    tmk_curve_destroy(arc);
     CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
     printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry "
            "point: %s\n", isas, nb, failures ? "FAILED" : "no allocation, lock or output");
