@@ -14,8 +14,11 @@
 #include <type_traits>
 #include <vector>
 #include "testing.h"
+#include "curves.hpp"
+#include "peer_curve.hpp"
 #include "peers.hpp"
 #include "row.hpp"
+#include "yardstick.hpp"
 
 namespace tb {
 
@@ -31,6 +34,9 @@ template <> struct Api<float> {
     static constexpr auto spline_batched = tmk_spline_eval_batched_f32;
     static constexpr auto spline_sample = tmk_spline_sample_f32;
     static constexpr auto to_s = tmk_basis_round_f32;
+    static constexpr auto curve_create = tmk_curve_create_f32;
+    static constexpr auto curve_eval = tmk_curve_eval_f32;
+    static constexpr auto curve_coefficients = tmk_curve_coefficients_f32;
     static const tmk_kernels_f32_part *part(const tmk_kernels *k) { return k->f32; }
 };
 template <> struct Api<double> {
@@ -43,6 +49,9 @@ template <> struct Api<double> {
     static constexpr auto spline_batched = tmk_spline_eval_batched_f64;
     static constexpr auto spline_sample = tmk_spline_sample_f64;
     static constexpr auto to_s = tmk_basis_round_f64;
+    static constexpr auto curve_create = tmk_curve_create_f64;
+    static constexpr auto curve_eval = tmk_curve_eval_f64;
+    static constexpr auto curve_coefficients = tmk_curve_coefficients_f64;
     static const tmk_kernels_f64_part *part(const tmk_kernels *k) { return k->f64; }
 };
 
@@ -57,47 +66,53 @@ template <class F> void by_prec(const Row &r, F &&f)
 
 // ---- Inputs -------------------------------------------------------------------------------------
 
-// The arrays of one (n, element type) at a time, 64-byte aligned, inputs fixed random: rows run
-// grouped by n, so peak memory is one group's arrays (at most 1 + 5 * 8 of them), not the whole
-// matrix's. A row holds its arrays while it runs, so a dependency measured at another n (which
-// switches the pool) cannot free them under it.
+// The arrays of one (n, element type) at a time, 64-byte aligned (or in another Layout), inputs
+// fixed random: rows run grouped by n, so peak memory is one group's arrays (at most 1 + 5 * 8 of
+// them), not the whole matrix's. A row holds its arrays while it runs, so a dependency measured at
+// another n (which switches the pool) cannot free them under it.
 class Pool {
     size_t n_ = 0, es_ = 0;
-    std::map<std::array<size_t, 4>, std::shared_ptr<Buffer>> bufs_;
+    std::map<std::array<size_t, 5>, std::shared_ptr<Buffer>> bufs_;
 
     template <class S, class Fill>
-    std::shared_ptr<Buffer> get(size_t n, std::array<size_t, 4> key, size_t len, size_t slot, Fill fill)
+    std::shared_ptr<Buffer> get(size_t n, std::array<size_t, 5> key, size_t len, size_t slot, Fill fill,
+                                Layout layout = Layout::staggered)
     {
         if (n != n_ || sizeof(S) != es_) {
             bufs_.clear();
             n_ = n, es_ = sizeof(S);
         }
+        key[4] = (size_t)layout;
         std::shared_ptr<Buffer> &b = bufs_[key];
         if (!b) {
-            b = std::make_shared<Buffer>(len * sizeof(S), slot);
+            b = std::make_shared<Buffer>(len * sizeof(S), slot, layout);
             fill(b->get<S>(), len); // also touches every page before timing
         }
         return b;
     }
 
   public:
-    // Input 0 is t in [0,1); input 1 + 4c + j is knot j of channel c, in [-1,1).
-    template <class S> std::shared_ptr<Buffer> input(size_t n, size_t idx)
+    // Input 0 is t in [0,1); input 1 + 4c + j is knot j of channel c, in [-1,1). The same values
+    // in every layout.
+    template <class S> std::shared_ptr<Buffer> input(size_t n, size_t idx, Layout layout = Layout::staggered)
     {
-        return get<S>(n, {0, idx, 0, 0}, n, idx, [idx](S *p, size_t len) {
-            Rng r(1000 + idx);
-            for (size_t i = 0; i < len; i++) p[i] = idx == 0 ? r.unit_as<S>() : r.sym_as<S>();
-        });
+        return get<S>(
+            n, {0, idx, 0, 0, 0}, n, idx,
+            [idx](S *p, size_t len) {
+                Rng r(1000 + idx);
+                for (size_t i = 0; i < len; i++) p[i] = idx == 0 ? r.unit_as<S>() : r.sym_as<S>();
+            },
+            layout);
     }
-    template <class S> std::shared_ptr<Buffer> output(size_t n, size_t c)
+    template <class S> std::shared_ptr<Buffer> output(size_t n, size_t c, Layout layout = Layout::staggered)
     {
         // Past the 33 inputs of 8 channels: 64 distinct offsets.
-        return get<S>(n, {1, c, 0, 0}, n, 40 + c, [](S *p, size_t len) { std::fill(p, p + len, S(0)); });
+        return get<S>(n, {1, c, 0, 0, 0}, n, 40 + c, [](S *p, size_t len) { std::fill(p, p + len, S(0)); }, layout);
     }
     // Spline parameters: n values u in [0, nseg], random, or the same values sorted.
     template <class S> std::shared_ptr<Buffer> spline_u(size_t n, size_t nseg, bool sorted)
     {
-        return get<S>(n, {2, nseg, sorted, 0}, n, 60 + sorted, [nseg, sorted](S *p, size_t len) {
+        return get<S>(n, {2, nseg, sorted, 0, 0}, n, 60 + sorted, [nseg, sorted](S *p, size_t len) {
             Rng r(3000);
             for (size_t i = 0; i < len; i++) p[i] = (S)(r.unit53() * (double)nseg);
             if (sorted) std::sort(p, p + len);
@@ -106,10 +121,15 @@ class Pool {
     // Control values of channel c, in [-1,1).
     template <class S> std::shared_ptr<Buffer> points(size_t n, size_t npoints, size_t c)
     {
-        return get<S>(n, {3, npoints, c, 0}, npoints, 50 + c, [c](S *p, size_t len) {
+        return get<S>(n, {3, npoints, c, 0, 0}, npoints, 50 + c, [c](S *p, size_t len) {
             Rng r(2000 + c);
             for (size_t i = 0; i < len; i++) p[i] = r.sym_as<S>();
         });
+    }
+    // A curve call's output of order o: len elements (n points of dim).
+    template <class S> std::shared_ptr<Buffer> curve_out(size_t n, size_t len, int o)
+    {
+        return get<S>(n, {4, len, (size_t)o, 0, 0}, len, 56 + (size_t)o, [](S *p, size_t l) { std::fill(p, p + l, S(0)); });
     }
     void clear() { bufs_.clear(), n_ = 0; }
 };
@@ -146,6 +166,7 @@ class Luts {
 struct Session {
     Pool pool;
     Luts luts;
+    Curves curves;
     std::set<std::string> checked; // rows whose outputs were checked (once a run each)
 };
 
@@ -156,6 +177,11 @@ template <class S> struct Io {
     std::vector<const S *> pts; // spline control values, one array per channel
     std::vector<S *> out;
     const tmk_lut *lut = nullptr; // table rows
+    // Curve rows: the curve, its points (interleaved) and its coefficients in S (the peer's and
+    // the stream limit's input); out holds one array a derivative order.
+    const tmk_curve *curve = nullptr;
+    const S *cpts = nullptr, *coef = nullptr;
+    size_t pad = 0;
     std::vector<std::shared_ptr<Buffer>> keep;
 };
 
@@ -167,6 +193,16 @@ template <class S> Io<S> io_for(Session &session, const Row &r)
         io.keep.push_back(b);
         return b->get<S>();
     };
+    if (r.is_curve()) {
+        const CurveEntry<S> &e = session.curves.get<S>(r.shape, r.dim, r.npoints);
+        io.curve = e.curve, io.cpts = e.points.data();
+        io.coef = Api<S>::curve_coefficients(e.curve, &io.pad);
+        if (r.kind == Kind::curve_create) return io;
+        io.t = hold(session.pool.spline_u<S>(r.n, r.nseg(), r.sorted));
+        const int orders = r.kind == Kind::curve || r.is_limit() ? r.nderiv + 1 : 1;
+        for (int o = 0; o < orders; o++) io.out.push_back(hold(session.pool.curve_out<S>(r.n, r.n * r.dim, o)));
+        return io;
+    }
     if (r.is_spline()) {
         if (r.kind != Kind::spline_sample) io.t = hold(session.pool.spline_u<S>(r.n, r.nseg(), r.sorted));
         for (size_t c = 0; c < r.nch; c++) {
@@ -175,12 +211,13 @@ template <class S> Io<S> io_for(Session &session, const Row &r)
         }
         return io;
     }
-    io.t = hold(session.pool.input<S>(r.n, 0));
+    // t, then each channel's knots and output: the order a user allocates them in (malloc layout).
+    io.t = hold(session.pool.input<S>(r.n, 0, r.layout));
     for (size_t c = 0; c < r.nch; c++) {
         typename Api<S>::Knots k;
-        for (int j = 0; j < 4; j++) k.k[j] = hold(session.pool.input<S>(r.n, 1 + 4 * c + (size_t)j));
+        for (int j = 0; j < 4; j++) k.k[j] = hold(session.pool.input<S>(r.n, 1 + 4 * c + (size_t)j, r.layout));
         io.ch.push_back(k);
-        io.out.push_back(hold(session.pool.output<S>(r.n, c)));
+        io.out.push_back(hold(session.pool.output<S>(r.n, c, r.layout)));
     }
     if (r.kind == Kind::table) io.lut = session.luts.get(r.basis, r.entries);
     return io;
@@ -274,6 +311,27 @@ template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Vi
         visit([&, step, np, ps, p] { return A::spline_sample(&m, step, p, np, ps, out, n); });
         return;
     }
+    case Kind::curve: {
+        const tmk_curve *c = io.curve;
+        const int nd = r.nderiv;
+        const size_t dim = r.dim;
+        S *const *outs = io.out.data();
+        visit([&, c, nd, dim, outs] { return A::curve_eval(c, t, n, nd, outs, dim); });
+        return;
+    }
+    case Kind::curve_create: {
+        // A curve made and destroyed: what a user pays to get one (one block allocated, freed).
+        const tmk_curve_spec sp = spec_of(r.shape, r.dim);
+        const S *p = io.cpts;
+        const size_t np = r.npoints, dim = r.dim;
+        visit([&, sp, p, np, dim] {
+            tmk_curve *c = nullptr;
+            const tmk_status st = A::curve_create(&sp, p, np, dim, &c);
+            tmk_curve_destroy(c);
+            return st;
+        });
+        return;
+    }
     default: break;
     }
     // The limits and the peers exist in float only.
@@ -319,6 +377,70 @@ template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Vi
             });
 #endif
             break;
+        case Kind::curve_peer_coeffs: {
+            const float *c = io.coef;
+            const size_t pad = io.pad, nseg = r.nseg(), dim = r.dim;
+            visit([&, c, pad, nseg, dim] {
+                tmk_peer_curve_coeffs(c, pad, nseg, dim, t, n, out);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::curve_peer_user: {
+            const float *p = io.cpts;
+            const size_t np = r.npoints, dim = r.dim;
+            const float alpha = (float)spec_of(r.shape, r.dim).alpha;
+            visit([&, p, np, dim, alpha] {
+                tmk_peer_curve_user(p, np, dim, alpha, t, n, out);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::curve_stream:
+        case Kind::curve_stream_nt: {
+            const bool nt = r.kind == Kind::curve_stream_nt;
+            const float *in[2] = {t, io.coef};
+            const size_t in_len[2] = {n, r.curve_coefs()}, nout = io.out.size();
+            size_t out_len[3];
+            for (size_t o = 0; o < nout; o++) out_len[o] = n * r.dim;
+            visit([&, nt, nout] {
+                benchmark::DoNotOptimize(stream_arrays(in, in_len, 2, io.out.data(), out_len, nout, nt));
+                return TMK_OK;
+            });
+            break;
+        }
+#ifdef TMK_BENCH_HAVE_YARD
+        case Kind::yard_general: {
+            const auto f = r.isa == TMK_ISA_AVX512 ? tmk_yard_general_avx512 : tmk_yard_general_avx2;
+            visit([&, f] {
+                f(mf, t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::yard_catmull_rom: {
+            const auto f = r.isa == TMK_ISA_AVX512 ? tmk_yard_catmull_rom_avx512 : tmk_yard_catmull_rom_avx2;
+            visit([&, f] {
+                f(t, k.k[0], k.k[1], k.k[2], k.k[3], out, n);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::yard_batched: {
+            const auto f = r.isa == TMK_ISA_AVX512 ? tmk_yard_batched4_avx512 : tmk_yard_batched4_avx2;
+            const float *kk[4][4];
+            float *oo[4];
+            for (size_t c = 0; c < 4; c++) {
+                for (int j = 0; j < 4; j++) kk[c][j] = io.ch[c].k[j];
+                oo[c] = io.out[c];
+            }
+            visit([&, f] {
+                f(mf, t, kk, oo, n);
+                return TMK_OK;
+            });
+            break;
+        }
+#endif
         default: break;
         }
     }

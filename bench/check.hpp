@@ -6,26 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include "calls.hpp"
+#include "check_curve.hpp"
 #include "oracle.hpp"
 
 namespace tb {
-
-// The samples a row's check visits: every one up to 2^16 a channel; past that the first and the
-// last 2^15 (loop heads and tails, the streaming stores' peeled head and the start of their
-// aligned body) and every 127th between (a prime stride, so every lane and unroll position comes
-// round). The oracle works in long double, hundreds of times a kernel's cost per sample: every
-// sample of the 2^24 rows would take far longer than timing them.
-template <class F> void for_checked(size_t n, F &&f)
-{
-    const size_t all = (size_t)1 << 16, edge = all / 2, stride = 127;
-    if (n <= all) {
-        for (size_t i = 0; i < n; i++) f(i);
-        return;
-    }
-    for (size_t i = 0; i < edge; i++) f(i);
-    for (size_t i = edge; i < n - edge; i += stride) f(i);
-    for (size_t i = n - edge; i < n; i++) f(i);
-}
 
 [[noreturn]] inline void wrong(const Row &r, size_t c, size_t i, const char *what, long double x, const long double k[4],
                                double got, const tc_expect &e)
@@ -85,7 +69,11 @@ template <class S> void check_row(const Row &r, const Io<S> &io)
 // Checks r once per run (limits compute nothing to check).
 template <class S> void check_once(Session &session, const Row &r, const Io<S> &io)
 {
-    if (!r.is_limit() && session.checked.insert(r.name()).second) check_row(r, io);
+    if (r.is_limit() || !session.checked.insert(r.name()).second) return;
+    if (r.is_curve())
+        check_curve(r, io);
+    else
+        check_row(r, io);
 }
 
 } // namespace tb

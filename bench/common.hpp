@@ -56,16 +56,32 @@ struct Rng {
     template <class S> S sym_as() { return 2 * unit_as<S>() - 1; }
 };
 
-// 64-byte aligned arrays. Array number `slot` (< 64) starts slot * 64 * 17 bytes (mod 4 KiB) past
-// a page boundary: large allocations are page-aligned, and the 21 arrays of a 4-channel batched
-// call would otherwise all map to the same cache sets, more ways than any L1 has, so the run
-// would measure that coincidence instead of the kernel.
+// How a row's arrays are placed in memory. staggered: 64-byte aligned, array number `slot` (< 64)
+// starting slot * 64 * 17 bytes (mod 4 KiB) past a page boundary: large allocations are
+// page-aligned, and the 21 arrays of a 4-channel batched call would otherwise all map to the same
+// cache sets, more ways than any L1 has, so the run would measure that coincidence instead of the
+// kernel. malloc: plain std::malloc, one array after the other, as users allocate (small arrays
+// then sit a few bytes apart modulo 4 KiB, so a store to out[i] and the loads of t[j], k[j] a few
+// vectors ahead share their address bits 0-11: 4 KiB aliasing). page: every array at the start
+// of a page (aligned_alloc(4096)), the same offset for all.
+enum class Layout { staggered, malloc, page };
+inline const char *layout_name(Layout l)
+{
+    return l == Layout::malloc ? "malloc" : l == Layout::page ? "page" : "staggered";
+}
+
 struct Buffer {
     void *base = nullptr;
     char *data = nullptr;
-    Buffer(size_t bytes, size_t slot)
+    Buffer(size_t bytes, size_t slot, Layout layout = Layout::staggered)
     {
-        const size_t offset = (slot * 64 * 17) % 4096;
+        if (layout == Layout::malloc) {
+            base = std::malloc(bytes ? bytes : 1);
+            if (!base) std::abort();
+            data = static_cast<char *>(base);
+            return;
+        }
+        const size_t offset = layout == Layout::page ? 0 : (slot * 64 * 17) % 4096;
         base = std::aligned_alloc(4096, (bytes + offset + 4095) / 4096 * 4096);
         if (!base) std::abort();
         data = static_cast<char *>(base) + offset;
@@ -75,6 +91,34 @@ struct Buffer {
     ~Buffer() { std::free(base); }
     template <class S> S *get() const { return reinterpret_cast<S *>(data); }
 };
+
+// The curves of the curve rows (issue 12): Catmull-Rom centripetal (alpha = 0.5, the targets'
+// case) and uniform (alpha = 0), B-spline, Bezier chain, Hermite, and the basis kind (here the
+// Catmull-Rom basis, step 1: the uniform curve again by the general route); all open.
+enum class Shape { cr_centripetal, cr_uniform, bspline, bezier, hermite, basis };
+const Shape all_shapes[] = {Shape::cr_centripetal, Shape::cr_uniform, Shape::bspline, Shape::bezier, Shape::hermite,
+                            Shape::basis};
+inline const char *shape_name(Shape s)
+{
+    switch (s) {
+    case Shape::cr_uniform: return "cr0";
+    case Shape::bspline: return "bspline";
+    case Shape::bezier: return "bezier";
+    case Shape::hermite: return "hermite";
+    case Shape::basis: return "basis_cr";
+    default: return "cr0.5";
+    }
+}
+// Segments of an open curve of the shape on npoints points (tmk.h's table); 0 when it has none.
+inline size_t shape_segments(Shape s, size_t npoints)
+{
+    if (npoints < 4) return 0;
+    switch (s) {
+    case Shape::bezier: return (npoints - 1) % 3 == 0 ? (npoints - 1) / 3 : 0;
+    case Shape::hermite: return npoints % 2 == 0 ? npoints / 2 - 1 : 0;
+    default: return npoints - 3;
+    }
+}
 
 // Element precision of a row: float32 or float64 entry points.
 enum class Prec { f32, f64 };

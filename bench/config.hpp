@@ -28,6 +28,17 @@ struct Config {
     // The best of isas, as tmk's dispatcher ranks them: tmk_isa orders each architecture's ISAs
     // narrowest first.
     tmk_isa best() const { return isas.empty() ? TMK_ISA_SCALAR : *std::max_element(isas.begin(), isas.end()); }
+    // The ISAs the intrinsics yardsticks (bench/yardstick.cpp, issue 14) are built for and that
+    // this run times: avx2 and avx512, where selected (and so available).
+    std::vector<tmk_isa> yard_isas() const
+    {
+        std::vector<tmk_isa> v;
+#ifdef TMK_BENCH_HAVE_YARD
+        for (tmk_isa i : {TMK_ISA_AVX2, TMK_ISA_AVX512})
+            if (std::find(isas.begin(), isas.end(), i) != isas.end()) v.push_back(i);
+#endif
+        return v;
+    }
 };
 
 } // namespace tb

@@ -217,6 +217,46 @@ OpCounts count_batched(tmk_kind k, size_t nch)
         (double)nch);
 }
 
+namespace {
+
+// A centripetal Catmull-Rom curve of dim coordinates on 24 points, its float coefficients, and
+// parameters u in [-1, nseg + 1] with every integer in range among them (clamping and the end).
+struct CurveInputs {
+    tmk_curve *curve = nullptr;
+    size_t nseg = 0, pad = 0;
+    const float *coef = nullptr;
+    std::vector<float> u;
+    CurveInputs(size_t dim, size_t n, uint64_t seed = 5) : u(n)
+    {
+        Rng r(seed);
+        std::vector<float> p(24 * dim);
+        for (auto &x : p) x = r.sym();
+        tmk_curve_spec sp = {TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, nullptr, 0, dim, 0};
+        if (tmk_curve_create_f32(&sp, p.data(), 24, dim, &curve) != TMK_OK) std::abort();
+        nseg = tmk_curve_segments(curve);
+        coef = tmk_curve_coefficients_f32(curve, &pad);
+        for (size_t i = 0; i < n; i++) u[i] = i % 5 == 0 ? (float)(i / 5 % (nseg + 1)) : r.unit() * (float)(nseg + 2) - 1;
+    }
+    CurveInputs(const CurveInputs &) = delete;
+    ~CurveInputs() { tmk_curve_destroy(curve); }
+    // The counted kernel, as tmk_curve_eval_f32 calls it (nseg < 2^24: exact in float).
+    void run(size_t dim, size_t n, int nderiv, float *const *out) const
+    {
+        counted.curve(coef, dim, (float)nseg, (float)(nseg - 1), u.data(), n, nderiv, out, dim);
+    }
+};
+
+} // namespace
+
+OpCounts count_curve(size_t dim, int nderiv)
+{
+    CurveInputs in(dim, 128);
+    std::vector<float> o[3];
+    float *outs[3];
+    for (int k = 0; k < 3; k++) o[k].resize(128 * dim), outs[k] = o[k].data();
+    return per_sample([&](size_t n) { in.run(dim, n, nderiv, outs); });
+}
+
 OpCounts count_glm()
 {
 #ifdef TMK_BENCH_HAVE_GLM
@@ -248,6 +288,13 @@ std::string mismatch(const char *what, const char *basis, long i, float got, flo
     char buf[256];
     std::snprintf(buf, sizeof buf, "%s (%s), sample %ld: counted %.9g, library %.9g\n", what, basis, i,
                   (double)got, (double)want);
+    return buf;
+}
+
+std::string fmt_curve(size_t dim, int order)
+{
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "counted curve body vs scalar kernel, dim %zu, order %d", dim, order);
     return buf;
 }
 
@@ -341,6 +388,25 @@ std::string check_counted_code()
             if (i >= 0) bad += mismatch("counted table body vs scalar kernel", name, i, in.out[i], lib.out[i]);
         }
     }
+    // The curve kernel: every dim path (one coordinate by lanes, one quad, several quads, a
+    // padded last quad) and every order.
+    for (size_t dim : {(size_t)1, (size_t)2, (size_t)3, (size_t)4, (size_t)7})
+        for (int nd = 0; nd <= 2; nd++) {
+            CurveInputs in(dim, 999);
+            std::vector<float> oc[3], ol[3];
+            float *pc[3], *pl[3];
+            for (int k = 0; k < 3; k++) {
+                oc[k].assign(999 * dim, 0.0f), ol[k].assign(999 * dim, 0.0f);
+                pc[k] = oc[k].data(), pl[k] = ol[k].data();
+            }
+            in.run(dim, 999, nd, pc);
+            if (tmk_curve_eval_f32(in.curve, in.u.data(), 999, nd, pl, dim) != TMK_OK) bad += "tmk_curve_eval_f32 failed\n";
+            for (int k = 0; k <= nd; k++) {
+                const long i = first_difference(oc[k], ol[k]);
+                if (i >= 0)
+                    bad += mismatch(fmt_curve(dim, k).c_str(), "cr0.5", i, oc[k][(size_t)i], ol[k][(size_t)i]);
+            }
+        }
     tmk_specialize(spec);
     if (was != TMK_ISA_COUNT) tmk_isa_select(was);
     return bad;

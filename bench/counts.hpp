@@ -13,6 +13,8 @@ struct OpCounts {
     // What a fused multiply-add unit must execute. Adds, min/max and conversions issue to other
     // pipes on current x86 and Arm cores, so the FMA bound does not charge them.
     double fma_class() const { return mul + fma; }
+    // Every floating-point operation: what FMA ports execute where adds share them (issue 14).
+    double fp_ops() const { return mul + addsub + fma; }
     // The counts of a machine without FMA: each fused op becomes one multiply and one add.
     double split_mul() const { return mul + fma; }
     double split_add() const { return addsub + fma; }
@@ -28,12 +30,15 @@ OpCounts count_table();                         // ... table strategy (clamp, in
 OpCounts count_spline(tmk_kind k);              // ... spline_eval of kind k (clamp, segment, fetch, kind)
 OpCounts count_spline_batched(tmk_kind k, size_t nch); // ... per channel-sample
 OpCounts count_sample(size_t per_segment);      // ... spline_sample, per output (coefficients shared)
+// ... the curve kernel (tmk_curve_eval), per point: for dim > 1 a quad of four coordinates counts
+// as one operation (one load, one FMA, ...); dim 1 runs whole vectors of points, counted per point.
+OpCounts count_curve(size_t dim, int nderiv);
 OpCounts count_glm();                           // glm::catmullRom's formula, as written
 
 // Checks that the counted code is the code the library runs: the reference template against
 // tmk_eval_reference_f32, and the counted body of every kind against the scalar ISA's kernels
-// (specialized and forced general; direct, batched, spline_eval and its batched form; the table
-// and spline_sample), bit for bit on random inputs. Returns "" when every check
+// (specialized and forced general; direct, batched, spline_eval and its batched form; the table,
+// spline_sample and the curve kernel), bit for bit on random inputs. Returns "" when every check
 // holds, else what drifted.
 std::string check_counted_code();
 

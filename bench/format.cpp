@@ -1,10 +1,9 @@
-// format.cpp -- the number formats of the report, and the machine's name from /proc/cpuinfo.
+// format.cpp -- the number formats of the report.
 #include "format.hpp"
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <fstream>
 
 namespace tb {
 
@@ -30,18 +29,6 @@ std::string bytes_str(double b)
     if (b < 1 << 20) return fmt("%.0f KiB", b / 1024);
     if (b < 1 << 30) return fmt("%.1f MiB", b / (1 << 20));
     return fmt("%.2f GiB", b / (1 << 30));
-}
-
-std::string cpu_model()
-{
-    std::ifstream f("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(f, line))
-        if (line.rfind("model name", 0) == 0 || line.rfind("Hardware", 0) == 0) {
-            const size_t c = line.find(':');
-            if (c != std::string::npos) return line.substr(c + 2);
-        }
-    return "unknown CPU";
 }
 
 // Where a row's arrays live: their size, and the cache level they fit when the OS tells us.

@@ -1,4 +1,4 @@
-// format.hpp -- the number formats of the report: ns, bytes, counts, and the machine's name.
+// format.hpp -- the number formats of the report: ns, bytes, counts.
 #ifndef TMK_BENCH_FORMAT_HPP
 #define TMK_BENCH_FORMAT_HPP
 #include <cstddef>
@@ -11,7 +11,6 @@ std::string ns_str(double ns);   // three significant digits, or "-" when not me
 std::string bytes_str(double b); // KiB, MiB, GiB
 std::string where(double bytes); // the size, and the cache level it fits when the OS says
 std::string count_str(size_t n); // "10^6", "2^22" or the number
-std::string cpu_model();
 
 } // namespace tb
 #endif

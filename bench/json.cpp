@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 #include <vector>
+#include "cpu.hpp"
 #include "parts.hpp"
 
 namespace tb {
@@ -45,13 +46,19 @@ void write_json(const View &v, const Accuracy &acc, const std::vector<std::strin
         std::fprintf(stderr, "tmk_bench: cannot write %s\n", v.cfg.report_out.c_str());
         return;
     }
-    f << "{\n  \"cpu\": " << jstr(cpu_model()) << ",\n  \"date\": " << jstr(date) << ",\n  \"isas\": [";
+    const CpuId &cpu = cpu_id();
+    f << "{\n  \"cpu\": " << jstr(cpu_model()) << ",\n  \"cpu_id\": {\"vendor\": " << jstr(cpu.vendor)
+      << ", \"family\": " << cpu.family << ", \"model\": " << cpu.model << ", \"stepping\": " << cpu.stepping
+      << ", \"uarch\": " << jstr(cpu.uarch) << ", \"tag\": " << jstr(cpu.tag()) << "},\n  \"date\": " << jstr(date)
+      << ",\n  \"isas\": [";
     for (size_t i = 0; i < v.cfg.isas.size(); i++) f << (i ? ", " : "") << jstr(tmk_isa_name(v.cfg.isas[i]));
     f << "],\n  \"sizes\": [";
     for (size_t i = 0; i < v.cfg.sizes.size(); i++) f << (i ? ", " : "") << v.cfg.sizes[i];
     f << "],\n  \"counts\": {\"reference\": " << jcounts(v.model.reference) << ", \"table\": " << jcounts(v.model.table)
       << ", \"glm\": " << jcounts(v.model.glm);
     for (const auto &d : v.model.direct) f << ",\n    \"direct_" << tmk_kind_name(d.first) << "\": " << jcounts(d.second);
+    for (const auto &c : v.model.curve)
+        f << ",\n    \"curve_dim" << c.first.first << "_nderiv" << c.first.second << "\": " << jcounts(c.second);
     f << "},\n";
     f << "  \"accuracy\": {\"samples\": " << v.cfg.accuracy_samples << ", \"reference\": {" << jerr(acc.reference)
       << "}, \"direct\": {" << jerr(acc.direct) << "}, \"table\": [";
@@ -74,7 +81,8 @@ void write_json(const View &v, const Accuracy &acc, const std::vector<std::strin
     }
     f << "},\n  \"targets\": [";
     for (size_t i = 0; i < ts.size(); i++)
-        f << (i ? "," : "") << "\n    {\"issue\": " << jstr(ts[i].issue) << ", \"what\": " << jstr(ts[i].what)
+        f << (i ? "," : "") << "\n    {\"issue\": " << jstr(ts[i].issue) << ", \"machine\": " << jstr(cpu.tag())
+          << ", \"what\": " << jstr(ts[i].what)
           << ", \"source\": " << jstr(ts[i].source) << ", \"value\": " << jnum(ts[i].value) << ", \"goal\": " << jnum(ts[i].goal) << ", \"at_most\": "
           << (ts[i].at_most ? "true" : "false") << ", \"result\": "
           << jstr(!ts[i].measured() ? "not measured" : ts[i].pass() ? "PASS" : "MISS") << "}";

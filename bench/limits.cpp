@@ -1,5 +1,6 @@
 // limits.cpp -- register-only FMA loops and a streaming kernel, with target attributes, no -m flags.
 #include "limits.hpp"
+#include <cstdint>
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define TB_X86 1
@@ -88,6 +89,63 @@ TB_STREAM_KERNEL(stream256, __attribute__((target("avx2"))), 8, __m256, _mm256_l
                  _mm256_add_ps, _mm256_storeu_ps, _mm256_stream_ps)
 TB_STREAM_KERNEL(stream128, , 4, __m128, _mm_loadu_ps, _mm_add_ps, _mm_storeu_ps, _mm_stream_ps)
 
+// One chunk of stream_arrays: sums in[lo, hi) into four accumulators (four vectors in flight),
+// stores the value v into out[lo, hi); returns the sum. Whole vectors only where they fit, the
+// ends element by element (non-temporal stores need aligned addresses).
+#define TB_CHUNK_KERNEL(NAME, TARGET, W, VEC, LOAD, ADD, SET1, STORE, STREAM, ZERO, REDUCE)        \
+    template <bool NT> TARGET float NAME##_sum(const float *p, size_t len)                       \
+    {                                                                                         \
+        VEC a0 = ZERO(), a1 = ZERO(), a2 = ZERO(), a3 = ZERO();                                \
+        size_t i = 0;                                                                         \
+        for (; i + 4 * W <= len; i += 4 * W) {                                                \
+            a0 = ADD(a0, LOAD(p + i)), a1 = ADD(a1, LOAD(p + i + W));                          \
+            a2 = ADD(a2, LOAD(p + i + 2 * W)), a3 = ADD(a3, LOAD(p + i + 3 * W));              \
+        }                                                                                     \
+        float s = REDUCE(ADD(ADD(a0, a1), ADD(a2, a3)));                                      \
+        for (; i < len; i++) s += p[i];                                                       \
+        return s;                                                                             \
+    }                                                                                         \
+    template <bool NT> TARGET void NAME##_fill(float *p, size_t len, float x)                 \
+    {                                                                                         \
+        const VEC v = SET1(x);                                                                \
+        size_t i = 0;                                                                         \
+        for (; i < len && ((uintptr_t)(p + i) % (W * 4)) != 0; i++) p[i] = x;                 \
+        for (; i + W <= len; i += W) {                                                        \
+            if (NT)                                                                           \
+                STREAM(p + i, v);                                                             \
+            else                                                                              \
+                STORE(p + i, v);                                                              \
+        }                                                                                     \
+        for (; i < len; i++) p[i] = x;                                                        \
+    }
+__attribute__((target("avx512f"))) inline float reduce512(__m512 v)
+{
+    float l[16];
+    _mm512_storeu_ps(l, v);
+    float s = 0;
+    for (int i = 0; i < 16; i++) s += l[i];
+    return s;
+}
+__attribute__((target("avx2"))) inline float reduce256(__m256 v)
+{
+    const __m128 h = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    float l[4];
+    _mm_storeu_ps(l, h);
+    return (l[0] + l[1]) + (l[2] + l[3]);
+}
+inline float reduce128(__m128 v)
+{
+    float l[4];
+    _mm_storeu_ps(l, v);
+    return (l[0] + l[1]) + (l[2] + l[3]);
+}
+TB_CHUNK_KERNEL(chunk512, __attribute__((target("avx512f"))), 16, __m512, _mm512_loadu_ps, _mm512_add_ps,
+                _mm512_set1_ps, _mm512_storeu_ps, _mm512_stream_ps, _mm512_setzero_ps, reduce512)
+TB_CHUNK_KERNEL(chunk256, __attribute__((target("avx2"))), 8, __m256, _mm256_loadu_ps, _mm256_add_ps,
+                _mm256_set1_ps, _mm256_storeu_ps, _mm256_stream_ps, _mm256_setzero_ps, reduce256)
+TB_CHUNK_KERNEL(chunk128, , 4, __m128, _mm_loadu_ps, _mm_add_ps, _mm_set1_ps, _mm_storeu_ps, _mm_stream_ps,
+                _mm_setzero_ps, reduce128)
+
 typedef size_t (*stream_fn)(const float *, const tmk_knots_f32 *, float *const *, size_t, size_t);
 // The widest the CPU has, decided once.
 stream_fn widest(bool nt)
@@ -97,6 +155,42 @@ stream_fn widest(bool nt)
                                         {stream128<true>, stream256<true>, stream512<true>}};
     return fns[nt][w];
 }
+
+// The chunk loops of the widest ISA the CPU has, decided once.
+struct ChunkFns {
+    float (*sum)(const float *, size_t);
+    void (*fill)(float *, size_t, float);
+};
+ChunkFns chunk_fns(bool nt)
+{
+    static const int w = tmk_isa_available(TMK_ISA_AVX512) ? 2 : tmk_isa_available(TMK_ISA_AVX2) ? 1 : 0;
+    static const ChunkFns fns[2][3] = {
+        {{chunk128_sum<false>, chunk128_fill<false>}, {chunk256_sum<false>, chunk256_fill<false>},
+         {chunk512_sum<false>, chunk512_fill<false>}},
+        {{chunk128_sum<true>, chunk128_fill<true>}, {chunk256_sum<true>, chunk256_fill<true>},
+         {chunk512_sum<true>, chunk512_fill<true>}}};
+    return fns[nt][w];
+}
+#else
+// Elsewhere the compiler vectorizes these (non-temporal stores are x86's only).
+struct ChunkFns {
+    float (*sum)(const float *, size_t);
+    void (*fill)(float *, size_t, float);
+};
+float plain_sum(const float *p, size_t len)
+{
+    float s[4] = {0, 0, 0, 0};
+    size_t i = 0;
+    for (; i + 4 <= len; i += 4)
+        for (int k = 0; k < 4; k++) s[k] += p[i + (size_t)k];
+    for (; i < len; i++) s[0] += p[i];
+    return (s[0] + s[1]) + (s[2] + s[3]);
+}
+void plain_fill(float *p, size_t len, float x)
+{
+    for (size_t i = 0; i < len; i++) p[i] = x;
+}
+ChunkFns chunk_fns(bool) { return {plain_sum, plain_fill}; }
 #endif
 
 #if TB_NEON
@@ -139,6 +233,29 @@ void stream_channels(const float *t, const tmk_knots_f32 *ch, float *const *out,
             const float *const *k = ch[c].k;
             out[c][i] = (t[i] + k[0][i]) + ((k[1][i] + k[2][i]) + k[3][i]);
         }
+}
+
+float stream_arrays(const float *const *in, const size_t *in_len, size_t nin, float *const *out,
+                    const size_t *out_len, size_t nout, bool nontemporal)
+{
+    const ChunkFns f = chunk_fns(nontemporal);
+    size_t total = 0;
+    for (size_t o = 0; o < nout; o++) total += out_len[o];
+    const size_t chunks = total / 1024 + 1;
+    float carry = 0, all = 0;
+    // Chunk c covers [c * len / chunks, (c + 1) * len / chunks) of every array.
+    auto at = [chunks](size_t len, size_t c) { return (size_t)((unsigned __int128)len * c / chunks); };
+    for (size_t c = 0; c < chunks; c++) {
+        float s = 0;
+        for (size_t j = 0; j < nin; j++) s += f.sum(in[j] + at(in_len[j], c), at(in_len[j], c + 1) - at(in_len[j], c));
+        for (size_t o = 0; o < nout; o++) f.fill(out[o] + at(out_len[o], c), at(out_len[o], c + 1) - at(out_len[o], c), carry);
+        carry = s * 0x1p-30f;
+        all += s;
+    }
+#if TB_X86
+    if (nontemporal) _mm_sfence();
+#endif
+    return all;
 }
 
 bool stream_nontemporal_supported()

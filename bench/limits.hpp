@@ -26,6 +26,14 @@ std::vector<FmaPeak> available_fma_peaks();
 // the CPU has. nontemporal: stream the outputs past the caches (outputs 64-byte aligned).
 void stream_channels(const float *t, const tmk_knots_f32 *ch, float *const *out, size_t nch,
                      size_t n, bool nontemporal);
+// Moves the bytes of a curve call at the speed of the memory system: reads nin arrays (u, the
+// coefficients) and writes nout arrays (one per derivative order), all in one pass, a chunk of
+// each in proportion to its length at a time (about 4 KiB of output a chunk), as the curve
+// kernel sweeps them; each chunk stores what the previous chunk's loads summed, so the stores
+// never wait for their loads. Returns that sum (to keep). nontemporal: stream the outputs past
+// the caches (any alignment: the aligned middle of each chunk streams).
+float stream_arrays(const float *const *in, const size_t *in_len, size_t nin, float *const *out,
+                    const size_t *out_len, size_t nout, bool nontemporal);
 bool stream_nontemporal_supported();
 const char *stream_isa_name(); // the vector width stream_channels uses here
 

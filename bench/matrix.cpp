@@ -17,7 +17,7 @@ std::vector<Row> Matrix::ordered() const
 // family wants again keeps its first place.
 std::vector<Row> wanted_rows(const Config &cfg, const Model &model)
 {
-    static Family *const families[] = {strategy_rows, target_rows, spline_rows};
+    static Family *const families[] = {strategy_rows, target_rows, spline_rows, curve_rows};
     Matrix m;
     for (Family *f : families) f(m, cfg, model);
     return m.ordered();

@@ -32,6 +32,7 @@ typedef void Family(Matrix &m, const Config &cfg, const Model &model);
 Family strategy_rows; // family_strategies.cpp: limits and the strategy matrix (the summary's tables)
 Family target_rows;   // family_targets.cpp: the rows a target line names that the matrix may lack
 Family spline_rows;   // family_splines.cpp: whole splines, each after the direct row it is compared with
+Family curve_rows;    // family_curves.cpp: curve objects (eval, create, peers, their streaming limits)
 
 // A new family: family_NAME.cpp defining NAME_rows, declared above, listed in matrix.cpp's
 // families and in bench/meson.build. A new kind of call also needs its Kind (row.hpp: the enum,

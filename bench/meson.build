@@ -23,7 +23,24 @@ foreach p : [['native', native_args], ['baseline', baseline_args]]
     override_options: cpp17)
 endforeach
 
+# The curve rows' peers (issue 12): a user's loops, built as a user builds them: -O3
+# -march=native and, as g++ in its default GNU mode does, contraction into FMA where it likes
+# (the project's -ffp-contract=off would hold them to separate multiplies and adds).
+peer_libs += static_library('tmk_peer_curve', 'peer_curve.cpp',
+  cpp_args: ['-O3', '-ffp-contract=fast'] + native_args,
+  override_options: cpp17)
+
 bench_args = []
+# Issue 14's yardsticks: plain intrinsics kernels built once per x86 vector ISA with that ISA's
+# flags (the harness calls the avx512 build only where tmk_isa_available says it runs).
+if host_machine.cpu_family() == 'x86_64' or host_machine.cpu_family() == 'x86'
+  foreach y : [['avx2', ['-mavx2', '-mfma']], ['avx512', ['-DTMK_YARD_AVX512', '-mavx512f', '-mfma']]]
+    peer_libs += static_library('tmk_yard_' + y[0], 'yardstick.cpp',
+      cpp_args: ['-O3'] + y[1],
+      override_options: cpp17)
+  endforeach
+  bench_args += '-DTMK_BENCH_HAVE_YARD'
+endif
 bench_deps = [tmk_testing_dep, benchmark_dep]
 glm_dep = dependency('glm', required: false)
 if not glm_dep.found() and cxx.has_header('glm/gtx/spline.hpp')
@@ -50,9 +67,9 @@ contract_inc = include_directories('../tests')
 # A row family a file (family_*.cpp, listed in matrix.cpp); the report a part a file.
 tmk_bench = executable('tmk_bench',
   'main.cpp', 'row.cpp', 'model.cpp', 'results.cpp', 'run.cpp', 'interleave.cpp', 'matrix.cpp',
-  'family_strategies.cpp', 'family_targets.cpp', 'family_splines.cpp',
-  'report.cpp', 'tables.cpp', 'tradeoff.cpp', 'targets.cpp', 'json.cpp', 'format.cpp',
-  'counts.cpp', 'limits.cpp',
+  'family_strategies.cpp', 'family_targets.cpp', 'family_splines.cpp', 'family_curves.cpp',
+  'report.cpp', 'tables.cpp', 'tables_curves.cpp', 'tradeoff.cpp', 'targets.cpp', 'json.cpp', 'format.cpp',
+  'cpu.cpp', 'counts.cpp', 'limits.cpp',
   cpp_args: bench_args,
   include_directories: contract_inc,
   dependencies: bench_deps,

@@ -37,6 +37,9 @@ double Model::fma_ops(const Row &r) const
     case Kind::spline_eval: return at(spline, k);
     case Kind::spline_batched: return at(spline_batched, std::make_pair(k, r.nch));
     case Kind::spline_sample: return at(sample, r.per_segment);
+    // The curve kernel counts a quad (four coordinates) as one operation for dim > 1: it does the
+    // work of four lanes, the unit of the FMA peak.
+    case Kind::curve: return at(curve, std::make_pair(r.dim, r.nderiv)) * (r.dim > 1 ? 4 : 1);
     default: return NAN;
     }
 }
@@ -64,9 +67,11 @@ void Model::count_for(const std::vector<Row> &rows)
                 spline_batched[{kind, r.nch}] = count_spline_batched(kind, r.nch);
         }
     }
-    for (const Row &r : rows)
+    for (const Row &r : rows) {
         if (r.kind == Kind::spline_sample && !sample.count(r.per_segment))
             sample[r.per_segment] = count_sample(r.per_segment);
+        if (r.kind == Kind::curve && !curve.count({r.dim, r.nderiv})) curve[{r.dim, r.nderiv}] = count_curve(r.dim, r.nderiv);
+    }
 }
 
 } // namespace tb

@@ -1,6 +1,7 @@
 // model.hpp -- the static model of the rows: the kernel kind serving each, its counted FMA work, and the roofline.
 #ifndef TMK_BENCH_MODEL_HPP
 #define TMK_BENCH_MODEL_HPP
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -19,6 +20,7 @@ struct Model {
     std::map<tmk_kind, OpCounts> direct, spline;                   // by kind
     std::map<std::pair<tmk_kind, size_t>, OpCounts> batched, spline_batched; // by kind and channels
     std::map<size_t, OpCounts> sample;                            // by per_segment
+    std::map<std::pair<size_t, int>, OpCounts> curve;              // by dim and nderiv
     std::vector<FmaPeak> peaks;
     tmk_kind kind_of(const Row &r) const; // as the library picks it for r's call
     double fma_ops(const Row &r) const;
@@ -41,13 +43,12 @@ template <class NsOf> double roofline_ns(const Model &m, const Row &r, NsOf ns_o
     Row s = r.stream_equivalent(factor);
     double bound = factor * ns_of(s);
     if (stream_nontemporal_supported()) {
-        s.kind = Kind::stream_nt;
-        const double nt = factor * ns_of(s);
+        const double nt = factor * ns_of(s.nontemporal());
         if (nt < bound) bound = nt;
     }
     which = "bw";
     const int p = m.peak_for(r.isa);
-    if (r.is_tmk() && p >= 0) {
+    if (r.is_tmk() && p >= 0 && std::isfinite(m.fma_ops(r))) {
         const FmaPeak &peak = m.peaks[(size_t)p];
         // A double lane-FMA takes the width of two float lanes.
         const double fma_bound = m.fma_ops(r) * ns_of(fma_row(peak)) * (r.elsize() / 4);

@@ -79,6 +79,11 @@ struct View {
 // tables.cpp: machine limits, strategies x ISAs per n, whole splines, the basis-aware kernels in
 // interleaved rounds.
 void print_tables(const View &v);
+// tables_curves.cpp: curve objects (issue 12): eval per point against the spline, the peers and
+// the streaming limit, derivatives, shapes, create; issue 14's intrinsics yardsticks and the
+// layouts of 4 KiB aliasing.
+void print_curves(const View &v);
+void print_yardsticks(const View &v);
 
 // tradeoff.cpp: is a precomputed t*M table worth it? Operation counts, accuracy against
 // tests/contract.h, time, and the verdict computed from them.

@@ -1,10 +1,11 @@
-// report.cpp -- the summary's frame: the header, the load note, the parts in order, the JSON.
+// report.cpp -- the summary's frame: the header (the CPU by vendor, family, model and name), the load note, the parts in order, the JSON.
 #include "report.hpp"
 #include <benchmark/benchmark.h>
 #include <cstdio>
 #include <ctime>
 #include <string>
 #include <vector>
+#include "cpu.hpp"
 #include "parts.hpp"
 
 namespace tb {
@@ -16,7 +17,7 @@ void print_report(const Config &cfg, const Model &model, const std::vector<Row> 
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
     std::printf("\n==== tmk %s bench summary: %s, %d logical CPUs; %s; min_time %s, repetitions %s (medians)\n",
-                tmk_version(), cpu_model().c_str(), benchmark::CPUInfo::Get().num_cpus, date,
+                tmk_version(), cpu_id().line().c_str(), benchmark::CPUInfo::Get().num_cpus, date,
                 cfg.min_time.c_str(), cfg.repetitions.c_str());
     // The load average includes this run itself (about 1).
     const std::vector<double> &load = benchmark::CPUInfo::Get().load_avg;
@@ -29,6 +30,8 @@ void print_report(const Config &cfg, const Model &model, const std::vector<Row> 
                                    : "";
     if (busy) std::printf("%s\n", noise.c_str());
     print_tables(v);
+    print_curves(v);
+    print_yardsticks(v);
     const Tradeoff tr = print_tradeoff(v);
     std::vector<std::string> ver = tr.verdict;
     const std::vector<Target> ts = targets(v);

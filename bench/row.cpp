@@ -23,6 +23,15 @@ const char *kind_name(Kind k)
     case Kind::naive_native: return "peer/naive_native";
     case Kind::naive_baseline: return "peer/naive_baseline";
     case Kind::glm: return "peer/glm";
+    case Kind::curve: return "curve";
+    case Kind::curve_create: return "curve_create";
+    case Kind::curve_peer_coeffs: return "peer/curve_coeffs";
+    case Kind::curve_peer_user: return "peer/curve_user";
+    case Kind::curve_stream: return "limit/curve_stream";
+    case Kind::curve_stream_nt: return "limit/curve_stream_nt";
+    case Kind::yard_general: return "yard/general";
+    case Kind::yard_catmull_rom: return "yard/catmull_rom";
+    case Kind::yard_batched: return "yard/batched";
     }
     return "?";
 }
@@ -30,18 +39,30 @@ const char *kind_name(Kind k)
 // Names read as a path, so --benchmark_filter can pick any slice: "direct/avx2", "/n:1024$",
 // "table/.*/e:1000/", "^limit/", "_f64/", "^spline_eval/.*/sorted/". float64 rows carry "_f64"
 // after the strategy, as the entry points do.
+// Curves: "curve/avx2/cr0.5/d:3/o:1/p:1000/sorted/n:10000" (o: the highest derivative order),
+// "curve_create/cr0.5/d:3/n:1000" (n: points). Rows in another layout than the staggered one end
+// in "/malloc" or "/page" before n.
 std::string Row::name() const
 {
     if (kind == Kind::fma_peak) return std::string("limit/") + (peak.name ? peak.name : "fma");
     std::string s = kind_name(kind);
     if (prec == Prec::f64) s += "_f64";
-    if (is_tmk()) s += std::string("/") + tmk_isa_name(isa);
-    if (!is_limit()) s += std::string("/") + basis_name(basis);
+    if (has_isa()) s += std::string("/") + tmk_isa_name(isa);
+    if (is_curve()) {
+        s += std::string("/") + shape_name(shape) + "/d:" + std::to_string(dim);
+        if (kind != Kind::curve_create) {
+            s += "/o:" + std::to_string(nderiv) + "/p:" + std::to_string(npoints);
+            if (!is_limit()) s += sorted ? "/sorted" : "/random";
+        }
+        return s + "/n:" + std::to_string(n);
+    }
+    if (!is_limit() && !is_yard()) s += std::string("/") + basis_name(basis);
     if (has_channels()) s += "/c:" + std::to_string(nch);
     if (kind == Kind::table) s += "/e:" + std::to_string(entries);
     if (kind == Kind::spline_eval || kind == Kind::spline_batched)
         s += "/p:" + std::to_string(npoints) + (sorted ? "/sorted" : "/random");
     if (kind == Kind::spline_sample) s += "/seg:" + std::to_string(nseg()) + "/ps:" + std::to_string(per_segment);
+    if (layout != Layout::staggered) s += std::string("/") + layout_name(layout);
     return s + "/n:" + std::to_string(n);
 }
 
@@ -49,6 +70,21 @@ Row mk(Kind k, size_t n, tmk_isa isa, size_t nch, size_t entries, Basis b, Prec 
 {
     Row r{k};
     r.n = n, r.isa = isa, r.nch = nch, r.entries = entries, r.basis = b, r.prec = p;
+    return r;
+}
+
+Row mk_curve(Kind k, Shape sh, size_t dim, int nderiv, size_t npoints, size_t n, bool sorted, tmk_isa isa, Prec p)
+{
+    Row r = mk(k, n, isa, 1, 0, Basis::catmull_rom, p);
+    r.shape = sh, r.dim = dim, r.nderiv = nderiv, r.npoints = npoints, r.sorted = sorted;
+    if (k == Kind::curve_create) r.n = npoints, r.nderiv = 0, r.sorted = false;
+    return r;
+}
+
+Row curve_spline_row(tmk_isa isa)
+{
+    Row r = mk(Kind::spline_batched, curve_n, isa, 3);
+    r.npoints = curve_points, r.sorted = true;
     return r;
 }
 

@@ -42,7 +42,7 @@ double Runner::dependency_ns(const Row &dep)
 // coefficients per segment and Horner).
 std::string Runner::kernel_label(const Row &r) const
 {
-    if (r.kind == Kind::spline_sample) return "horner";
+    if (r.kind == Kind::spline_sample || r.kind == Kind::curve) return "horner";
     return r.is_tmk() && r.kind != Kind::table ? tmk_kind_name(model_.kind_of(r)) : "";
 }
 
@@ -58,8 +58,10 @@ template <class S> void Runner::run_row_as(benchmark::State &st, const Row &r)
     double ref = NAN, bound = NAN, direct = NAN;
     std::string which;
     if (!r.is_limit()) {
-        ref = r.kind == Kind::reference ? NAN : dependency_ns(reference_of(r));
-        bound = roofline_ns(model_, r, [this](const Row &x) { return dependency_ns(x); }, which);
+        ref = r.has_reference() ? dependency_ns(reference_of(r)) : NAN;
+        // create allocates and computes per segment: no streaming or FMA limit describes it.
+        if (r.kind != Kind::curve_create)
+            bound = roofline_ns(model_, r, [this](const Row &x) { return dependency_ns(x); }, which);
         if (r.is_spline()) direct = dependency_ns(direct_of_spline(r));
     }
 
@@ -88,9 +90,9 @@ template <class S> void Runner::run_row_as(benchmark::State &st, const Row &r)
     st.SetBytesProcessed((int64_t)(iters * r.bytes()));
     st.counters["ns_per_sample"] = C(units * 1e-9, C::kIsIterationInvariantRate | C::kInvert);
     if (r.is_limit()) return;
-    st.counters["speedup"] = r.kind == Kind::reference ? 1.0 : ref / ns;
-    st.counters["limit_frac"] = bound / ns;
-    std::string label = "vs " + which;
+    if (r.has_reference() || r.kind == Kind::reference) st.counters["speedup"] = r.kind == Kind::reference ? 1.0 : ref / ns;
+    if (std::isfinite(bound)) st.counters["limit_frac"] = bound / ns;
+    std::string label = std::isfinite(bound) ? "vs " + which : "";
     const std::string k = kernel_label(r);
     if (!k.empty()) label += " " + k;
     if (r.is_spline()) {
@@ -116,7 +118,7 @@ std::vector<Row> Runner::register_rows(const std::vector<Row> &rows)
             by_prec(r, [&](auto zero) { run_row_as<decltype(zero)>(st, r); });
         });
         added.push_back(r);
-        const bool matrix = !r.is_limit() && !r.is_spline();
+        const bool matrix = !r.is_limit() && !r.is_spline() && !r.is_curve();
         if (matrix && std::find(cfg_.matrix_sizes.begin(), cfg_.matrix_sizes.end(), r.n) == cfg_.matrix_sizes.end())
             cfg_.matrix_sizes.push_back(r.n);
     }
@@ -125,6 +127,15 @@ std::vector<Row> Runner::register_rows(const std::vector<Row> &rows)
 }
 
 namespace {
+
+// A counter as printf would show it, or "-" where the row has none.
+std::string or_dash(const char *f, double x)
+{
+    if (!std::isfinite(x)) return "-";
+    char b[32];
+    std::snprintf(b, sizeof b, f, x);
+    return b;
+}
 
 // Records every repetition for the report, and shows the rows either as google-benchmark's table
 // or, in report mode, as one short line each on stderr (the summary goes to stdout).
@@ -164,9 +175,9 @@ class Recorder : public benchmark::ConsoleReporter {
                     std::snprintf(line, sizeof line, "  %-44s %9.4f ns/sample %8.2f GB/s\n", name.c_str(),
                                   get("ns_per_sample"), get("bytes_per_second") * 1e-9);
                 else
-                    std::snprintf(line, sizeof line, "  %-44s %9.4f ns/sample %8.1fx %6.1f%% %s\n",
-                                  name.c_str(), get("ns_per_sample"), get("speedup"),
-                                  100 * get("limit_frac"), run.report_label.c_str());
+                    std::snprintf(line, sizeof line, "  %-44s %9.4f ns/sample %8s %7s %s\n", name.c_str(),
+                                  get("ns_per_sample"), or_dash("%.1fx", get("speedup")).c_str(),
+                                  or_dash("%.1f%%", 100 * get("limit_frac")).c_str(), run.report_label.c_str());
                 o << line << std::flush;
             }
         }

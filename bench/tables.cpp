@@ -125,7 +125,7 @@ void print_splines(const View &v)
     std::vector<Row> configs;
     std::set<std::string> seen;
     for (const Row &r : v.rows) {
-        if (!r.is_spline()) continue;
+        if (!r.is_spline() || r.name() == curve_spline_row(r.isa).name()) continue; // that one: the curve section
         Row c = r;
         c.isa = TMK_ISA_SCALAR;
         if (seen.insert(c.name()).second) configs.push_back(c);

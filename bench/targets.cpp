@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "cpu.hpp"
 #include "parts.hpp"
 
 namespace tb {
@@ -27,6 +28,17 @@ enum class G {
     served_other,
     vs_glm,
     small_n,
+    curve_vs_spline,
+    curve_d1,
+    curve_d2,
+    curve_vs_coeffs,
+    curve_vs_user,
+    curve_stream,
+    curve_create,
+    yard,
+    served_shared,
+    served_separate,
+    general_fma_malloc,
 };
 
 // The issues' goals, written here and nowhere else: what a line compares ({name}s are filled in
@@ -42,6 +54,9 @@ struct Goal {
     bool at_most; // value <= goal passes; else value >= goal
     Unit unit;
 };
+// issue 14's goal for the basis-aware kinds on cores with separate add pipes: the gains of the
+// README's Zen 5 run (interleaved rounds, avx512, n = 1024, served / forced general), by Basis.
+const double zen5_gain[] = {1.75, 1.97, 1.63, 2.17, 1.76}; // catmull_rom bezier bspline hermite catmull_rom_deriv
 const Goal goals[] = {
     // Issue 3: the general-matrix kernel (tmk_specialize(0)) against the FMA peak of its width
     // and the reference; the served kernels against bandwidth and each other.
@@ -67,6 +82,33 @@ const Goal goals[] = {
     {G::served_other, "8", "{basis} as served ({kernel}) / forced general, {isa}, n=1024: speed", 1.3, false, Unit::times},
     {G::vs_glm, "8", "catmull_rom as served / glm::catmullRom loop, {isa}, n=1024: speed", 1.2, false, Unit::times},
     {G::small_n, "8", "n={n}, {isa}: time with specialisation on / off (not slower; {tie} tie)", tie, true, Unit::ratio},
+    // Issue 12: curve objects, centripetal Catmull-Rom, dim 3, interleaved out, against the
+    // 3-channel spline on the same u, their own value alone, the peers and the streaming limit.
+    {G::curve_vs_spline, "12", "curve value, {case}, {isa}: time / spline_eval_batched 3 ch's, same u", 1.0,
+     true, Unit::ratio},
+    {G::curve_d1, "12", "curve value + d/du, one pass, {case}, {isa}: time / value's", 1.4, true, Unit::ratio},
+    {G::curve_d2, "12", "curve value + d/du + d2/du2, one pass, {case}, {isa}: time / value's", 1.8, true,
+     Unit::ratio},
+    {G::curve_vs_coeffs, "12", "curve value, {case}, {isa}: speed / plain loop on its coefficients", 1.5, false,
+     Unit::times},
+    {G::curve_vs_user, "12", "curve value, {case}, {isa}: speed / user's loop without tmk", 4, false,
+     Unit::times},
+    {G::curve_stream, "12", "curve value, cr0.5 d3, 10^6 pts, 10^6 sorted u, {isa}: share of the streaming limit (same bytes)",
+     0.85, false, Unit::percent},
+    {G::curve_create, "12", "curve_create cr0.5 d3, 10^3 pts, flags 0: time per point", 100, true, Unit::ns},
+    // Issue 14: every kernel within 5 % of a plain intrinsics yardstick of its formula; the
+    // basis-aware kinds' gains on arrays as users allocate them, by the CPU's kind of FP pipes
+    // (goal = the factor below times the line's named ratio); the general kernel at the FMA limit.
+    {G::yard, "14", "{kernel}, {isa}, n=1024, {layout}: time / intrinsics yardstick's ({tie} tie)", tie, true,
+     Unit::ratio},
+    {G::served_shared, "14",
+     "{basis} served/general, {isa}, n=1024, malloc: speed (shared FP pipes: 0.9 x {gops}/{ops} ops)",
+     0.9, false, Unit::times},
+    {G::served_separate, "14",
+     "{basis} served/general, {isa}, n=1024, malloc: speed (own add pipes: Zen 5's {zen}x - 10%)", 0.9,
+     false, Unit::times},
+    {G::general_fma_malloc, "14", "direct forced general, {isa}, n=1024, malloc: share of the {peak} limit (same rounds)",
+     0.85, false, Unit::percent},
 };
 
 const Goal &goal(G id)
@@ -105,6 +147,86 @@ std::string unit_str(double x, Unit u)
     }
 }
 
+// Issue 12, on the best ISA: the targets' case (centripetal, dim 3, 10^3 points, 10^4 sorted u).
+template <class Add, class Ratio, class Values> void curve_targets(const View &v, Add &add, Ratio &ratio, Values &values)
+{
+    const tmk_isa best = v.cfg.best();
+    const std::string b = tmk_isa_name(best), cs = "cr0.5 d3, 10^3 pts, 10^4 sorted u";
+    const Shape cr = Shape::cr_centripetal;
+    auto curve = [&](int nd) { return mk_curve(Kind::curve, cr, 3, nd, curve_points, curve_n, true, best); };
+    // Per call: the spline row's time is per channel-sample, 3 of them a point.
+    const Row sp = curve_spline_row(best);
+    add(G::curve_vs_spline, {{"case", cs}, {"isa", b}}, ratio(curve(0), sp) / (double)sp.nch);
+    add(G::curve_d1, {{"case", cs}, {"isa", b}}, ratio(curve(1), curve(0)));
+    add(G::curve_d2, {{"case", cs}, {"isa", b}}, ratio(curve(2), curve(0)));
+    for (Kind k : {Kind::curve_peer_coeffs, Kind::curve_peer_user})
+        add(k == Kind::curve_peer_coeffs ? G::curve_vs_coeffs : G::curve_vs_user, {{"case", cs}, {"isa", b}},
+            ratio(mk_curve(k, cr, 3, 0, curve_points, curve_n), curve(0)));
+    {
+        const Row c = mk_curve(Kind::curve, cr, 3, 0, curve_big, curve_big, true, best);
+        double factor = 1;
+        const Row so = c.stream_equivalent(factor), snt = so.nontemporal();
+        std::vector<Row> rs = {c, so};
+        if (stream_nontemporal_supported()) rs.push_back(snt);
+        const auto val = values(rs);
+        double lim = val(so);
+        if (stream_nontemporal_supported()) lim = std::min(lim, val(snt));
+        add(G::curve_stream, {{"isa", b}}, factor * lim / val(c));
+    }
+    {
+        const Row cr_create = mk_curve(Kind::curve_create, cr, 3, 0, curve_points, 0);
+        add(G::curve_create, {}, values({cr_create})(cr_create));
+    }
+}
+
+// Issue 14, from the interleaved rounds (the yardstick rows run nowhere else).
+template <class Add, class Ratio, class Values> void yard_targets(const View &v, Add &add, Ratio &ratio, Values &values)
+{
+    auto at = [](Row r, Layout l) {
+        r.layout = l;
+        return r;
+    };
+    const std::vector<tmk_isa> yisas = v.cfg.yard_isas();
+    for (tmk_isa isa : yisas)
+        for (Layout l : {Layout::malloc, Layout::staggered}) {
+            const std::string in = tmk_isa_name(isa), ln = layout_name(l);
+            add(G::yard, {{"kernel", "direct general (forced)"}, {"isa", in}, {"layout", ln}},
+                ratio(at(mk(Kind::direct_general, 1024, isa), l), at(mk(Kind::yard_general, 1024, isa), l)));
+            add(G::yard, {{"kernel", "direct Catmull-Rom (served)"}, {"isa", in}, {"layout", ln}},
+                ratio(at(mk(Kind::direct, 1024, isa), l), at(mk(Kind::yard_catmull_rom, 1024, isa), l)));
+            add(G::yard, {{"kernel", "batched 4 ch general (forced)"}, {"isa", in}, {"layout", ln}},
+                ratio(at(mk(Kind::batched_general, 1024, isa, 4), l), at(mk(Kind::yard_batched, 1024, isa, 4), l)));
+        }
+    if (yisas.empty()) return;
+    // The basis-aware kinds at the best yardstick ISA, on malloc'd arrays.
+    const tmk_isa best = yisas.back();
+    const std::string b = tmk_isa_name(best);
+    const Row g = at(mk(Kind::direct_general, 1024, best), Layout::malloc);
+    const double gops = v.model.direct.at(TMK_KIND_GENERAL).fp_ops();
+    const bool separate = cpu_id().separate_add_pipes();
+    for (Basis bs : all_bases) {
+        const Row d = at(mk(Kind::direct, 1024, best, 1, 0, bs), Layout::malloc);
+        const tmk_kind k = v.model.kind_of(d);
+        const double ops = v.model.direct.at(k).fp_ops(), zen = zen5_gain[(int)bs];
+        Vars vars = {{"basis", basis_name(bs)}, {"isa", b}};
+        if (separate) {
+            vars.push_back({"zen", fmt("%.2f", zen)});
+            add(G::served_separate, vars, ratio(g, d), zen);
+        } else {
+            vars.push_back({"gops", fmt("%g", gops)}), vars.push_back({"ops", fmt("%g", ops)});
+            add(G::served_shared, vars, ratio(g, d), gops / ops);
+        }
+    }
+    for (tmk_isa isa : yisas) {
+        const int p = v.model.peak_for(isa);
+        if (p < 0 || v.model.peaks[(size_t)p].isa != isa) continue;
+        const Row f = fma_row(v.model.peaks[(size_t)p]), dg = at(mk(Kind::direct_general, 1024, isa), Layout::malloc);
+        const auto val = values({f, dg});
+        add(G::general_fma_malloc, {{"isa", tmk_isa_name(isa)}, {"peak", v.model.peaks[(size_t)p].name}},
+            v.model.direct.at(TMK_KIND_GENERAL).fma_class() * val(f) / val(dg));
+    }
+}
+
 } // namespace
 
 // Every target of the goals table, computed from this run's measurements. The issue-8 ratios
@@ -117,18 +239,19 @@ std::vector<Target> targets(const View &v)
     // Lines computed with values() or ratio() name the rows they compare, so the table can say
     // where the values came from; the others read the google-benchmark rows.
     std::vector<Row> used;
-    auto add = [&](G id, Vars vars, double value) {
+    // scale: for goals stated as a factor of a ratio the run computes (issue 14's), that ratio.
+    auto add = [&](G id, Vars vars, double value, double scale = 1) {
         const Goal &g = goal(id);
         bool rounds = !used.empty();
         for (const Row &r : used) rounds = rounds && v.res.rounds.count(r.name());
         vars.push_back({"tie", tie_pct});
-        t.push_back({g.issue, fill(g.what, vars), value, g.goal, g.at_most, g.unit, rounds ? "rounds" : "rows"});
+        t.push_back({g.issue, fill(g.what, vars), value, g.goal * scale, g.at_most, g.unit, rounds ? "rounds" : "rows"});
         used.clear();
     };
     // One kind of measurement a line: the interleaved rounds when every row the line compares ran
     // there, else the google-benchmark rows for all of them (never one of each: the two are taken
     // minutes apart on a shared machine, so a mixed ratio measures the machine as much as tmk).
-    auto values = [&](std::initializer_list<Row> rows) {
+    auto values = [&](const std::vector<Row> &rows) {
         bool rounds = true;
         for (const Row &r : rows) {
             used.push_back(r);
@@ -187,6 +310,7 @@ std::vector<Target> targets(const View &v)
     // Issue 6.
     for (const Row &r : v.rows) {
         if (!r.is_spline() || r.isa != best || r.prec != Prec::f32 || r.basis != Basis::catmull_rom) continue;
+        if (r.name() == curve_spline_row(best).name()) continue; // the curve rows' yardstick (issue 12)
         used.clear();
         const double d_over_s = ratio(direct_of_spline(r), r);
         if (r.kind != Kind::spline_sample && r.sorted)
@@ -216,19 +340,21 @@ std::vector<Target> targets(const View &v)
     add(G::vs_glm, {{"isa", b}}, ratio(mk(Kind::glm, 1024), mk(Kind::direct, 1024, best)));
     for (size_t n : {(size_t)1, (size_t)4, (size_t)16})
         add(G::small_n, {{"n", std::to_string(n)}, {"isa", b}}, ratio(mk(Kind::direct, n, best), mk(Kind::direct_general, n, best)));
+    curve_targets(v, add, ratio, values);
+    yard_targets(v, add, ratio, values);
     return t;
 }
 
 void print_targets(const std::vector<Target> &ts, const View &v)
 {
-    std::printf("\n==== Targets (issues 3, 6, 8), computed from this run (rounds: medians of the %d interleaved rounds;\n"
-                "rows: the google-benchmark rows above)\n",
-                v.cfg.rounds);
+    std::printf("\n==== Targets (issues 3, 6, 8, 12, 14), computed from this run on %s\n"
+                "(rounds: medians of the %d interleaved rounds; rows: the google-benchmark rows above)\n",
+                cpu_id().tag().c_str(), v.cfg.rounds);
     size_t pass = 0, miss = 0;
     for (const Target &t : ts) {
         const char *verdict = !t.measured() ? "not measured" : t.pass() ? "PASS" : "MISS";
         if (t.measured()) (t.pass() ? pass : miss)++;
-        std::printf("  [%-3s] %-96s %9s  %s %-8s %-6s %s\n", t.issue.c_str(), t.what.c_str(), unit_str(t.value, t.unit).c_str(),
+        std::printf("  [%-3s] %-100s %9s  %s %-8s %-6s %s\n", t.issue.c_str(), t.what.c_str(), unit_str(t.value, t.unit).c_str(),
                     t.at_most ? "<=" : ">=", unit_str(t.goal, t.unit).c_str(), t.source, verdict);
     }
     std::printf("  %zu PASS, %zu MISS, %zu not measured\n", pass, miss, ts.size() - pass - miss);

@@ -58,10 +58,15 @@ void print_counts(const View &v)
         if (b.first.first == TMK_KIND_CARDINAL)
             row(fmt("spline_eval batched cardinal, %zu ch", b.first.second).c_str(), b.second, nullptr);
     for (const auto &p : v.model.sample) row(fmt("spline_sample, %zu per segment", p.first).c_str(), p.second, nullptr);
+    for (const auto &c : v.model.curve)
+        row(fmt("curve dim %zu, nderiv %d, per point%s", c.first.first, c.first.second, c.first.first > 1 ? " (quads)" : "")
+                .c_str(),
+            c.second, nullptr);
     std::printf("  The reference is counted as written: a compiler may drop its multiplies by the constant 1 "
                 "and share t*t.\n  The FMA bound charges mul + fma (%g general direct, %g table per sample): adds, "
                 "min/max and conversions\n  issue to other pipes. The table also pays %g loads per sample from "
-                "its rows, the direct kernel none.\n",
+                "its rows, the direct kernel none.\n  The curve kernel's counts for dim > 1 are quad operations (four "
+                "coordinates each, the padded ones too).\n",
                 v.model.direct.at(TMK_KIND_GENERAL).fma_class(), v.model.table.fma_class(),
                 v.model.table.load - v.model.direct.at(TMK_KIND_GENERAL).load);
 }
