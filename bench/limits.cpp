@@ -90,8 +90,8 @@ TB_STREAM_KERNEL(stream256, __attribute__((target("avx2"))), 8, __m256, _mm256_l
 TB_STREAM_KERNEL(stream128, , 4, __m128, _mm_loadu_ps, _mm_add_ps, _mm_storeu_ps, _mm_stream_ps)
 
 // One chunk of stream_arrays: sums in[lo, hi) into four accumulators (four vectors in flight),
-// stores the value v into out[lo, hi); returns the sum. Whole vectors only where they fit, the
-// ends element by element (non-temporal stores need aligned addresses).
+// stores the value v into out[lo, hi); returns the sum. Whole vectors wherever they fit, the
+// ends (fewer than a vector) element by element, as non-temporal stores need aligned addresses.
 #define TB_CHUNK_KERNEL(NAME, TARGET, W, VEC, LOAD, ADD, SET1, STORE, STREAM, ZERO, REDUCE)        \
     template <bool NT> TARGET float NAME##_sum(const float *p, size_t len)                       \
     {                                                                                         \
@@ -101,6 +101,7 @@ TB_STREAM_KERNEL(stream128, , 4, __m128, _mm_loadu_ps, _mm_add_ps, _mm_storeu_ps
             a0 = ADD(a0, LOAD(p + i)), a1 = ADD(a1, LOAD(p + i + W));                          \
             a2 = ADD(a2, LOAD(p + i + 2 * W)), a3 = ADD(a3, LOAD(p + i + 3 * W));              \
         }                                                                                     \
+        for (; i + W <= len; i += W) a0 = ADD(a0, LOAD(p + i));                                \
         float s = REDUCE(ADD(ADD(a0, a1), ADD(a2, a3)));                                      \
         for (; i < len; i++) s += p[i];                                                       \
         return s;                                                                             \
@@ -241,7 +242,7 @@ float stream_arrays(const float *const *in, const size_t *in_len, size_t nin, fl
     const ChunkFns f = chunk_fns(nontemporal);
     size_t total = 0;
     for (size_t o = 0; o < nout; o++) total += out_len[o];
-    const size_t chunks = total / 1024 + 1;
+    const size_t chunks = total / 4096 + 1;
     float carry = 0, all = 0;
     // Chunk c covers [c * len / chunks, (c + 1) * len / chunks) of every array.
     auto at = [chunks](size_t len, size_t c) { return (size_t)((unsigned __int128)len * c / chunks); };

@@ -28,7 +28,7 @@ void stream_channels(const float *t, const tmk_knots_f32 *ch, float *const *out,
                      size_t n, bool nontemporal);
 // Moves the bytes of a curve call at the speed of the memory system: reads nin arrays (u, the
 // coefficients) and writes nout arrays (one per derivative order), all in one pass, a chunk of
-// each in proportion to its length at a time (about 4 KiB of output a chunk), as the curve
+// each in proportion to its length at a time (about 16 KiB of output a chunk), as the curve
 // kernel sweeps them; each chunk stores what the previous chunk's loads summed, so the stores
 // never wait for their loads. Returns that sum (to keep). nontemporal: stream the outputs past
 // the caches (any alignment: the aligned middle of each chunk streams).
