@@ -192,7 +192,7 @@ void run_interleaved(const Config &cfg, Session &session, const std::vector<Row>
         for (const Row &r : contest) {
             if (r.has_isa() && !tmk_isa_available(r.isa)) continue;
             vs.push_back(make_variant(session, r));
-            if (r.layout != Layout::staggered || r.is_yard()) res.offsets[r.name()] = vs.back().offsets;
+            res.offsets[r.name()] = vs.back().offsets;
             Variant &v = vs.back();
             // Calls per batch: doubled until a batch takes batch_s (after a warm-up call).
             v.run(1);

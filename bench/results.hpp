@@ -19,7 +19,8 @@ struct Results {
     // The interleaved comparison: ns per item of each round, by row name (apart from the rows'
     // own google-benchmark values).
     std::map<std::string, std::vector<double>> rounds;
-    // Where the arrays of the rounds' layout and yardstick rows start, modulo 4 KiB (hex, t first).
+    // Where the arrays of each row in the rounds start, modulo 4 KiB (hex: t, then each channel's
+    // knots and output), for the aliasing section.
     std::map<std::string, std::string> offsets;
     double median(const std::string &name) const; // NaN when not measured
     double lowest(const std::string &name) const;

@@ -136,7 +136,7 @@ void print_yardsticks(const View &v)
                 "to out[i] whose address bits 0-11 match a later load's (t[j], k[j] a few vectors ahead) stalls that load.\n");
     const Layout all[] = {Layout::malloc, Layout::page, Layout::staggered};
     for (tmk_isa isa : yisas) {
-        std::printf("  %-8s %-34s %9s %9s %9s %16s\n", tmk_isa_name(isa), "", "malloc", "page", "staggered", "malloc/staggered");
+        std::printf("  %-8s %-38s %9s %9s %9s %16s\n", tmk_isa_name(isa), "", "malloc", "page", "staggered", "malloc/staggered");
         struct Line {
             const char *what;
             Row r;
@@ -150,7 +150,7 @@ void print_yardsticks(const View &v)
         };
         for (const Line &l : lines) {
             if (l.r.kind == Kind::stream && isa != yisas.front()) continue; // one ISA: the widest vectors the CPU has
-            std::printf("  %-8s %-34s", "", l.what);
+            std::printf("  %-8s %-38s", "", l.what);
             for (Layout x : all) std::printf(" %9s", ns_str(v.nsi(at(l.r, x))).c_str());
             std::printf(" %15.2fx\n", v.nsi(at(l.r, Layout::malloc)) / v.nsi(at(l.r, Layout::staggered)));
         }
