@@ -96,8 +96,9 @@ std::vector<Row> yard_rows(const Config &cfg)
 //   n = 1024: every built-in basis served and forced general, and, to tell the kernels' time from
 //     the entry points', both kernels called straight from the ISA's table; glm::catmullRom's
 //     loop; f64 direct; issue 14's yardsticks and layouts (yard_rows) and the FMA peaks;
-//   the curve rows by n (10^4: with the 3-channel spline on the same u and the peers; 10^6: with
-//     their streaming limits; create at 10^3 points: a 10^6-point create outlasts a round);
+//   the curve rows by n (10^4: with the 3-channel spline on the same u, the peers and each row's
+//     streaming limit; 10^6: with their streaming limits; create at 10^3 points: a 10^6-point
+//     create outlasts a round);
 //   the other spline rows registered on those ISAs with the direct rows they are compared with;
 //   n = 2^24: Catmull-Rom direct and batched 4 channels against the streaming limits.
 // A row takes part in one contest only (the first that has it), so its rounds are one contest's.
@@ -146,6 +147,19 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
         if (r.is_curve() && on(r) && !(r.kind == Kind::curve_create && r.npoints > curve_points)) curves[r.n].push_back(r);
     for (const Row &r : rows)
         if (r.is_spline() && r.n == curve_n && on(r) && curves.count(r.n)) curves[r.n].insert(curves[r.n].begin(), r);
+    // The streaming limits of the curve rows at 10^4 (no rows of their own: the share of each
+    // row's limit is then taken within one contest).
+    if (curves.count(curve_n)) {
+        std::vector<Row> &c = curves[curve_n], limits;
+        for (const Row &r : c) {
+            if (r.kind != Kind::curve) continue;
+            double f = 1;
+            const Row s = r.stream_equivalent(f);
+            limits.push_back(s);
+            if (stream_nontemporal_supported()) limits.push_back(s.nontemporal());
+        }
+        c.insert(c.end(), limits.begin(), limits.end()); // duplicates go with the rule below
+    }
     for (auto &kv : curves) out.push_back(kv.second);
     // Splines by the n of the direct row they are compared with, that direct row first.
     std::map<size_t, std::vector<Row>> by_direct;
