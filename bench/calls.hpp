@@ -113,8 +113,7 @@ class Pool {
     template <class S> std::shared_ptr<Buffer> spline_u(size_t n, size_t nseg, bool sorted)
     {
         return get<S>(n, {2, nseg, sorted, 0, 0}, n, 60 + sorted, [nseg, sorted](S *p, size_t len) {
-            Rng r(3000);
-            for (size_t i = 0; i < len; i++) p[i] = (S)(r.unit53() * (double)nseg);
+            spline_u_values(p, len, nseg);
             if (sorted) std::sort(p, p + len);
         });
     }
@@ -400,7 +399,7 @@ template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Vi
         case Kind::curve_stream_nt: {
             const bool nt = r.kind == Kind::curve_stream_nt;
             const float *in[2] = {t, io.coef};
-            const size_t in_len[2] = {n, r.curve_coefs()}, nout = io.out.size();
+            const size_t in_len[2] = {n, r.curve_read() * 4 * r.curve_pad()}, nout = io.out.size();
             size_t out_len[3];
             for (size_t o = 0; o < nout; o++) out_len[o] = n * r.dim;
             visit([&, nt, nout] {

@@ -56,6 +56,14 @@ struct Rng {
     template <class S> S sym_as() { return 2 * unit_as<S>() - 1; }
 };
 
+// Spline and curve parameters: len values u in [0, nseg], random (their rows sort them for
+// "sorted"). One generator, so the harness can also count which segments they visit.
+template <class S> void spline_u_values(S *p, size_t len, size_t nseg)
+{
+    Rng r(3000);
+    for (size_t i = 0; i < len; i++) p[i] = (S)(r.unit53() * (double)nseg);
+}
+
 // How a row's arrays are placed in memory. staggered: 64-byte aligned, array number `slot` (< 64)
 // starting slot * 64 * 17 bytes (mod 4 KiB) past a page boundary: large allocations are
 // page-aligned, and the 21 arrays of a 4-channel batched call would otherwise all map to the same

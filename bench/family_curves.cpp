@@ -22,10 +22,15 @@ void curves(Matrix &m, tmk_isa isa, bool full)
         m.want(mk_curve(Kind::curve, cr, 3, 2, curve_points, curve_n, true, isa, Prec::f64));
         m.want(mk_curve(Kind::curve, cr, 3, 0, curve_points, curve_n, false, isa, Prec::f64));
     }
-    for (Kind k : {Kind::curve_stream, Kind::curve_stream_nt}) {
-        if (k == Kind::curve_stream_nt && !stream_nontemporal_supported()) continue;
-        m.want(mk_curve(k, cr, 3, 0, curve_big, curve_big, false));
-    }
+    // The limit for the blocks the u visit (the target's), and for every block (what a sweep of
+    // the whole coefficient array takes: sorted u skip about 1/e of the blocks, one or two at a time).
+    for (bool every : {false, true})
+        for (Kind k : {Kind::curve_stream, Kind::curve_stream_nt}) {
+            if (k == Kind::curve_stream_nt && !stream_nontemporal_supported()) continue;
+            Row r = mk_curve(k, cr, 3, 0, curve_big, curve_big, false);
+            r.every_block = every;
+            m.want(r);
+        }
     for (bool sorted : {true, false}) m.want(mk_curve(Kind::curve, cr, 3, 0, curve_big, curve_big, sorted, isa));
 }
 

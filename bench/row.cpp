@@ -1,5 +1,8 @@
 // row.cpp -- row names and the rows a row is compared with.
 #include "row.hpp"
+#include <map>
+#include <tuple>
+#include <vector>
 
 namespace tb {
 
@@ -53,6 +56,7 @@ std::string Row::name() const
         if (kind != Kind::curve_create) {
             s += "/o:" + std::to_string(nderiv) + "/p:" + std::to_string(npoints);
             if (!is_limit()) s += sorted ? "/sorted" : "/random";
+            if (every_block) s += "/every_block";
         }
         return s + "/n:" + std::to_string(n);
     }
@@ -64,6 +68,33 @@ std::string Row::name() const
     if (kind == Kind::spline_sample) s += "/seg:" + std::to_string(nseg()) + "/ps:" + std::to_string(per_segment);
     if (layout != Layout::staggered) s += std::string("/") + layout_name(layout);
     return s + "/n:" + std::to_string(n);
+}
+
+namespace {
+// Distinct segments min(floor(u), nseg - 1) of the n parameters spline_u_values gives in S.
+template <class S> size_t visited(size_t n, size_t nseg)
+{
+    std::vector<S> u(n);
+    spline_u_values(u.data(), n, nseg);
+    std::vector<bool> seen(nseg);
+    size_t count = 0;
+    for (S x : u) {
+        size_t s = (size_t)x;
+        if (s > nseg - 1) s = nseg - 1;
+        if (!seen[s]) seen[s] = true, count++;
+    }
+    return count;
+}
+} // namespace
+
+size_t Row::curve_blocks() const
+{
+    static std::map<std::tuple<size_t, size_t, int>, size_t> memo; // by n, nseg, precision
+    const size_t ns = nseg();
+    if (ns == 0 || n == 0) return 0;
+    size_t &c = memo[std::make_tuple(n, ns, (int)prec)];
+    if (c == 0) c = prec == Prec::f64 ? visited<double>(n, ns) : visited<float>(n, ns);
+    return c;
 }
 
 Row mk(Kind k, size_t n, tmk_isa isa, size_t nch, size_t entries, Basis b, Prec p)

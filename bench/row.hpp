@@ -64,6 +64,8 @@ struct Row {
     size_t dim = 0;                       // curve rows: coordinates a point
     int nderiv = 0;                       // curve rows: derivative orders besides the value
     Layout layout = Layout::staggered;    // where the arrays sit (the 4 KiB aliasing rows)
+    bool every_block = false;             // curve_stream rows: every segment's coefficients, not
+                                          // only those of the segments the u visit
 
     // The row's name, from its own fields only: results are keyed by it.
     std::string name() const;
@@ -114,15 +116,20 @@ struct Row {
     // output elements of a call (nderiv + 1 orders of n points of dim).
     size_t curve_pad() const { return dim == 1 ? 1 : (dim + 3) / 4 * 4; }
     size_t curve_coefs() const { return nseg() * 4 * curve_pad(); }
+    // The segments whose coefficient blocks an eval call reads: those its u fall in.
+    size_t curve_blocks() const;
+    // ... or, for a stream row streaming every block, all of them.
+    size_t curve_read() const { return every_block ? nseg() : curve_blocks(); }
     size_t curve_outs() const { return n * dim * (size_t)(nderiv + 1); }
     double items() const { return (double)n * (double)nch; } // samples (channel-samples) per call
     // What one timed unit is: an item, or for fma_peak rows the lane-FMAs of one call.
     double units() const { return kind == Kind::fma_peak ? peak.lane_fmas(fma_peak_iters) : items(); }
     // Bytes a call reads and writes: t, four knot arrays and one output per channel; splines u,
     // the outputs and every control value once. Curves: u, the outputs, and the coefficient block
-    // of every segment (4 rows of TMK_CURVE_PAD(dim) elements; u spans the whole curve, and
-    // sorted u visits the blocks in order), which is what the eval kernel reads; the user's loop
-    // reads the points instead, create the points and writes both coefficient copies.
+    // (4 rows of TMK_CURVE_PAD(dim) elements) of each segment some u falls in, once: what the eval
+    // kernel reads (10^6 u over 10^6 segments visit 1 - 1/e of them; sorted u visits them in
+    // order, skipping the others); the user's loop reads the points instead, create the points
+    // and writes both coefficient copies.
     double bytes() const
     {
         const double e = elsize(), nn = (double)n, c = (double)nch, p = (double)npoints;
@@ -133,7 +140,7 @@ struct Row {
         case Kind::curve:
         case Kind::curve_peer_coeffs:
         case Kind::curve_stream:
-        case Kind::curve_stream_nt: return e * (nn + (double)curve_outs() + (double)curve_coefs());
+        case Kind::curve_stream_nt: return e * (nn + (double)curve_outs() + (double)(curve_read() * 4 * curve_pad()));
         case Kind::curve_peer_user: return e * (nn + (double)curve_outs() + p * (double)dim);
         case Kind::curve_create: return e * p * (double)dim + 12.0 * (double)curve_coefs();
         default: return e * nn * (1 + 5 * c);

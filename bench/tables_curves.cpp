@@ -1,4 +1,5 @@
 // tables_curves.cpp -- the summary's curve section (issue 12) and issue 14's yardsticks and 4 KiB aliasing.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -44,7 +45,7 @@ void print_curves(const View &v)
     std::printf("\nCurve objects (issue 12): tmk_curve_eval, open curves, orders in separate interleaved arrays\n"
                 "(out_stride = dim), u spanning the curve. ns per point (a call's time / n; interleaved medians where\n"
                 "the rounds ran, else the rows), %% of the binding limit: the curve's own streaming limit for its bytes\n"
-                "(u in, the outputs, and 4 x TMK_CURVE_PAD(dim) coefficients a segment, every segment), or * the FMA peak\n"
+                "(u in, the outputs, 4 x TMK_CURVE_PAD(dim) coefficients of each segment the u visit), or * the FMA peak\n"
                 "(quad ops x 4 lanes for dim > 1). cr0.5: centripetal Catmull-Rom; basis_cr: the Catmull-Rom basis, step 1.\n");
     const Shape cr = Shape::cr_centripetal;
     for (tmk_isa isa : v.cfg.isas) {
@@ -86,10 +87,21 @@ void print_curves(const View &v)
                             share_str(t).c_str(), r.bytes() / (t.ns * (double)r.n));
             }
             double f = 1;
-            const Row so = big.front().stream_equivalent(f);
-            const double o = v.nsi(so), nt = v.nsi(so.nontemporal());
-            std::printf("    streaming limit, the same %s a call: %s ns/point ordinary, %s non-temporal\n",
-                        bytes_str(big.front().bytes()).c_str(), ns_str(o).c_str(), ns_str(nt).c_str());
+            Row so = big.front().stream_equivalent(f);
+            for (bool every : {false, true}) {
+                so.every_block = every;
+                const double o = v.nsi(so), nt = v.nsi(so.nontemporal());
+                std::printf("    streaming %s (%s a call): %s ns/point ordinary, %s non-temporal\n",
+                            every ? "every segment's coefficients, u, outputs" : "the bytes a sorted call reads",
+                            bytes_str(so.bytes()).c_str(), ns_str(o).c_str(), ns_str(nt).c_str());
+            }
+            for (const Row &r : big) {
+                if (!r.sorted) continue;
+                so.every_block = true;
+                const double best = std::min(v.nsi(so), v.nsi(so.nontemporal()));
+                std::printf("    %s against the every-block stream: %.0f%% (the target counts the blocks read)\n",
+                            curve_label(r).c_str(), 100 * best / v.nsi(r));
+            }
         }
     }
     std::string create;
