@@ -76,3 +76,7 @@ executable('isa_probe', 'isa_probe.c', dependencies: tmk_testing_dep)
 # contract.h, the one oracle every checking program uses, can fail: just past the bound is rejected.
 contract_test_exe = executable('contract_test', 'contract_test.c', dependencies: tmk_testing_dep)
 test('contract', contract_test_exe, env: test_env)
+
+# Curves (tmk_curve): the long double model tests/curve_ref.h against other constructions.
+curve_ref_exe = executable('curve_ref_test', 'curve_ref_test.c', dependencies: tmk_testing_dep)
+test('curve_ref', curve_ref_exe, env: test_env, suite: 'curve')
