@@ -178,9 +178,13 @@ static inline void cr_segment(cr_curve *c, size_t s)
     case TMK_CURVE_BSPLINE: {
         long double B[4][4];
         cr_bspline_basis(c, s, B);
+        /* From differences to P1, as the library forms its coefficients: the basis functions sum
+         * to 1 (r = 0) and 0 (r > 0) exactly, so only the rounding of B is dropped, which would
+         * otherwise leave 2^-64 |P| where a_r is 0 (equal points). */
         for (size_t d = 0; d < c->dim; d++)
             for (int r = 0; r < 4; r++)
-                a[d][r] = B[0][r] * P[0][d] + B[1][r] * P[1][d] + B[2][r] * P[2][d] + B[3][r] * P[3][d];
+                a[d][r] = (r == 0 ? P[1][d] : 0.0L) + B[0][r] * (P[0][d] - P[1][d]) + B[2][r] * (P[2][d] - P[1][d]) +
+                          B[3][r] * (P[3][d] - P[1][d]);
         break;
     }
     case TMK_CURVE_BEZIER:
@@ -188,8 +192,8 @@ static inline void cr_segment(cr_curve *c, size_t s)
             const long double b0 = P[0][d], b1 = P[1][d], b2 = P[2][d], b3 = P[3][d];
             a[d][0] = b0;
             a[d][1] = 3.0L * (b1 - b0);
-            a[d][2] = 3.0L * (b0 - 2.0L * b1 + b2);
-            a[d][3] = (b3 - b0) + 3.0L * (b1 - b2);
+            a[d][2] = 3.0L * ((b2 - b1) - (b1 - b0));
+            a[d][3] = (b3 - b2) - 2.0L * (b2 - b1) + (b1 - b0);
         }
         break;
     case TMK_CURVE_HERMITE:
