@@ -320,7 +320,7 @@ typedef struct tmk_curve_spec {
  * real arithmetic from the given points) and tau in [0, 1], the built-in kinds (coefficients
  * formed from point differences, in double) give
  *     f32: |err| <= 2^-19 sum_r |a_r| (value), 2^-19 sum_r r |a_r| (d/du),
- *          2^-19 sum_r r(r-1) |a_r| (d2/du2);   f64: the same with 2^-44,
+ *          2^-19 sum_r r^2 |a_r| (d2/du2);   f64: the same with 2^-44,
  * and the basis kind tmk.h's segment form at tau in [0, 1]: 2^-19 sum_j |k_j| sum_r |M_rj| (f32),
  * 2^-47 (f64), with tmk_basis_derivative's bases for the derivatives, k_j the segment's points.
  * Conditions: |P_{i+1} - P_i|^2 and D_i stay normal and finite, as do the coefficients (and, for

@@ -215,20 +215,23 @@ TC_INLINE long double tc_ratio(long double got, const tc_expect *x)
 /* ---- Curves (tmk_curve_eval) ---------------------------------------------------------------- */
 /* A segment of a built-in kind at tau in [0, 1], order o (0 value, 1 d/du, 2 d2/du2), from the
  * exact power-basis coefficients a[r] of tau^r (r = 0..3, computed by the caller from the points
- * in long double): |err| <= eps_c sum_r r!/(r-o)! |a_r|, eps_c 2^-19 (f32) or 2^-44 (f64). NaN tau
- * demands NaN. */
+ * in long double): |err| <= eps_c sum_r r^o |a_r|, eps_c 2^-19 (f32) or 2^-44 (f64). NaN tau
+ * demands NaN. r^o, not the r!/(r-o)! the exact value has: a_2 and a_3 may cancel to 0 while the
+ * point differences and tangents they are formed from do not (chordal Catmull-Rom through
+ * collinear keys is a straight line), so d2/du2's bound keeps the first derivative's terms. */
 TC_INLINE tc_expect tc_curve(tc_prec prec, int order, const long double a[4], long double tau)
 {
     const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-44L;
     tc_expect x;
     x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
     long double S = 0.0L, v = 0.0L, p = 1.0L;
-    for (int r = order; r < 4; r++) {
-        long double f = 1.0L; /* r! / (r - order)! */
-        for (int q = 0; q < order; q++) f *= (long double)(r - q);
+    for (int r = 0; r < 4; r++) {
+        long double f = 1.0L, w = 1.0L; /* r! / (r - order)!, r^order */
+        for (int q = 0; q < order; q++) f *= (long double)(r - q), w *= (long double)r;
         if (!isfinite(a[r])) x.applies = 0;
+        S += w * fabsl(a[r]);
+        if (r < order) continue;
         v += f * a[r] * p;
-        S += f * fabsl(a[r]);
         p *= tau;
     }
     if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
