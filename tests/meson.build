@@ -86,3 +86,7 @@ foreach isa : test_isas
   test('curve_obj-' + isa, curve_obj_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curve', priority: isa == 'scalar' ? 10 : 5)
 endforeach
+# Curve bad inputs in tmk.h's order, the overlap rule, and TMK_ERR_UNSUPPORTED with TMK_ISA unavailable.
+curve_bad_exe = executable('curve_bad', 'curve_bad.c', dependencies: tmk_testing_dep)
+test('curve_bad', curve_bad_exe, env: test_env, suite: 'curve')
+test('curve_bad-unsupported', curve_bad_exe, args: ['--unsupported'], env: {'TMK_ISA': 'bogus'}, suite: 'curve')
