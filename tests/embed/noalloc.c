@@ -9,7 +9,9 @@
  *     also in forked children with TMK_ISA naming an ISA and naming junk;
  *   - every evaluation entry point on every available ISA, general and specialised kinds, small,
  *     tail and streaming sizes, batched layouts that take the overlap checks' slow path, and
- *     refused calls (an error must not print either).
+ *     refused calls (an error must not print either);
+ *   - tmk_curve_eval_f32/f64 on curves of every kind and ends (made before arming: create may
+ *     allocate), every nderiv, separate and interleaved outputs, and refused calls.
  * Only plain builds register it (sanitizers interpose the same functions themselves).
  */
 #define _GNU_SOURCE /* RTLD_NEXT, memalign, pvalloc */
@@ -337,6 +339,54 @@ static void evaluate_all(const tmk_basis *m, int big)
     (void)tmk_status_string(TMK_ERR_OVERLAP);
 }
 
+/* Curves: every kind and ends at dims 1, 3, 4 and 7, made before arming (create allocates). */
+#define NCURVES 40
+static tmk_curve *curves[NCURVES];
+static int ncurves;
+static float curve_out_f[3 * 1000 * 8];
+static double curve_out_d[3 * 1000 * 8];
+
+static void setup_curves(void)
+{
+    static const size_t dims[] = {1, 3, 4, 7};
+    static float pf[48 * 7];
+    static double pd[48 * 7];
+    for (int i = 0; i < 48 * 7; i++) pf[i] = (float)(pd[i] = (double)((i * 37) % 101) * 0.125 + (double)i * 0.01);
+    const tmk_basis b = tmk_basis_cardinal(0.3);
+    for (int kind = 0; kind <= TMK_CURVE_BASIS; kind++)
+        for (int ends = 0; ends < 3; ends++) {
+            if (ends == TMK_ENDS_THROUGH && kind >= TMK_CURVE_BEZIER) continue;
+            const size_t dim = dims[ncurves % 4], N = kind == TMK_CURVE_BEZIER && ends == TMK_ENDS_OPEN ? 46 : 48;
+            tmk_curve_spec sp = {(tmk_curve_kind)kind, (tmk_curve_ends)ends, 0.5, &b, 1, dim, 0};
+            if (tmk_curve_create_f32(&sp, pf, N, dim, &curves[ncurves++]) != TMK_OK) exit(2);
+            sp.dim = dims[(ncurves + 1) % 4];
+            if (tmk_curve_create_f64(&sp, pd, N, sp.dim, &curves[ncurves++]) != TMK_OK) exit(2);
+        }
+}
+
+/* Every curve through both evals, every nderiv, separate and interleaved outputs, small, tail
+ * and larger sizes, and a few refused calls. */
+static void evaluate_curves(void)
+{
+    static const size_t sizes[] = {1, 3, 17, 130, 1000};
+    for (int c = 0; c < ncurves; c++) {
+        const size_t dim = tmk_curve_dim(curves[c]);
+        for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++)
+            for (int nd = 0; nd <= 2; nd++) {
+                const size_t n = sizes[s];
+                float *of3[3] = {curve_out_f, curve_out_f + dim, curve_out_f + 2 * dim};
+                double *od3[3] = {curve_out_d, curve_out_d + n * dim, curve_out_d + 2 * n * dim};
+                bad_status += tmk_curve_eval_f32(curves[c], uf + s, n < 290 ? n : 290, nd, of3, 3 * dim) != TMK_OK;
+                bad_status += tmk_curve_eval_f64(curves[c], td, n, nd, od3, dim) != TMK_OK;
+            }
+        float *in_place[1] = {uf};
+        bad_status += tmk_curve_eval_f32(curves[c], uf, 100, 0, in_place, dim) == TMK_OK; /* must be refused */
+        bad_status += tmk_curve_eval_f64(curves[c], NULL, 100, 0, NULL, dim) == TMK_OK;  /* must be refused */
+        bad_status += tmk_curve_eval_f64(curves[c], ud, 100, 3, NULL, dim) == TMK_OK;    /* must be refused */
+        (void)tmk_curve_segments(curves[c]);
+    }
+}
+
 /* A fresh process's first call, with TMK_ISA as given (NULL: unset): exit 0 when nothing was seen. */
 static int first_call_child(const char *env)
 {
@@ -387,6 +437,7 @@ int main(void)
         CHECK(s == TMK_OK, "first call status %d", s);
     }
     library_self_test();
+    setup_curves();
 
     /* Warm: every entry point on every available ISA, general and specialised kinds. */
     const tmk_basis bases[] = {tmk_basis_bezier(), tmk_basis_catmull_rom(), tmk_basis_bspline(),
@@ -411,11 +462,17 @@ int main(void)
                 if (disarm(what, 0)) failures++;
             }
         }
+        arm();
+        evaluate_curves();
+        char what[64];
+        snprintf(what, sizeof what, "%s, curve evaluation", tmk_isa_name((tmk_isa)i));
+        if (disarm(what, 0)) failures++;
     }
+    for (int c = 0; c < ncurves; c++) tmk_curve_destroy(curves[c]);
     tmk_specialize(1);
     tmk_lut_destroy(lut);
     CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
     printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry "
-           "point: %s\n", isas, nb, failures ? "FAILED" : "no allocation, lock or output");
+           "point, and %d curves: %s\n", isas, nb, ncurves, failures ? "FAILED" : "no allocation, lock or output");
     return failures ? 1 : 0;
 }

@@ -15,7 +15,10 @@
  * checked against long double); then NEVAL threads evaluate in a loop while a selector thread
  * calls tmk_isa_select back and forth over the available ISAs. Every call's whole output must
  * equal the expected output of one ISA (a call finishes on the ISA it started with), and the
- * evaluators must see the outputs of both fusedness groups when this machine has both.
+ * evaluators must see the outputs of both fusedness groups when this machine has both. Curves
+ * take part: one tmk_curve, made once, is evaluated by every evaluator at once (f32 and f64,
+ * value and two derivatives interleaved), and evaluators also make, evaluate and destroy curves
+ * of their own meanwhile; each output must equal one ISA's bit for bit.
  */
 #define _POSIX_C_SOURCE 200809L /* barriers, setenv, fork */
 #include <pthread.h>
@@ -207,6 +210,32 @@ static double expect_d[TMK_ISA_COUNT][N2];
 static atomic_int evaluators_running;
 static atomic_long selects_done;
 
+/* Curves: a closed centripetal Catmull-Rom path through 40 points in 3-D, NC parameters. */
+#define NC 257
+static tmk_curve *curve2;
+static float cu_f[NC], cpts_f[40 * 3];
+static double cu_d[NC], cpts_d[40 * 3];
+static float expect_cf[TMK_ISA_COUNT][NC * 9];
+static double expect_cd[2][TMK_ISA_COUNT][NC * 9]; /* [0] the shared curve, [1] a curve of one's own */
+static const tmk_curve_spec cspec = {TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 0.5, NULL, 0, 3, 0};
+
+/* what 4: the shared curve in f32, 5: in f64, 6: a new curve from the double points (made,
+ * evaluated and destroyed here). Orders interleaved: out[o] = out + 3o, out_stride 9. */
+static tmk_status eval_curve(int what, float *of, double *od)
+{
+    if (what == 4) {
+        float *o[3] = {of, of + 3, of + 6};
+        return tmk_curve_eval_f32(curve2, cu_f, NC, 2, o, 9);
+    }
+    double *o[3] = {od, od + 3, od + 6};
+    if (what == 5) return tmk_curve_eval_f64(curve2, cu_d, NC, 2, o, 9);
+    tmk_curve *mine = NULL;
+    tmk_status s = tmk_curve_create_f64(&cspec, cpts_d, 40, 3, &mine);
+    if (s == TMK_OK) s = tmk_curve_eval_f64(mine, cu_d, NC, 2, o, 9);
+    tmk_curve_destroy(mine);
+    return s;
+}
+
 typedef struct evaluator {
     int id;
     long calls;
@@ -237,16 +266,19 @@ static void *evaluator_thread(void *arg)
     evaluator *e = arg;
     static _Thread_local float out[N2], spare[N2];
     static _Thread_local double outd[N2];
+    static _Thread_local float cof[NC * 9];
+    static _Thread_local double cod[NC * 9];
     const time_t deadline = time(NULL) + 60;
     for (long i = 0;; i++) {
-        const int what = (int)((i + e->id) % 4);
-        tmk_status s = what == 1 ? eval2_batched(spare, out) : eval2(what, out, outd);
+        const int what = (int)((i + e->id) % 7);
+        tmk_status s = what == 1 ? eval2_batched(spare, out) : what >= 4 ? eval_curve(what, cof, cod) : eval2(what, out, outd);
         if (s != TMK_OK) EU_FAIL("evaluator %d: status %d", e->id, (int)s);
         int match = -1;
         for (int a = 0; a < navail && match < 0; a++) {
             const int isa = avail[a];
-            if (what == 3 ? !memcmp(outd, expect_d[isa], sizeof outd)
-                          : !memcmp(out, expect_f[what][isa], sizeof out))
+            if (what >= 4 ? (what == 4 ? !memcmp(cof, expect_cf[isa], sizeof cof) : !memcmp(cod, expect_cd[what - 5][isa], sizeof cod))
+                : what == 3 ? !memcmp(outd, expect_d[isa], sizeof outd)
+                            : !memcmp(out, expect_f[what][isa], sizeof out))
                 match = isa;
         }
         if (match < 0)
@@ -293,6 +325,13 @@ static int select_race(void)
     for (int r = 0; r < 4; r++)
         for (int j = 0; j < 4; j++) basis2.m[r][j] = eu_uniform(&s, -3.0, 3.0);
     if (tmk_lut_create(&basis2, 1000, &lut2) != TMK_OK) EU_FAIL("tmk_lut_create");
+    for (int i = 0; i < 40; i++) /* a wobbly circle, unevenly spaced */
+        for (int d = 0; d < 3; d++) {
+            const double a = 6.2831853 * (i + 0.3 * sin(i)) / 40.0;
+            cpts_f[i * 3 + d] = (float)(cpts_d[i * 3 + d] = d == 0 ? cos(a) : d == 1 ? sin(a) : 0.1 * sin(3.0 * a));
+        }
+    for (int i = 0; i < NC; i++) cu_f[i] = (float)(cu_d[i] = eu_uniform(&s, -1.0, 41.0));
+    if (tmk_curve_create_f32(&cspec, cpts_f, 40, 3, &curve2) != TMK_OK) EU_FAIL("tmk_curve_create_f32");
     for (int i = 0; i < TMK_ISA_COUNT; i++)
         if (tmk_isa_available((tmk_isa)i)) avail[navail++] = (tmk_isa)i;
     const float *const kc[4] = {k2[0], k2[1], k2[2], k2[3]};
@@ -303,7 +342,9 @@ static int select_race(void)
         if (tmk_isa_select(isa) != TMK_OK) EU_FAIL("select %s", tmk_isa_name(isa));
         if (eval2(0, expect_f[0][isa], NULL) != TMK_OK ||
             eval2_batched(spare, expect_f[1][isa]) != TMK_OK ||
-            eval2(2, expect_f[2][isa], NULL) != TMK_OK || eval2(3, NULL, expect_d[isa]) != TMK_OK)
+            eval2(2, expect_f[2][isa], NULL) != TMK_OK || eval2(3, NULL, expect_d[isa]) != TMK_OK ||
+            eval_curve(4, expect_cf[isa], NULL) != TMK_OK || eval_curve(5, NULL, expect_cd[0][isa]) != TMK_OK ||
+            eval_curve(6, NULL, expect_cd[1][isa]) != TMK_OK)
             EU_FAIL("expected outputs on %s", tmk_isa_name(isa));
         size_t bad = 0;
         if (!eu_check_f32(&basis2, t2, kc, expect_f[0][isa], N2, &bad) ||
@@ -326,6 +367,7 @@ static int select_race(void)
     printf("select race: %d evaluators, %ld calls, %ld selects over %d ISAs\n", NEVAL, calls,
            atomic_load(&selects_done), navail);
     tmk_lut_destroy(lut2);
+    tmk_curve_destroy(curve2);
     return 0;
 }
 
