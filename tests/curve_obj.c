@@ -300,19 +300,20 @@ static void run_conf(const config *c, uint64_t seed, size_t nmain, int all_lengt
     cv[1] = create_f64(c, pts, &m[1]);
     const size_t nseg = cv[1] ? m[1].nseg : 1, nbig = 1029, nu = nmain > nbig ? nmain : nbig;
     double *u = xcalloc(nu, sizeof *u), *lens = xcalloc(nu, sizeof *lens);
-    make_params(&r, nseg, nu, u, lens);
+    make_params(&r, nseg, nmain, u, lens); /* every call sees every kind of parameter */
+    make_params(&r, nseg, nu - nmain, u + nmain, lens + nmain);
     for (int cp = 0; cp < 2; cp++) {
         if (!cv[cp]) continue;
         for (int ep = wide ? 1 : 0; ep < 2; ep++) {
             char key[192];
             snprintf(key, sizeof key, "%s create_%s", c->name, cp ? "f64" : "f32");
-            for (int nd = 0; nd <= 2; nd++)
-                for (int l = 0; l < L_COUNT; l++) {
-                    const size_t n = l == (nd + 1) % L_COUNT ? nbig : nmain;
-                    if (ep) eval_f64(cv[cp], &m[cp], u, n, nd, l, key);
-                    else eval_f32(cv[cp], &m[cp], u, n, nd, l, key);
-                    ncalls++;
-                }
+            for (int q = 0; q <= 3 * L_COUNT; q++) { /* every nderiv and layout, then once with many u */
+                const int nd = q < 3 * L_COUNT ? q / L_COUNT : 2, l = q < 3 * L_COUNT ? q % L_COUNT : L_INTERLEAVED;
+                const size_t n = q < 3 * L_COUNT ? nmain : nbig;
+                if (ep) eval_f64(cv[cp], &m[cp], u, n, nd, l, key);
+                else eval_f32(cv[cp], &m[cp], u, n, nd, l, key);
+                ncalls++;
+            }
             if (cp != ep) continue;
             for (size_t n = 0; n <= 67; n += all_lengths ? 1 : 5) {
                 if (ep) eval_f64(cv[cp], &m[cp], lens, n, (int)(n % 3), (int)(n % L_COUNT), key);
@@ -374,7 +375,7 @@ int main(int argc, char **argv)
     tt_rng rng;
     tt_rng_seed(&rng, seed);
     make_confs(&rng);
-    const size_t nmain = (size_t)(160 * scale) < 60 ? 60 : (size_t)(160 * scale);
+    const size_t nmain = (size_t)(100 * scale) < 60 ? 60 : (size_t)(100 * scale) > 1000 ? 1000 : (size_t)(100 * scale);
     for (int q = 0; q < nrun; q++) {
         cur_isa = tmk_isa_name(run[q]);
         cur_fused = tt_isa_fused(run[q]);

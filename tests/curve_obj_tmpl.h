@@ -3,18 +3,17 @@
 #define CO_CAT(a, b) CO_CAT2(a, b)
 #define FN(name) CO_CAT(name, SFX)
 
-/* The canary of unwritten elements: a NaN no arithmetic produces (quiet bit clear). */
-static E FN(canary)(void)
+/* The canary of unwritten elements: a NaN payload no arithmetic produces, as bytes (copied with
+ * memcpy: a float assignment may quiet a signalling NaN, as the sanitizer build does). */
+static void FN(canary)(unsigned char c[sizeof(E)])
 {
-    E c;
     if (sizeof(E) == 4) {
         const uint32_t b = 0x7fa5a5a5u;
-        memcpy(&c, &b, sizeof b);
+        memcpy(c, &b, sizeof b);
     } else {
         const uint64_t b = 0x7ff4a5a5a5a5a5a5ull;
-        memcpy(&c, &b, sizeof b);
+        memcpy(c, &b, sizeof b);
     }
-    return c;
 }
 
 /* Creates cf's curve from src (double points, packed) in element type E, the points at stride
@@ -76,8 +75,9 @@ static void FN(eval)(const tmk_curve *c, const cr_curve *m, const double *usrc, 
     const size_t margin = 16, total = margin + span;
     E *buf = (E *)guard_at_end(&g_out, total * sizeof(E));
     unsigned char *mark = xcalloc(total ? total : 1, 1);
-    const E can = FN(canary)();
-    for (size_t i = 0; i < total; i++) buf[i] = can;
+    unsigned char can[sizeof(E)];
+    FN(canary)(can);
+    for (size_t i = 0; i < total; i++) memcpy(&buf[i], can, sizeof can);
     E *out[3] = {buf + margin + off[0], buf + margin + off[1], buf + margin + off[2]};
     for (size_t o = 0; o < no; o++)
         for (size_t i = 0; i < n; i++)
@@ -93,7 +93,7 @@ static void FN(eval)(const tmk_curve *c, const cr_curve *m, const double *usrc, 
         return;
     }
     for (size_t i = 0; i < total; i++)
-        if (!mark[i] && memcmp(&buf[i], &can, sizeof can) != 0) {
+        if (!mark[i] && memcmp(&buf[i], can, sizeof can) != 0) {
             fail("%s eval_" STR(SFX) " n %zu nderiv %d layout %d: element %td from out[0] (not an output) was written",
                  key, n, nderiv, layout, (ptrdiff_t)i - (ptrdiff_t)(margin + off[0]));
             break;
