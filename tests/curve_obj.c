@@ -267,6 +267,8 @@ static size_t make_params(tt_rng *r, size_t nseg, size_t n, double *u, double *l
 /* Output layouts: separate arrays (out_stride dim, or padded), orders interleaved in one array
  * of structs (out[o] = out[0] + o dim), and interleaved in reverse order with padding. */
 enum { L_SEPARATE, L_SEPARATE_PADDED, L_INTERLEAVED, L_INTERLEAVED_REVERSED, L_COUNT };
+/* The expectations of parameters [0, ready) of one array, 3 orders x dim each. */
+typedef struct xcache { tc_expect *x; size_t ready; } xcache;
 static double worst_of[TMK_CURVE_BASIS + 1][3][2]; /* kind, order, eval precision: worst |err|/bound */
 
 #define E float
@@ -302,28 +304,32 @@ static void run_conf(const config *c, uint64_t seed, size_t nmain, int all_lengt
     double *u = xcalloc(nu, sizeof *u), *lens = xcalloc(nu, sizeof *lens);
     make_params(&r, nseg, nmain, u, lens); /* every call sees every kind of parameter */
     make_params(&r, nseg, nu - nmain, u + nmain, lens + nmain);
+    xcache xu = {xcalloc(nu * 3 * c->spec.dim, sizeof(tc_expect)), 0}, xl = {xcalloc(68 * 3 * c->spec.dim, sizeof(tc_expect)), 0};
     for (int cp = 0; cp < 2; cp++) {
         if (!cv[cp]) continue;
         for (int ep = wide ? 1 : 0; ep < 2; ep++) {
+            xu.ready = xl.ready = 0;
             char key[192];
             snprintf(key, sizeof key, "%s create_%s", c->name, cp ? "f64" : "f32");
             for (int q = 0; q <= 3 * L_COUNT; q++) { /* every nderiv and layout, then once with many u */
                 const int nd = q < 3 * L_COUNT ? q / L_COUNT : 2, l = q < 3 * L_COUNT ? q % L_COUNT : L_INTERLEAVED;
                 const size_t n = q < 3 * L_COUNT ? nmain : nbig;
-                if (ep) eval_f64(cv[cp], &m[cp], u, n, nd, l, key);
-                else eval_f32(cv[cp], &m[cp], u, n, nd, l, key);
+                if (ep) eval_f64(cv[cp], &m[cp], u, n, nd, l, key, &xu);
+                else eval_f32(cv[cp], &m[cp], u, n, nd, l, key, &xu);
                 ncalls++;
             }
             if (cp != ep) continue;
             for (size_t n = 0; n <= 67; n += all_lengths ? 1 : 5) {
-                if (ep) eval_f64(cv[cp], &m[cp], lens, n, (int)(n % 3), (int)(n % L_COUNT), key);
-                else eval_f32(cv[cp], &m[cp], lens, n, (int)(n % 3), (int)(n % L_COUNT), key);
+                if (ep) eval_f64(cv[cp], &m[cp], lens, n, (int)(n % 3), (int)(n % L_COUNT), key, &xl);
+                else eval_f32(cv[cp], &m[cp], lens, n, (int)(n % 3), (int)(n % L_COUNT), key, &xl);
                 ncalls++;
             }
         }
         tmk_curve_destroy(cv[cp]);
         cr_free(&m[cp]);
     }
+    free(xu.x);
+    free(xl.x);
     free(u);
     free(lens);
     free(pts);

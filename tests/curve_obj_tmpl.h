@@ -46,11 +46,32 @@ static tmk_curve *FN(create)(const config *cf, const double *src, cr_curve *mode
     return c;
 }
 
+/* What parameters usrc[ready .. n) must give, every order and coordinate, into xc (the same
+ * expectations serve every call on the same parameters: long double is software on AArch64). */
+static void FN(expect)(const cr_curve *m, const double *usrc, size_t n, xcache *xc)
+{
+    for (size_t i = xc->ready; i < n; i++) {
+        long double tau;
+        const size_t s = tc_spline_segment(m->nseg, (long double)(E)usrc[i], &tau);
+        for (int o = 0; o < 3; o++)
+            for (size_t d = 0; d < m->dim; d++) {
+                tc_expect *x = &xc->x[(i * 3 + (size_t)o) * m->dim + d];
+                if (m->kind == TMK_CURVE_BASIS) {
+                    const long double k[4] = {m->P[s][0][d], m->P[s][1][d], m->P[s][2][d], m->P[s][3][d]};
+                    *x = tc_curve_basis(PREC, o, &m->basis, k, tau);
+                } else {
+                    *x = tc_curve(PREC, o, m->a[s][d], tau);
+                }
+            }
+    }
+    if (n > xc->ready) xc->ready = n;
+}
+
 /* Evaluates c at the n parameters usrc (rounded to E) with nderiv and layout; checks the status,
  * every written element against the model, that nothing else in or around the outputs changed,
  * and records the bits for the fusedness group (and the worst |err|/bound in worst_of). */
 static void FN(eval)(const tmk_curve *c, const cr_curve *m, const double *usrc, size_t n, int nderiv, int layout,
-                       const char *key)
+                     const char *key, xcache *xc)
 {
     const size_t dim = m->dim, no = (size_t)nderiv + 1, gap = 3;
     size_t stride = dim, off[3] = {0, 0, 0};
@@ -107,32 +128,26 @@ static void FN(eval)(const tmk_curve *c, const cr_curve *m, const double *usrc, 
     const int values = prec == TC_F32 || tc_ld_resolves(TC_F64);
     uint64_t h = 0xcbf29ce484222325ull;
     int reported = 0;
-    for (size_t i = 0; i < n; i++) {
-        long double tau;
-        const size_t s = tc_spline_segment(m->nseg, (long double)u[i], &tau);
+    FN(expect)(m, usrc, n, xc);
+    for (size_t i = 0; i < n; i++)
         for (size_t o = 0; o < no; o++)
             for (size_t d = 0; d < dim; d++) {
                 const E got = out[o][i * stride + d];
                 h = hash_elem(h, &got, sizeof got, got != got);
-                tc_expect x;
-                if (m->kind == TMK_CURVE_BASIS) {
-                    const long double k[4] = {m->P[s][0][d], m->P[s][1][d], m->P[s][2][d], m->P[s][3][d]};
-                    x = tc_curve_basis(prec, (int)o, &m->basis, k, tau);
-                } else {
-                    x = tc_curve(prec, (int)o, m->a[s][d], tau);
-                }
-                if (!values && !x.nan) continue;
-                if (!tc_ok(got, &x)) {
+                const tc_expect *x = &xc->x[(i * 3 + o) * dim + d];
+                if (!values && !x->nan) continue;
+                if (!tc_ok(got, x)) {
+                    long double tau;
+                    const size_t s = tc_spline_segment(m->nseg, (long double)u[i], &tau);
                     if (reported++ < 3)
                         fail("%s eval_" STR(SFX) " n %zu nderiv %d layout %d: u[%zu] = %.9g (segment %zu, tau %.9Lg) "
                              "order %zu coord %zu: got %.17g, want %.17Lg +- %.3Lg",
-                             key, n, nderiv, layout, i, (double)u[i], s, tau, o, d, (double)got, x.exact, x.bound);
-                } else if (!x.nan && x.applies) {
-                    const double q = (double)tc_ratio(got, &x);
-                    if (q > worst_of[m->kind][o][prec]) worst_of[m->kind][o][prec] = q;
+                             key, n, nderiv, layout, i, (double)u[i], s, tau, o, d, (double)got, x->exact, x->bound);
+                } else if (!x->nan && x->applies) { /* a division only for a new worst */
+                    double *w = &worst_of[m->kind][o][prec];
+                    if (fabsl((long double)got - x->exact) > (long double)*w * x->bound) *w = (double)tc_ratio(got, x);
                 }
             }
-    }
     char k2[240];
     snprintf(k2, sizeof k2, "%s eval_" STR(SFX) " n%zu d%d l%d", key, n, nderiv, layout);
     group_record(k2, h);
