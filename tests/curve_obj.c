@@ -8,7 +8,8 @@
  *
  * Curves: Catmull-Rom (alpha 0, 0.5, 1, 0.3) open, through and closed; B-spline open, clamped
  * and closed; Bezier and Hermite open and closed; the basis kind (Bezier step 3, a random matrix
- * step 2, B-spline step 1) open and closed; each at dim 1, 2, 3, 4, 7, 16, with uneven keys, at
+ * step 2, B-spline step 1) open and closed; each at dim 1, 2, 3, 4, 7, 16 (some at 5 and 13 too:
+ * a last quad of one coordinate, a fourth quad), with uneven keys, at
  * the minimal point count of its row for some dims and a few thousand points for some kinds,
  * with coordinates near 1, 2^-60 and 2^60 (and 2^-400, 2^400 for double only: tmk.h's
  * conditions hold the coefficients, and |P_{i+1} - P_i|^2, normal and finite in the precision
@@ -207,6 +208,10 @@ static void make_confs(tt_rng *r)
                     if (dims[q] == 2 || dims[q] == 7) add_conf(r, fam, sp, b, dims[q], 0);
                 }
                 if (v == 0 || (kind == TMK_CURVE_CATMULL_ROM && v == 1)) add_conf(r, fam, sp, b, 3, 2000 + tt_below(r, 50));
+                if (v == 0) { /* a last quad of one or two coordinates, and a fourth quad */
+                    add_conf(r, fam, sp, b, 5, 3 + tt_below(r, 10));
+                    add_conf(r, fam, sp, b, 13, 3 + tt_below(r, 10));
+                }
             }
         }
 }
