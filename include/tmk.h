@@ -320,7 +320,10 @@ typedef struct tmk_curve_spec {
  * real arithmetic from the given points) and tau in [0, 1], the built-in kinds (coefficients
  * formed from point differences, in double) give
  *     f32: |err| <= 2^-19 sum_r |a_r| (value), 2^-19 sum_r r |a_r| (d/du),
- *          2^-19 sum_r r^2 |a_r| (d2/du2);   f64: the same with 2^-44,
+ *          2^-19 sum_r r^2 |a_r| (d2/du2);   f64: the same with 2^-44
+ * (d2/du2 keeps the first derivative's terms: a_2 and a_3 can cancel to 0 -- a chordal
+ * Catmull-Rom through collinear keys is a straight line -- while the differences and tangents
+ * they are computed from do not, so rounding leaves d2/du2 a residue of the size of a_1's),
  * and the basis kind tmk.h's segment form at tau in [0, 1]: 2^-19 sum_j |k_j| sum_r |M_rj| (f32),
  * 2^-47 (f64), with tmk_basis_derivative's bases for the derivatives, k_j the segment's points.
  * Conditions: |P_{i+1} - P_i|^2 and D_i stay normal and finite, as do the coefficients (and, for
@@ -337,7 +340,8 @@ typedef struct tmk_curve_spec {
  * enums -> TMK_ERR_INVALID; (basis kind) NULL spec->basis -> TMK_ERR_NULL; dim outside 1..16,
  * stride < dim, flags other than 0 or TMK_CURVE_ARC_LENGTH, (Catmull-Rom) alpha NaN or outside
  * [0, 1], THROUGH for Bezier/Hermite/basis -> TMK_ERR_INVALID; the point count, step == 0,
- * nseg >= 2^31, (N-1)*stride + dim overflowing -> TMK_ERR_SIZE; a non-finite point coordinate or
+ * nseg >= 2^31, (N-1)*stride + dim elements overflowing (their bytes above PTRDIFF_MAX) ->
+ * TMK_ERR_SIZE; a non-finite point coordinate or
  * basis entry -> TMK_ERR_DOMAIN; coincident points with alpha > 0 -> TMK_ERR_INVALID; then
  * TMK_ERR_NOMEM. *curve = NULL on failure (when curve is not NULL). create allocates one block
  * (two with TMK_CURVE_ARC_LENGTH), freed by destroy. */
@@ -357,7 +361,8 @@ TMK_API size_t tmk_curve_dim(const tmk_curve *curve);           /* 0 for NULL */
  * evaluates a curve made by either create (it keeps its coefficients in float and double).
  * Checks, in this order: n == 0 -> TMK_OK whatever else; NULL curve, u or out -> TMK_ERR_NULL;
  * nderiv outside 0..2 or out_stride < dim -> TMK_ERR_INVALID; NULL out[o] for o <= nderiv ->
- * TMK_ERR_NULL; (n-1)*out_stride + dim overflowing -> TMK_ERR_SIZE; an output element overlapping
+ * TMK_ERR_NULL; (n-1)*out_stride + dim elements, or n of u, overflowing (their bytes above
+ * PTRDIFF_MAX) -> TMK_ERR_SIZE; an output element overlapping
  * u or another output element -> TMK_ERR_OVERLAP (no in-place for curves); TMK_ERR_UNSUPPORTED as
  * the other dispatched calls. A refused call writes nothing. Evaluation never allocates, locks or
  * prints. */

@@ -5,8 +5,8 @@
  * runs on whole vectors; more coordinates: a point at a time, each four coordinates one quad
  * (qf/qd of the ISA header), so a point costs four loads a quad and no transposes. Horner in one
  * fixed order for every path (h1 = a3 t + a2, h2 = h1 t + a1, value = h2 t + a0; d/du =
- * (a3 t + h1) t + h2; d2/du2 = 2 ((a3 t + h1) t ... see curve_orders), so a coordinate's result
- * does not depend on dim, lane or ISA within a fusedness group. */
+ * g t + h2 with g = a3 t + h1; d2/du2 = 2 (a3 t + g)), so a coordinate's result does not depend
+ * on the path (lanes or quads), the lane, or the ISA within a fusedness group. */
 
 #define T_QPFX_f32 qf
 #define T_QPFX_f64 qd
