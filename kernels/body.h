@@ -24,6 +24,30 @@
 #if defined(VD_LANES) && !defined(VD_BATCH_UNROLL)
 #define VD_BATCH_UNROLL VF_BATCH_UNROLL
 #endif
+/* Optional, per ISA header (the defaults below leave the code as written):
+ * VF_FRESH: which multiply-add input body_tmpl.h loads fresh rather than copies (TMK_FRESH_NONE,
+ *   TMK_FRESH_FACTOR or TMK_FRESH_ADDEND; see "Register copies" there); the header then has
+ *   vf_fresh (a full-vector load the compiler keeps a register of its own, never a memory
+ *   operand of the instruction that consumes it).
+ * VF_PREP_AHEAD: the direct loop computes the shared part of all four vectors (the weights)
+ *   before it applies any, rather than one vector after another: the same operations, ordered so
+ *   that a core with a small reorder window finds them ready (NEON; with 16 registers it spills).
+ * And likewise VD_FRESH, VD_PREP_AHEAD (default: the VF_ value). */
+#define TMK_FRESH_NONE 0
+#define TMK_FRESH_FACTOR 1
+#define TMK_FRESH_ADDEND 2
+#ifndef VF_FRESH
+#define VF_FRESH TMK_FRESH_NONE
+#endif
+#if defined(VD_LANES) && !defined(VD_FRESH)
+#define VD_FRESH VF_FRESH
+#endif
+#ifndef VF_PREP_AHEAD
+#define VF_PREP_AHEAD 0
+#endif
+#if defined(VD_LANES) && !defined(VD_PREP_AHEAD)
+#define VD_PREP_AHEAD VF_PREP_AHEAD
+#endif
 #ifndef VF_HAS_TRUNC_SHARED
 #define vf_trunc_offsets_shared vf_trunc_offsets
 #endif

@@ -33,7 +33,7 @@ static inline void K_FN(direct_part)(const T_FN(mat) *M, const T_S *t, const T_S
 
 static TMK_DIRECT_SIG(K_FN(direct), T_S)
 {
-    const T_FN(mat) M = T_FN(load_mat)(mf);
+    T_MAT(M, mf);
     size_t i = 0;
 #if T_STREAM
     /* Far past the last-level cache the output is only written back to memory: non-temporal
@@ -56,11 +56,22 @@ static TMK_DIRECT_SIG(K_FN(direct), T_S)
 #endif
     TMK_STATIC_ASSERT(TMK_UNROLL_DIRECT == 4, "the direct loop is written out for 4 vectors");
     for (; i + TMK_UNROLL_DIRECT * T_L <= n; i += TMK_UNROLL_DIRECT * T_L) {
+#if T_PREP_AHEAD /* body.h: the four vectors' shared parts first, then the four results */
+        T_FN(st) st[4];
+        T_V r[4];
+        for (int u = 0; u < 4; u++) K_PREP(&M, T_O(loadu)(t + i + u * T_L), &st[u]);
+        for (int u = 0; u < 4; u++) {
+            const size_t j = i + u * T_L;
+            r[u] = K_APPLY(&M, &st[u], K_LOADK(k0 + j), K_LOADK(k1 + j), K_LOADK(k2 + j), K_LOADK(k3 + j));
+        }
+        for (int u = 0; u < 4; u++) T_O(storeu)(out + i + u * T_L, r[u]);
+#else
         T_V r0 = K_AT(i), r1 = K_AT(i + T_L), r2 = K_AT(i + 2 * T_L), r3 = K_AT(i + 3 * T_L);
         T_O(storeu)(out + i, r0);
         T_O(storeu)(out + i + T_L, r1);
         T_O(storeu)(out + i + 2 * T_L, r2);
         T_O(storeu)(out + i + 3 * T_L, r3);
+#endif
     }
     for (; i + T_L <= n; i += T_L) T_O(storeu)(out + i, K_AT(i));
     if (i < n) K_FN(direct_part)(&M, t + i, k0 + i, k1 + i, k2 + i, k3 + i, out + i, n - i);
@@ -116,7 +127,7 @@ static inline void K_FN(batched_part)(const T_FN(mat) *M, const T_S *t, const T_
 static TMK_BATCHED_SIG(K_FN(batched), T_S, T_KNOTS)
 {
     enum { U = T_BATCH_UNROLL };
-    const T_FN(mat) M = T_FN(load_mat)(mf);
+    T_MAT(M, mf);
     size_t i = 0;
 #if T_STREAM
     /* As in direct: far past the last-level cache, non-temporal stores skip the read-for-ownership
@@ -141,7 +152,7 @@ static TMK_BATCHED_SIG(K_FN(batched), T_S, T_KNOTS)
 
 static TMK_SPLINE_SIG(K_FN(spline), T_S)
 {
-    const T_FN(mat) M = T_FN(load_mat)(mf);
+    T_MAT(M, mf);
     const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
     for (size_t i = 0; i < n; i += T_L) {
         const size_t rem = n - i < T_L ? n - i : T_L;
@@ -157,7 +168,7 @@ static TMK_SPLINE_SIG(K_FN(spline), T_S)
 
 static TMK_SPLINE_BATCHED_SIG(K_FN(spline_batched), T_S)
 {
-    const T_FN(mat) M = T_FN(load_mat)(mf);
+    T_MAT(M, mf);
     const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
     for (size_t i = 0; i < n; i += T_L) {
         const size_t rem = n - i < T_L ? n - i : T_L;

@@ -22,22 +22,103 @@
 #define T_CAT3(a, b, c) T_CAT3_(a, b, c)
 #define T_FN(name) T_CAT3(name, T_SFX, TMK_SUFFIX)
 
-/* The basis broadcast once per call. */
-typedef struct T_FN(mat) { T_V m[16]; } T_FN(mat);
+/* Register copies. A multiply-add instruction overwrites one of its inputs: AArch64's FMLA its
+ * addend, an x86 FMA (132/213/231) a factor or the addend. In Horner's steps on basis entries
+ * (M0j t + M1j, then w t + M2j, ...) those entries stay live for the next vector, so the compiler
+ * copies a register first. Where the copies issue on the pipes the arithmetic needs (NEON's
+ * vector pipes; ports 0 and 5 of Intel's 512-bit FMAs), the ISA header asks (VF_FRESH / VD_FRESH)
+ * for that input as a fresh load from a copy of the broadcast basis in memory instead: a register
+ * of its own, from the load pipes. TMK_FRESH_ADDEND: every step's addend (NEON).
+ * TMK_FRESH_FACTOR: the first step's constant factor (AVX-512; the later steps overwrite the
+ * weight, which dies). The pointer is laundered once a vector (T_LAUNDER), so that the compiler
+ * can neither share one load between vectors nor turn it back into a copy. AVX2 and SSE2 keep
+ * their copies: on Intel they issue on port 5 beside the two multiply-add ports, on AMD they are
+ * renamed away, and the loads would cost there (LLVM's Zen models send every vector load through
+ * the FP45 pipes). Only the registers change: the same operations in the same order, the same bits. */
+#define T_FRESH TMK_XCAT(T_UV, _FRESH)
+#define T_PREP_AHEAD TMK_XCAT(T_UV, _PREP_AHEAD)
+#if defined(__GNUC__)
+#define T_LAUNDER(p) __asm__ __volatile__("" : "+r"(p))
+#else
+#define T_LAUNDER(p) ((void)0)
+#endif
 
-static inline T_FN(mat) T_FN(load_mat)(const T_S *TMK_RESTRICT mf)
+/* The basis broadcast once per call; src is where fresh loads read it (see above). */
+typedef struct T_FN(mat) {
+    T_V m[16];
+#if T_FRESH != TMK_FRESH_NONE
+    const T_S *src;
+#endif
+} T_FN(mat);
+
+/* Declares M, the basis of the call, and the memory its fresh loads read when they need one. */
+#if T_FRESH != TMK_FRESH_NONE
+#define T_MAT(M, mf) T_S M##_mem_[16 * T_L]; const T_FN(mat) M = T_FN(load_mat)(mf, M##_mem_)
+#else
+#define T_MAT(M, mf) const T_FN(mat) M = T_FN(load_mat)(mf, NULL)
+#endif
+
+static inline T_FN(mat) T_FN(load_mat)(const T_S *TMK_RESTRICT mf, T_S *mem)
 {
     T_FN(mat) r;
     for (int i = 0; i < 16; i++) r.m[i] = T_O(set1)(mf[i]);
+#if T_FRESH != TMK_FRESH_NONE
+    /* The addends are rows 1-3; first-step factors rows 0-2. */
+    for (int i = T_FRESH == TMK_FRESH_ADDEND ? 4 : 0; i < (T_FRESH == TMK_FRESH_ADDEND ? 16 : 12); i++)
+        T_O(storeu)(mem + i * T_L, r.m[i]);
+    r.src = mem + 16 * T_L; /* past the end: negative offsets, which AArch64 encodes as LDUR (one
+                               micro-op in LLVM 19's Neoverse N1 model, where an LDR of a q
+                               register at a positive offset is two) */
+#else
+    (void)mem;
+#endif
     return r;
+}
+
+/* The pointer one vector's fresh loads go through. */
+static inline const T_S *T_FN(fresh_src)(const T_FN(mat) *M)
+{
+#if T_FRESH != TMK_FRESH_NONE
+    const T_S *p = M->src;
+    T_LAUNDER(p);
+    return p;
+#else
+    (void)M;
+    return NULL;
+#endif
+}
+
+/* Horner's first step on basis entries a and c (M_a t + M_c), and a later one (w t + M_c), each
+ * with the input the ISA's instruction overwrites loaded fresh through F. */
+static inline T_V T_FN(step1)(const T_FN(mat) *M, const T_S *F, int a, T_V t, int c)
+{
+    (void)F;
+#if T_FRESH == TMK_FRESH_ADDEND
+    return T_O(fma)(M->m[a], t, T_O(fresh)(F + (c - 16) * T_L));
+#elif T_FRESH == TMK_FRESH_FACTOR
+    return T_O(fma)(T_O(fresh)(F + (a - 16) * T_L), t, M->m[c]);
+#else
+    return T_O(fma)(M->m[a], t, M->m[c]);
+#endif
+}
+static inline T_V T_FN(step)(const T_FN(mat) *M, const T_S *F, T_V w, T_V t, int c)
+{
+    (void)M;
+    (void)F;
+#if T_FRESH == TMK_FRESH_ADDEND
+    return T_O(fma)(w, t, T_O(fresh)(F + (c - 16) * T_L));
+#else
+    return T_O(fma)(w, t, M->m[c]);
+#endif
 }
 
 /* Weights w_j = ((M0j t + M1j) t + M2j) t + M3j by Horner: 12 multiply-adds, and Horner's error is
  * bounded by the sum of |terms| the contract is stated in. */
 static inline void T_FN(weights)(const T_FN(mat) *M, T_V t, T_V w[4])
 {
+    const T_S *F = T_FN(fresh_src)(M);
     for (int j = 0; j < 4; j++)
-        w[j] = T_O(fma)(T_O(fma)(T_O(fma)(M->m[j], t, M->m[4 + j]), t, M->m[8 + j]), t, M->m[12 + j]);
+        w[j] = T_FN(step)(M, F, T_FN(step)(M, F, T_FN(step1)(M, F, j, t, 4 + j), t, 8 + j), t, 12 + j);
 }
 
 /* w . k in one fixed order, shared by every strategy so batched equals direct bit for bit. */
@@ -92,14 +173,15 @@ static inline T_V T_FN(apply_weights)(const T_FN(mat) *M, const T_FN(st) *st, T_
  * the general kernel bit for bit, since fma(0, t, x) = x. */
 static inline void T_FN(prep_quadratic)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    for (int j = 0; j < 4; j++)
-        st->w[j] = T_O(fma)(T_O(fma)(M->m[4 + j], t, M->m[8 + j]), t, M->m[12 + j]);
+    const T_S *F = T_FN(fresh_src)(M);
+    for (int j = 0; j < 4; j++) st->w[j] = T_FN(step)(M, F, T_FN(step1)(M, F, 4 + j, t, 8 + j), t, 12 + j);
 }
 
 /* Zero first two rows (second derivatives): one multiply-add a weight. */
 static inline void T_FN(prep_linear)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    for (int j = 0; j < 4; j++) st->w[j] = T_O(fma)(M->m[8 + j], t, M->m[12 + j]);
+    const T_S *F = T_FN(fresh_src)(M);
+    for (int j = 0; j < 4; j++) st->w[j] = T_FN(step1)(M, F, 8 + j, t, 12 + j);
 }
 
 /* Coefficient kinds share only t, and build the power-basis coefficients from the knots with
@@ -129,28 +211,34 @@ static inline T_V T_FN(apply_hermite)(const T_FN(mat) *M, const T_FN(st) *st, T_
     return T_FN(hermite_form)(st->w[0], k0, k1, k2, k3);
 }
 
-/* Cardinal(c): Hermite between k1 and k2 with tangents c (k2 - k0) and c (k3 - k1); c is the
- * basis entry M_22 (recognised only for |c| <= 1, where no entry nearly cancels). */
+/* Cardinal(c): the Hermite cubic between k1 and k2 with tangents m0 = c (k2 - k0) and
+ * m1 = c (k3 - k1), written with D = B - m0 and F = B - m1 (B = k2 - k1, F fused):
+ * -a3 = D + F, a2 = D + (D + F), a1 = m0, a0 = k1, then Horner: 11 operations where
+ * hermite_form's takes 12, and each overwrites a value at its last use, so no ISA needs a
+ * register copy. c is the basis entry M_22 (recognised only for |c| <= 1, where no entry nearly
+ * cancels). */
 static inline T_V T_FN(apply_cardinal)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
                                        T_V k2, T_V k3)
 {
-    const T_V c = M->m[10];
-    return T_FN(hermite_form)(st->w[0], k1, k2, T_O(mul)(c, T_O(sub)(k2, k0)),
-                              T_O(mul)(c, T_O(sub)(k3, k1)));
+    const T_V c = M->m[10], t = st->w[0];
+    const T_V m0 = T_O(mul)(c, T_O(sub)(k2, k0)), B = T_O(sub)(k2, k1);
+    const T_V D = T_O(sub)(B, m0), F = T_O(fnma)(c, T_O(sub)(k3, k1), B);
+    const T_V na3 = T_O(add)(D, F);
+    const T_V g = T_O(fnma)(na3, t, T_O(add)(D, na3)); /* a3 t + a2 */
+    return T_O(fma)(T_O(fma)(g, t, m0), t, k1);
 }
 
-/* d/dt of cardinal(c): 3 a3 t^2 + 2 a2 t + a1 with the cardinal's a3, a2, a1; c is M_32. */
+/* d/dt of cardinal(c): 3 a3 t^2 + 2 a2 t + a1 with the cardinal's a3, a2, a1 in its D, F form
+ * (12 operations; 2 a2 = a2 + a2 is exact); c is M_32. */
 static inline T_V T_FN(apply_dcardinal)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
                                         T_V k2, T_V k3)
 {
-    const T_V c = M->m[14], two = T_O(set1)(2), three = T_O(set1)(3);
-    const T_V t = st->w[0];
-    T_V m0 = T_O(mul)(c, T_O(sub)(k2, k0)), m1 = T_O(mul)(c, T_O(sub)(k3, k1));
-    T_V B = T_O(sub)(k2, k1), s = T_O(add)(m0, m1);
-    T_V a3 = T_O(fnma)(two, B, s);
-    T_V na2 = T_O(fnma)(three, B, T_O(add)(m0, s));
-    T_V ng = T_O(fnma)(a3, T_O(mul)(three, t), T_O(add)(na2, na2)); /* -(3 a3 t + 2 a2) */
-    return T_O(fnma)(ng, t, m0);
+    const T_V c = M->m[14], three = T_O(set1)(3), t = st->w[0];
+    const T_V m0 = T_O(mul)(c, T_O(sub)(k2, k0)), B = T_O(sub)(k2, k1);
+    const T_V D = T_O(sub)(B, m0), F = T_O(fnma)(c, T_O(sub)(k3, k1), B);
+    const T_V na3 = T_O(add)(D, F), a2 = T_O(add)(D, na3);
+    const T_V q = T_O(fnma)(na3, T_O(mul)(three, t), T_O(add)(a2, a2)); /* 3 a3 t + 2 a2 */
+    return T_O(fma)(q, t, m0);
 }
 
 /* Bezier: a3 = (k3 - k0) + 3 (k1 - k2), a2 = 3 (k0 + k2 - 2 k1), a1 = 3 (k1 - k0), a0 = k0. */
@@ -165,16 +253,17 @@ static inline T_V T_FN(apply_bezier)(const T_FN(mat) *M, const T_FN(st) *st, T_V
     return T_O(fma)(T_O(fma)(T_O(fma)(a3, t, a2), t, a1), t, k0);
 }
 
-/* Uniform B-spline, six times its coefficients: (k3 - k0) + 3 (k1 - k2), 3 (k0 + k2 - 2 k1),
- * 3 (k2 - k0), k0 + k2 + 4 k1; one multiply by 1/6 at the end. */
+/* Uniform B-spline, six times its coefficients: (k3 - k0) + 3 (k1 - k2), 3 e - 6 k1, 3 (k2 - k0),
+ * e + 4 k1 with e = k0 + k2; one multiply by 1/6 at the end. 3 e is its own product, so that
+ * only the last use of e is overwritten by a multiply-add (no register copy). */
 static inline T_V T_FN(apply_bspline)(const T_FN(mat) *M, const T_FN(st) *st, T_V k0, T_V k1,
                                       T_V k2, T_V k3)
 {
     (void)M;
-    const T_V two = T_O(set1)(2), three = T_O(set1)(3), four = T_O(set1)(4), t = st->w[0];
+    const T_V three = T_O(set1)(3), four = T_O(set1)(4), six = T_O(set1)(6), t = st->w[0];
     T_V e = T_O(add)(k0, k2);
     T_V a3 = T_O(fma)(three, T_O(sub)(k1, k2), T_O(sub)(k3, k0));
-    T_V a2 = T_O(mul)(three, T_O(fnma)(two, k1, e));
+    T_V a2 = T_O(fnma)(six, k1, T_O(mul)(three, e));
     T_V a1 = T_O(mul)(three, T_O(sub)(k2, k0));
     T_V a0 = T_O(fma)(four, k1, e);
     T_V p6 = T_O(fma)(T_O(fma)(T_O(fma)(a3, t, a2), t, a1), t, a0);
@@ -282,7 +371,7 @@ static inline T_V T_FN(horner)(const T_V c[4], T_V t)
 
 static TMK_SAMPLE_SIG(T_FN(sample), T_S)
 {
-    const T_FN(mat) M = T_FN(load_mat)(mf);
+    T_MAT(M, mf);
     const T_V inv = T_O(set1)((T_S)1 / (T_S)per_segment), iota = T_O(iota)();
     T_V c[4];
     for (size_t s = 0; s < nseg; s++) {
@@ -315,6 +404,10 @@ static const T_CAT3(kernels, T_SFX, part) T_FN(part) = {
 #undef T_BATCHED_
 #undef T_SPLINE_
 #undef T_SPLINE_BATCHED_
+#undef T_MAT
+#undef T_LAUNDER
+#undef T_FRESH
+#undef T_PREP_AHEAD
 #undef T_FN
 #undef T_CAT3
 #undef T_CAT3_

@@ -39,6 +39,22 @@ static inline __mmask16 vf_mask_(size_t n) { return (__mmask16)((1u << n) - 1u);
 static inline vf vf_load_partial(const float *p, size_t n) { return _mm512_maskz_loadu_ps(vf_mask_(n), p); }
 static inline void vf_store_partial(float *p, vf v, size_t n) { _mm512_mask_storeu_ps(p, vf_mask_(n), v); }
 static inline vf vf_set1(float x) { return _mm512_set1_ps(x); }
+/* Horner's first step takes its basis factor as a fresh load (body_tmpl.h, "Register copies"):
+ * on Intel the copy it replaces issues on ports 0 and 5, the 512-bit FMA ports, and the load does
+ * not; the loop also computes all four vectors' weights first (32 registers hold them). The asm
+ * keeps the load an instruction of its own: GCC would fold it into the FMA and copy t instead. */
+#define VF_FRESH TMK_FRESH_FACTOR
+#define VF_PREP_AHEAD 1
+static inline vf vf_fresh(const float *p)
+{
+#if defined(__GNUC__)
+    vf v;
+    __asm__("vmovups {%1, %0|%0, %1}" : "=v"(v) : "m"(*(const vf *)(const void *)p));
+    return v;
+#else
+    return _mm512_loadu_ps(p);
+#endif
+}
 static inline vf vf_add(vf a, vf b) { return _mm512_add_ps(a, b); }
 static inline vf vf_sub(vf a, vf b) { return _mm512_sub_ps(a, b); }
 static inline vf vf_mul(vf a, vf b) { return _mm512_mul_ps(a, b); }
@@ -105,6 +121,16 @@ static inline __mmask8 vd_mask_(size_t n) { return (__mmask8)((1u << n) - 1u); }
 static inline vd vd_load_partial(const double *p, size_t n) { return _mm512_maskz_loadu_pd(vd_mask_(n), p); }
 static inline void vd_store_partial(double *p, vd v, size_t n) { _mm512_mask_storeu_pd(p, vd_mask_(n), v); }
 static inline vd vd_set1(double x) { return _mm512_set1_pd(x); }
+static inline vd vd_fresh(const double *p)
+{
+#if defined(__GNUC__)
+    vd v;
+    __asm__("vmovupd {%1, %0|%0, %1}" : "=v"(v) : "m"(*(const vd *)(const void *)p));
+    return v;
+#else
+    return _mm512_loadu_pd(p);
+#endif
+}
 static inline vd vd_add(vd a, vd b) { return _mm512_add_pd(a, b); }
 static inline vd vd_sub(vd a, vd b) { return _mm512_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm512_mul_pd(a, b); }

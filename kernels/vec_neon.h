@@ -25,10 +25,19 @@ typedef float32x4_t vf;
  * and stop allocating them ("write streaming mode"), and STNP is only a hint with no intrinsic. */
 #define VF_HAS_STREAM 0
 #define VF_ISA TMK_ISA_NEON
+/* FMLA/FMLS accumulate into their addend: Horner's addends (basis entries) come as fresh loads
+ * (body_tmpl.h, "Register copies"), which issue on the load pipes, where the copies took the
+ * vector pipes the arithmetic needs (12 of them a vector in the general kind). And the direct
+ * loop computes the four vectors' weights before their dots: with the copies gone 32 registers
+ * hold them, and the core's reorder buffer, the limit once the pipes are balanced (LLVM's
+ * Neoverse N1 model: 3.63 -> 2.38 cycles a sample, 2.51 without it), finds them ready. */
+#define VF_FRESH TMK_FRESH_ADDEND
+#define VF_PREP_AHEAD 1
 
 static inline vf vf_loadu(const float *p) { return vld1q_f32(p); }
 static inline vf vf_load1(const float *p) { return vf_loadu(p); }
 static inline void vf_storeu(float *p, vf v) { vst1q_f32(p, v); }
+static inline vf vf_fresh(const float *p) { return vld1q_f32(p); }
 /* NEON has no masked moves: 64-bit and single-lane moves touch only the n floats that exist, and
  * lanes past n read as zero. n <= VF_LANES (the batched and table tails pass VF_LANES too). */
 static inline vf vf_load_partial(const float *p, size_t n)
@@ -127,6 +136,7 @@ typedef float64x2_t vd;
 static inline vd vd_loadu(const double *p) { return vld1q_f64(p); }
 static inline vd vd_load1(const double *p) { return vd_loadu(p); }
 static inline void vd_storeu(double *p, vd v) { vst1q_f64(p, v); }
+static inline vd vd_fresh(const double *p) { return vld1q_f64(p); }
 /* n <= VD_LANES; the lane past n reads as zero and is never written. */
 static inline vd vd_load_partial(const double *p, size_t n)
 {
