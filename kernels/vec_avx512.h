@@ -75,21 +75,39 @@ static inline void vf_transpose4_(__m512 *a, __m512 *b, __m512 *c, __m512 *d)
 /* One 32-byte load brings a sample's whole row (weights, differences); two rows share a register
  * (samples s and s+4 in group g = 0..1 cover 8g..8g+7). After a 4x4 transpose inside each 128-bit
  * lane, lane 0/2 hold weights and 1/3 differences, and one lane shuffle puts them in sample order. */
-static inline __m512 vf_row_pair_(const float *rows, int32_t lo, int32_t hi)
+static inline __m512 vf_row_pair_(const char *base, uint32_t lo, uint32_t hi)
 {
-    __m256 a = _mm256_load_ps(rows + (size_t)lo * 8), b = _mm256_load_ps(rows + (size_t)hi * 8);
+    __m256 a = _mm256_load_ps((const float *)(base + lo)), b = _mm256_load_ps((const float *)(base + hi));
     return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(a)),
                                                _mm256_castps_pd(b), 1));
 }
+/* The table kernels' row offsets: the index of each lane, shifted to bytes in the vector unit,
+ * moved to general registers two lanes at a time (one 64-bit move, then a shift): fewer
+ * vector-to-integer moves (port 5 on Intel) than one a lane, and no store and reload. */
+static inline void vec_offsets4_(__m128i o, uint32_t off[4])
+{
+    const uint64_t lo = (uint64_t)_mm_cvtsi128_si64(o), hi = (uint64_t)_mm_extract_epi64(o, 1);
+    off[0] = (uint32_t)lo;
+    off[1] = (uint32_t)(lo >> 32);
+    off[2] = (uint32_t)hi;
+    off[3] = (uint32_t)(hi >> 32);
+}
+static inline void vec_offsets8_(__m256i o, uint32_t off[8])
+{
+    vec_offsets4_(_mm256_castsi256_si128(o), off);
+    vec_offsets4_(_mm256_extracti128_si256(o, 1), off + 4);
+}
 static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 {
-    const __m512i iv = _mm512_cvttps_epi32(xf);
-    int32_t idx[16];
-    _mm512_storeu_si512((void *)idx, iv);
+    const __m512i iv = _mm512_cvttps_epi32(xf), ov = _mm512_slli_epi32(iv, 5); /* 32-byte rows */
+    uint32_t off[16];
+    vec_offsets8_(_mm512_castsi512_si256(ov), off);
+    vec_offsets8_(_mm512_extracti64x4_epi64(ov, 1), off + 8);
+    const char *base = (const char *)rows;
     __m512 z[8];
     for (int k = 0; k < 4; k++) {
-        z[k] = vf_row_pair_(rows, idx[k], idx[k + 4]);
-        z[k + 4] = vf_row_pair_(rows, idx[k + 8], idx[k + 12]);
+        z[k] = vf_row_pair_(base, off[k], off[k + 4]);
+        z[k + 4] = vf_row_pair_(base, off[k + 8], off[k + 12]);
     }
     vf_transpose4_(&z[0], &z[1], &z[2], &z[3]);
     vf_transpose4_(&z[4], &z[5], &z[6], &z[7]);
@@ -145,6 +163,8 @@ static inline __m512d vd_half_pair_(const double *rows, int32_t lo, int32_t hi, 
     return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rows + (size_t)lo * 8 + 4 * h)),
                               _mm256_load_pd(rows + (size_t)hi * 8 + 4 * h), 1);
 }
+/* (The f32 kernel's byte offsets would trade skylake-avx512's 6.51 -> 5.83 cycles a sample in
+ * LLVM's models for znver4's 3.77 -> 4.14, where the shuffle pipe binds: kept as it was.) */
 static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
 {
     const __m256i iv = _mm512_cvttpd_epi32(xf);

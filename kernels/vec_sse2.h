@@ -40,14 +40,17 @@ static inline vf vf_fnma(vf a, vf b, vf c) { return _mm_sub_ps(c, _mm_mul_ps(a, 
 /* maxps/minps return the second operand when either is NaN: exactly a > b ? a : b. */
 static inline vf vf_max_sel(vf a, vf b) { return _mm_max_ps(a, b); }
 static inline vf vf_min_sel(vf a, vf b) { return _mm_min_ps(a, b); }
+/* The table kernels' row offsets: the index of each lane, shifted to bytes in the vector unit,
+ * moved to general registers two lanes at a time (one 64-bit move, then a shift). */
+static inline uint64_t vec_offset_pair_(__m128i o) { return (uint64_t)_mm_cvtsi128_si64(o); }
 /* Four rows, each two 16-byte halves (weights, differences), transposed into lanes. */
 static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 {
-    const __m128i iv = _mm_cvttps_epi32(xf);
-    int32_t idx[4];
-    _mm_storeu_si128((__m128i *)idx, iv);
-    const float *p0 = rows + (size_t)idx[0] * 8, *p1 = rows + (size_t)idx[1] * 8;
-    const float *p2 = rows + (size_t)idx[2] * 8, *p3 = rows + (size_t)idx[3] * 8;
+    const __m128i iv = _mm_cvttps_epi32(xf), ov = _mm_slli_epi32(iv, 5); /* 32-byte rows */
+    const uint64_t lo = vec_offset_pair_(ov), hi = vec_offset_pair_(_mm_unpackhi_epi64(ov, ov));
+    const char *base = (const char *)rows;
+    const float *p0 = (const float *)(base + (uint32_t)lo), *p1 = (const float *)(base + (lo >> 32));
+    const float *p2 = (const float *)(base + (uint32_t)hi), *p3 = (const float *)(base + (hi >> 32));
     for (int h = 0; h < 2; h++) {
         __m128 a = _mm_load_ps(p0 + 4 * h), b = _mm_load_ps(p1 + 4 * h);
         __m128 c = _mm_load_ps(p2 + 4 * h), d = _mm_load_ps(p3 + 4 * h);
@@ -96,8 +99,9 @@ static inline vd vd_min_sel(vd a, vd b) { return _mm_min_pd(a, b); }
 static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
 {
     const __m128i iv = _mm_cvttpd_epi32(xf);
-    const double *p0 = rows + (size_t)_mm_cvtsi128_si32(iv) * 8;
-    const double *p1 = rows + (size_t)_mm_cvtsi128_si32(_mm_shuffle_epi32(iv, 1)) * 8;
+    const uint64_t o = vec_offset_pair_(_mm_slli_epi32(iv, 6)); /* 64-byte rows */
+    const double *p0 = (const double *)((const char *)rows + (uint32_t)o);
+    const double *p1 = (const double *)((const char *)rows + (o >> 32));
     for (int h = 0; h < 4; h++) {
         __m128d a = _mm_load_pd(p0 + 2 * h), b = _mm_load_pd(p1 + 2 * h);
         r[2 * h] = _mm_unpacklo_pd(a, b);
