@@ -96,6 +96,8 @@ static inline void T_FN(curve_loop)(const T_S *TMK_RESTRICT coeffs, size_t dim, 
 {
     size_t i = 0;
     if (dim == 1) {
+        if (stride == 1) /* whole vectors of contiguous output: a loop of one path */
+            for (; i + T_L <= n; i += T_L) T_FN(curve1_vec)(coeffs, useg, ulast, u, i, T_L, nd, out, 1);
         for (; i < n; i += T_L)
             T_FN(curve1_vec)(coeffs, useg, ulast, u, i, n - i < T_L ? n - i : T_L, nd, out, stride);
         return;
@@ -107,14 +109,41 @@ static inline void T_FN(curve_loop)(const T_S *TMK_RESTRICT coeffs, size_t dim, 
         T_FN(curveq_vec)(coeffs, dim, nq, useg, ulast, u, i, n - i < T_L ? n - i : T_L, 0, nd, out, stride);
 }
 
+/* One function a dim class (1: lanes are samples; q1: one quad a point, dim 2-4; qn: more) and
+ * order count, each a symbol of its own, so that scripts/tmk_loops.py can find each loop for the
+ * model report (noclone keeps the name). */
+#if defined(__GNUC__) && !defined(__clang__)
+#define T_CURVE_OWN __attribute__((noinline, noclone))
+#elif defined(__GNUC__)
+#define T_CURVE_OWN __attribute__((noinline))
+#else
+#define T_CURVE_OWN
+#endif
+#define T_CURVE_FN(CLASS, NQ, ND)                                                               \
+    static T_CURVE_OWN void T_FN(curve##CLASS##_d##ND)(const T_S *TMK_RESTRICT coeffs, size_t dim, \
+                                                       size_t nq, T_S nseg_down, T_S last_down, \
+                                                       const T_S *u, size_t n, T_S *const *out, \
+                                                       size_t stride)                           \
+    {                                                                                           \
+        (void)nq;                                                                               \
+        T_FN(curve_loop)(coeffs, dim, NQ, T_O(set1)(nseg_down), T_O(set1)(last_down), u, n, ND, \
+                         out, stride);                                                          \
+    }
+#define T_CURVE_FNS(ND) T_CURVE_FN(1, 0, ND) T_CURVE_FN(q1, 1, ND) T_CURVE_FN(qn, nq, ND)
+T_CURVE_FNS(0)
+T_CURVE_FNS(1)
+T_CURVE_FNS(2)
+#undef T_CURVE_FNS
+#undef T_CURVE_FN
+#undef T_CURVE_OWN
+
 static TMK_CURVE_SIG(T_FN(curve), T_S)
 {
-    const T_V useg = T_O(set1)(nseg_down), ulast = T_O(set1)(last_down);
     const size_t nq = dim == 1 ? 0 : TMK_CURVE_PAD(dim) / 4;
 #define T_CURVE_CASE(ND)                                                                        \
-    if (dim == 1) T_FN(curve_loop)(coeffs, 1, 0, useg, ulast, u, n, ND, out, out_stride);      \
-    else if (nq == 1) T_FN(curve_loop)(coeffs, dim, 1, useg, ulast, u, n, ND, out, out_stride); \
-    else T_FN(curve_loop)(coeffs, dim, nq, useg, ulast, u, n, ND, out, out_stride);
+    if (dim == 1) T_FN(curve1_d##ND)(coeffs, 1, 0, nseg_down, last_down, u, n, out, out_stride); \
+    else if (nq == 1) T_FN(curveq1_d##ND)(coeffs, dim, 1, nseg_down, last_down, u, n, out, out_stride); \
+    else T_FN(curveqn_d##ND)(coeffs, dim, nq, nseg_down, last_down, u, n, out, out_stride);
     switch (nderiv) {
     case 0: T_CURVE_CASE(0) break;
     case 1: T_CURVE_CASE(1) break;

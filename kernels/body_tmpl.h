@@ -50,6 +50,15 @@ typedef struct T_FN(mat) {
     const T_S *src;
 #endif
 } T_FN(mat);
+static inline const T_S *T_FN(mat_src)(const T_FN(mat) *M)
+{
+#if T_FRESH != TMK_FRESH_NONE
+    return M->src;
+#else
+    (void)M;
+    return NULL;
+#endif
+}
 
 /* Declares M, the basis of the call, and the memory its fresh loads read when they need one. */
 #if T_FRESH != TMK_FRESH_NONE
@@ -58,57 +67,60 @@ typedef struct T_FN(mat) {
 #define T_MAT(M, mf) const T_FN(mat) M = T_FN(load_mat)(mf, NULL)
 #endif
 
+/* mem: where T_MAT's copy goes (NULL for none: the kernels that take no fresh basis loads). */
 static inline T_FN(mat) T_FN(load_mat)(const T_S *TMK_RESTRICT mf, T_S *mem)
 {
     T_FN(mat) r;
     for (int i = 0; i < 16; i++) r.m[i] = T_O(set1)(mf[i]);
 #if T_FRESH != TMK_FRESH_NONE
     /* The addends are rows 1-3; first-step factors rows 0-2. */
-    for (int i = T_FRESH == TMK_FRESH_ADDEND ? 4 : 0; i < (T_FRESH == TMK_FRESH_ADDEND ? 16 : 12); i++)
-        T_O(storeu)(mem + i * T_L, r.m[i]);
-    r.src = mem + 16 * T_L; /* past the end: negative offsets, which AArch64 encodes as LDUR (one
-                               micro-op in LLVM 19's Neoverse N1 model, where an LDR of a q
-                               register at a positive offset is two) */
+    if (mem)
+        for (int i = T_FRESH == TMK_FRESH_ADDEND ? 4 : 0; i < (T_FRESH == TMK_FRESH_ADDEND ? 16 : 12); i++)
+            T_O(storeu)(mem + i * T_L, r.m[i]);
+    r.src = mem;
 #else
     (void)mem;
 #endif
     return r;
 }
 
-/* The pointer one vector's fresh loads go through. */
-static inline const T_S *T_FN(fresh_src)(const T_FN(mat) *M)
+/* The pointer one vector's fresh loads of the n vectors at mem go through: laundered at the end
+ * of the copy, so that the offsets are negative, which AArch64 encodes as LDUR (one micro-op in
+ * LLVM 19's Neoverse N1 model, where an LDR of a q register at a positive offset is two). */
+static inline const T_S *T_FN(fresh_src)(const T_S *mem, int n)
 {
 #if T_FRESH != TMK_FRESH_NONE
-    const T_S *p = M->src;
+    const T_S *p = mem + n * T_L;
     T_LAUNDER(p);
-    return p;
+    return p - n * T_L;
 #else
-    (void)M;
+    (void)mem;
+    (void)n;
     return NULL;
 #endif
 }
 
-/* Horner's first step on basis entries a and c (M_a t + M_c), and a later one (w t + M_c), each
- * with the input the ISA's instruction overwrites loaded fresh through F. */
-static inline T_V T_FN(step1)(const T_FN(mat) *M, const T_S *F, int a, T_V t, int c)
+/* Horner's first step on constants m[a] and m[c] (m[a] t + m[c]), and a later one (w t + m[c]),
+ * with the input the ISA's instruction overwrites loaded fresh: entry i at F + i * T_L. */
+static inline T_V T_FN(step1)(const T_V *m, const T_S *F, int a, T_V t, int c)
 {
     (void)F;
 #if T_FRESH == TMK_FRESH_ADDEND
-    return T_O(fma)(M->m[a], t, T_O(fresh)(F + (c - 16) * T_L));
+    return T_O(fma)(m[a], t, T_O(fresh)(F + c * T_L));
 #elif T_FRESH == TMK_FRESH_FACTOR
-    return T_O(fma)(T_O(fresh)(F + (a - 16) * T_L), t, M->m[c]);
+    return T_O(fma)(T_O(fresh)(F + a * T_L), t, m[c]);
 #else
-    return T_O(fma)(M->m[a], t, M->m[c]);
+    return T_O(fma)(m[a], t, m[c]);
 #endif
 }
-static inline T_V T_FN(step)(const T_FN(mat) *M, const T_S *F, T_V w, T_V t, int c)
+static inline T_V T_FN(step)(const T_V *m, const T_S *F, T_V w, T_V t, int c)
 {
-    (void)M;
+    (void)m;
     (void)F;
 #if T_FRESH == TMK_FRESH_ADDEND
-    return T_O(fma)(w, t, T_O(fresh)(F + (c - 16) * T_L));
+    return T_O(fma)(w, t, T_O(fresh)(F + c * T_L));
 #else
-    return T_O(fma)(w, t, M->m[c]);
+    return T_O(fma)(w, t, m[c]);
 #endif
 }
 
@@ -116,9 +128,10 @@ static inline T_V T_FN(step)(const T_FN(mat) *M, const T_S *F, T_V w, T_V t, int
  * bounded by the sum of |terms| the contract is stated in. */
 static inline void T_FN(weights)(const T_FN(mat) *M, T_V t, T_V w[4])
 {
-    const T_S *F = T_FN(fresh_src)(M);
+    const T_V *m = M->m;
+    const T_S *F = T_FN(fresh_src)(T_FN(mat_src)(M), 16);
     for (int j = 0; j < 4; j++)
-        w[j] = T_FN(step)(M, F, T_FN(step)(M, F, T_FN(step1)(M, F, j, t, 4 + j), t, 8 + j), t, 12 + j);
+        w[j] = T_FN(step)(m, F, T_FN(step)(m, F, T_FN(step1)(m, F, j, t, 4 + j), t, 8 + j), t, 12 + j);
 }
 
 /* w . k in one fixed order, shared by every strategy so batched equals direct bit for bit. */
@@ -173,15 +186,16 @@ static inline T_V T_FN(apply_weights)(const T_FN(mat) *M, const T_FN(st) *st, T_
  * the general kernel bit for bit, since fma(0, t, x) = x. */
 static inline void T_FN(prep_quadratic)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    const T_S *F = T_FN(fresh_src)(M);
-    for (int j = 0; j < 4; j++) st->w[j] = T_FN(step)(M, F, T_FN(step1)(M, F, 4 + j, t, 8 + j), t, 12 + j);
+    const T_V *m = M->m;
+    const T_S *F = T_FN(fresh_src)(T_FN(mat_src)(M), 16);
+    for (int j = 0; j < 4; j++) st->w[j] = T_FN(step)(m, F, T_FN(step1)(m, F, 4 + j, t, 8 + j), t, 12 + j);
 }
 
 /* Zero first two rows (second derivatives): one multiply-add a weight. */
 static inline void T_FN(prep_linear)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
-    const T_S *F = T_FN(fresh_src)(M);
-    for (int j = 0; j < 4; j++) st->w[j] = T_FN(step1)(M, F, 8 + j, t, 12 + j);
+    const T_S *F = T_FN(fresh_src)(T_FN(mat_src)(M), 16);
+    for (int j = 0; j < 4; j++) st->w[j] = T_FN(step1)(M->m, F, 8 + j, t, 12 + j);
 }
 
 /* Coefficient kinds share only t, and build the power-basis coefficients from the knots with
@@ -364,6 +378,9 @@ static inline void T_FN(coeffs)(const T_FN(mat) *M, const T_S *p, T_V c[4])
                         T_O(fma)(M->m[4 * r + 2], k2, T_O(fma)(M->m[4 * r + 1], k1, T_O(mul)(M->m[4 * r], k0))));
 }
 
+/* Horner on the segment's coefficients. (Fresh loads of the constant coefficients, as in
+ * "Register copies", modeled 16 % faster on Neoverse N1 and V1 but 16 % slower on Cortex-A72,
+ * whose three-wide decode the extra address arithmetic binds; no gain on x86: not taken.) */
 static inline T_V T_FN(horner)(const T_V c[4], T_V t)
 {
     return T_O(fma)(T_O(fma)(T_O(fma)(c[0], t, c[1]), t, c[2]), t, c[3]);
@@ -371,7 +388,7 @@ static inline T_V T_FN(horner)(const T_V c[4], T_V t)
 
 static TMK_SAMPLE_SIG(T_FN(sample), T_S)
 {
-    T_MAT(M, mf);
+    const T_FN(mat) M = T_FN(load_mat)(mf, NULL);
     const T_V inv = T_O(set1)((T_S)1 / (T_S)per_segment), iota = T_O(iota)();
     T_V c[4];
     for (size_t s = 0; s < nseg; s++) {

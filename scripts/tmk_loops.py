@@ -47,13 +47,15 @@ FLAT, NEST, PATH = "flat", "nest", "path"
 class Entry:
     """One family of loops. name and symbol may use {k} (a kernel kind), {sfx} (f32, f64), {isa};
     vectors is a number or a preprocessor macro, {V} standing for VF (f32) or VD (f64): the full
-    vectors one pass of the loop stores, so samples per pass = vectors * lanes. kinds: None for a
-    loop without kinds, "all" for every kind of TMK_KIND_LIST, or a tuple of kinds."""
+    vectors one pass of the loop stores, so samples per pass = vectors * lanes / outputs, outputs
+    being the vectors one vector of samples stores (a curve's orders). kinds: None for a loop
+    without kinds, "all" for every kind of TMK_KIND_LIST, or a tuple of kinds."""
     name: str
     symbol: str
     shape: str
     vectors: str
     kinds: object = None
+    outputs: int = 1
 
 
 # Every loop the reports look at, in report order.
@@ -63,6 +65,13 @@ LOOPS = [
     Entry("table", "tmk_lut_{sfx}_{isa}", FLAT, "TMK_UNROLL_LUT"),
     Entry("spline_{k}", "tmk_spline_{k}_{sfx}_{isa}", PATH, "1", ("general",)),
     Entry("sample", "tmk_sample_{sfx}_{isa}", FLAT, "1"),
+    # Curves of one coordinate (kernels/body_curve.h: lanes are samples), value and nd derivatives
+    # a vector. The quad classes (dim 2-16, a point a few four-wide vectors) are not listed: their
+    # stores are quads, not full vectors, on avx2/avx512, and whether the lane loop is unrolled
+    # differs by ISA, so no one shape and count holds for them.
+    Entry("curve1_d0", "tmk_curve1_d0_{sfx}_{isa}", FLAT, "1"),
+    Entry("curve1_d1", "tmk_curve1_d1_{sfx}_{isa}", FLAT, "2", outputs=2),
+    Entry("curve1_d2", "tmk_curve1_d2_{sfx}_{isa}", FLAT, "3", outputs=3),
 ]
 
 # Read from every object beside those LOOPS names (the reports print them).
@@ -587,20 +596,21 @@ class Found:
     part: object             # Part, or None
     outer: object            # Part for NEST, else None
     reason: object           # None when the loop passed its check
+    outputs: int = 1
 
     @property
     def spp(self):
-        return self.vectors * self.lanes
+        return self.vectors * self.lanes // self.outputs
 
 
 def expand(isa, sfx):
-    """(name, symbol, shape, vectors macro) of every LOOPS entry for this ISA and precision."""
+    """(name, symbol, shape, vectors macro, outputs) of every LOOPS entry for this ISA and precision."""
     V = "VF" if sfx == "f32" else "VD"
     for e in LOOPS:
         kinds = [None] if e.kinds is None else (isa.kinds if e.kinds == "all" else list(e.kinds))
         for k in kinds:
             f = dict(k=k, sfx=sfx, isa=isa.name)
-            yield e.name.format(**f), e.symbol.format(**f), e.shape, e.vectors.replace("{V}", V)
+            yield e.name.format(**f), e.symbol.format(**f), e.shape, e.vectors.replace("{V}", V), e.outputs
 
 
 def const(isa, macro):
@@ -611,22 +621,23 @@ def const(isa, macro):
     return isa.consts[macro]
 
 
-def find_loop(isa, sym, shape, vectors, lanes, sfx, name, verbose=False):
+def find_loop(isa, sym, shape, vectors, lanes, sfx, name, verbose=False, outputs=1):
     if sym not in isa.funcs:
         return Found(name, sfx, sym, shape, lanes, vectors, None, None,
-                     f"no symbol {sym} in {os.path.basename(isa.obj)} (renamed? see kernels/body_tmpl.h T_FN)")
+                     f"no symbol {sym} in {os.path.basename(isa.obj)} (renamed? see kernels/body_tmpl.h T_FN)",
+                     outputs)
     insns, fp = isa.funcs[sym]
     try:
         fn = Function(sym, insns, fp, isa.arch, isa.vreg, verbose)
     except LoopError as e:
-        return Found(name, sfx, sym, shape, lanes, vectors, None, None, str(e))
+        return Found(name, sfx, sym, shape, lanes, vectors, None, None, str(e), outputs)
     main, outer, reason = fn.find(shape, vectors)
-    return Found(name, sfx, sym, shape, lanes, vectors, main, outer, reason)
+    return Found(name, sfx, sym, shape, lanes, vectors, main, outer, reason, outputs)
 
 
 def isa_loops(isa, sfx, verbose=False, only=None):
     """Every loop of LOOPS (or those named in ONLY) in this ISA's object for one precision, in
     LOOPS order."""
     lanes = const(isa, "VF_LANES" if sfx == "f32" else "VD_LANES")
-    return [find_loop(isa, sym, shape, const(isa, vec), lanes, sfx, name, verbose)
-            for name, sym, shape, vec in expand(isa, sfx) if only is None or name in only]
+    return [find_loop(isa, sym, shape, const(isa, vec), lanes, sfx, name, verbose, out)
+            for name, sym, shape, vec, out in expand(isa, sfx) if only is None or name in only]
