@@ -60,9 +60,10 @@ static inline const T_S *T_FN(mat_src)(const T_FN(mat) *M)
 #endif
 }
 
-/* Declares M, the basis of the call, and the memory its fresh loads read when they need one. */
+/* Declares M, the basis of the call, and the memory its fresh loads read when they need one
+ * (vectors, so that each entry is aligned as its type). */
 #if T_FRESH != TMK_FRESH_NONE
-#define T_MAT(M, mf) T_S M##_mem_[16 * T_L]; const T_FN(mat) M = T_FN(load_mat)(mf, M##_mem_)
+#define T_MAT(M, mf) T_V M##_mem_[16]; const T_FN(mat) M = T_FN(load_mat)(mf, (T_S *)(void *)M##_mem_)
 #else
 #define T_MAT(M, mf) const T_FN(mat) M = T_FN(load_mat)(mf, NULL)
 #endif

@@ -7,6 +7,7 @@
 #include <immintrin.h>
 #include <stddef.h>
 #include <stdint.h>
+#include "vec_x86.h"
 
 typedef __m512 vf;
 #define VF_LANES 16
@@ -80,22 +81,6 @@ static inline __m512 vf_row_pair_(const char *base, uint32_t lo, uint32_t hi)
     __m256 a = _mm256_load_ps((const float *)(base + lo)), b = _mm256_load_ps((const float *)(base + hi));
     return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(a)),
                                                _mm256_castps_pd(b), 1));
-}
-/* The table kernels' row offsets: the index of each lane, shifted to bytes in the vector unit,
- * moved to general registers two lanes at a time (one 64-bit move, then a shift): fewer
- * vector-to-integer moves (port 5 on Intel) than one a lane, and no store and reload. */
-static inline void vec_offsets4_(__m128i o, uint32_t off[4])
-{
-    const uint64_t lo = (uint64_t)_mm_cvtsi128_si64(o), hi = (uint64_t)_mm_extract_epi64(o, 1);
-    off[0] = (uint32_t)lo;
-    off[1] = (uint32_t)(lo >> 32);
-    off[2] = (uint32_t)hi;
-    off[3] = (uint32_t)(hi >> 32);
-}
-static inline void vec_offsets8_(__m256i o, uint32_t off[8])
-{
-    vec_offsets4_(_mm256_castsi256_si128(o), off);
-    vec_offsets4_(_mm256_extracti128_si256(o, 1), off + 4);
 }
 static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 {
