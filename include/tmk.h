@@ -16,6 +16,16 @@ extern "C" {
 #define TMK_API
 #endif
 
+/* Marks pointer parameters that must never be NULL (by position, from 1), so that passing NULL
+ * warns at compile time (-Wnonnull, in -Wall) where the compiler supports it. Only parameters
+ * without a documented NULL status carry it: the others return TMK_ERR_NULL (or a documented value)
+ * at run time, and calls may rely on that. */
+#if defined(__GNUC__) || defined(__clang__)
+#define TMK_NONNULL(...) __attribute__((nonnull(__VA_ARGS__)))
+#else
+#define TMK_NONNULL(...)
+#endif
+
 #define TMK_VERSION_MAJOR 0
 #define TMK_VERSION_MINOR 1
 #define TMK_VERSION_PATCH 0
@@ -110,7 +120,7 @@ TMK_API tmk_basis tmk_basis_bspline(void);
 TMK_API tmk_basis tmk_basis_hermite(void);
 /* The basis of d/dt of m's curve (a quadratic: its first row is zero); applied twice it gives the
  * second derivative. m must not be NULL. */
-TMK_API tmk_basis tmk_basis_derivative(const tmk_basis *m);
+TMK_API tmk_basis tmk_basis_derivative(const tmk_basis *m) TMK_NONNULL(1);
 
 /* ---- Kernel kinds ------------------------------------------------------------------------- */
 /* A general 4x4 basis costs 16 multiply-adds a sample. The evaluation calls recognise structure in
