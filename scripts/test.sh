@@ -1,8 +1,18 @@
 #!/bin/bash
 # test.sh -- the README test command: installs what is missing, builds every configuration, runs every test.
 # Stages live in scripts/test.d/NN-name.sh and run in order; TMK_STAGES="10-native 20-sanitize"
-# runs only those. Ends with one "N passed, N failed" line; exits non-zero when anything failed.
+# runs only those, --quick only the native and sanitizer stages (the edit-test loop). Ends with one
+# "N passed, N failed" line; exits non-zero when anything failed.
 set -uo pipefail
+# Named, so that stages added later stay out of the quick run.
+quick_stages="10-native 20-sanitize"
+for arg in "$@"; do
+  case $arg in
+    --quick) TMK_STAGES=$quick_stages ;;
+    -h|--help) sed -n '2,5s/^# \{0,1\}//p' "$0"; exit 0 ;;
+    *) echo "usage: bash scripts/test.sh [--quick]   (TMK_STAGES=\"NN-name ...\" picks stages)" >&2; exit 2 ;;
+  esac
+done
 . "$(dirname "$0")/lib.sh"
 cd "$TMK_ROOT"
 t_start=$(date +%s)
@@ -10,10 +20,16 @@ t_start=$(date +%s)
 need_pkgs gcc g++ meson ninja-build pkg-config
 
 TMK_STAGE_FAILED=""
+ran=""
 for f in scripts/test.d/*.sh; do
   name=$(basename "$f" .sh)
   if [ -n "${TMK_STAGES:-}" ] && ! [[ " $TMK_STAGES " == *" $name "* ]]; then continue; fi
   stage "$f"
+  ran="$ran $name"
+done
+# A stage named but not found (a typo, a stage renamed) would otherwise pass by running nothing.
+for name in ${TMK_STAGES:-}; do
+  [[ "$ran " == *" $name "* ]] || { echo "no stage scripts/test.d/$name.sh"; TMK_STAGE_FAILED="${TMK_STAGE_FAILED} $name"; tally 0 1; }
 done
 read -r TMK_PASSED TMK_FAILED < <(tally_sum)
 rm -f "$TMK_TALLY_FILE"
