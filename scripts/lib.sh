@@ -72,13 +72,87 @@ stage() {
   TMK_STAGE_TIMES="$TMK_STAGE_TIMES$(printf '%-24s %4ds' "$name" $((t1 - t0)))\n"
 }
 
-# setup_build DIR [MESON ARGS...] -- configure DIR (reconfigure if it exists) and build it.
+# ninja's parallel jobs: one a core (ninja's default, cores + 2, only adds contention on 2 cores).
+: "${TMK_JOBS:=$(nproc)}"
+
+# setup_build DIR [MESON ARGS...] [-- TARGETS...] -- configure DIR (reconfigure if it exists) and
+# build it: everything, or only TARGETS.
 setup_build() {
-  local dir=$1; shift
+  local dir=$1 args=() targets=(); shift
+  while [ $# -gt 0 ] && [ "$1" != "--" ]; do args+=("$1"); shift; done
+  [ $# -gt 0 ] && { shift; targets=("$@"); }
   if [ -f "$dir/build.ninja" ]; then
-    meson setup --reconfigure "$dir" "$@" >/dev/null || { rm -rf "$dir"; meson setup "$dir" "$@" >/dev/null; }
+    meson setup --reconfigure "$dir" "${args[@]}" >/dev/null ||
+      { rm -rf "$dir"; meson setup "$dir" "${args[@]}" >/dev/null; }
   else
-    rm -rf "$dir"; meson setup "$dir" "$@" >/dev/null
+    rm -rf "$dir"; meson setup "$dir" "${args[@]}" >/dev/null
   fi
-  ninja -C "$dir" | { grep -vE "^\[[0-9]+/[0-9]+\] " || true; }
+  ninja_build "$dir" "${targets[@]}"
+}
+
+# native_build -- bring 10-native's build (build/test-native: release, warnings as errors) up to
+# date for the stages that run its programs again (30-qemu-x86, 62-memcheck), configuring it when
+# 10-native did not run first.
+TMK_NATIVE_ARGS=(--werror -Dbench=disabled)
+native_build() {
+  if [ -f build/test-native/build.ninja ]; then
+    ninja_build build/test-native
+  else
+    setup_build build/test-native "${TMK_NATIVE_ARGS[@]}"
+  fi
+}
+
+# ninja_build DIR [TARGETS...] -- bring a configured DIR up to date (ninja reruns meson when a meson.build changed).
+ninja_build() {
+  local dir=$1; shift
+  ninja -C "$dir" -j "$TMK_JOBS" "$@" | { grep -vE "^\[[0-9]+/[0-9]+\] |^ninja: (Entering|no work)" || true; }
+}
+
+# install_tmk -- README's "build and install the library" recipe (-Dtests=false -Dbench=disabled)
+# into build/test-install/prefix, once per test command: the stages that consume an installed tmk
+# (50-install, 63-embed) share it, and each still runs alone. Sets TMK_PREFIX, TMK_LIBDIR (the
+# Debian multiarch lib/<triplet> meson picks), TMK_PC_DIR (where tmk.pc is) and TMK_INSTALL_BUILD.
+install_tmk() {
+  local dir=$TMK_ROOT/build/test-install
+  TMK_PREFIX=$dir/prefix
+  TMK_INSTALL_BUILD=$dir/build
+  # The tally file is unique to one test command: the install is current when it names it.
+  if [ "$(cat "$dir/installed-for" 2>/dev/null)" != "$TMK_TALLY_FILE" ]; then
+    setup_build "$TMK_INSTALL_BUILD" --prefix="$TMK_PREFIX" --werror -Dtests=false -Dbench=disabled
+    rm -rf "$TMK_PREFIX"
+    meson install -C "$TMK_INSTALL_BUILD" --quiet >/dev/null
+    echo "$TMK_TALLY_FILE" > "$dir/installed-for"
+  fi
+  local pc
+  pc=$(find "$TMK_PREFIX" -name tmk.pc | head -n 1)
+  [ -n "$pc" ] || { echo "no tmk.pc under $TMK_PREFIX"; return 1; }
+  TMK_PC_DIR=$(dirname "$pc")
+  TMK_LIBDIR=$(dirname "$TMK_PC_DIR")
+}
+
+# cpu_runs ISA -- this CPU and OS can run ISA, by /proc/cpuinfo (Linux lists a feature only when the
+# OS saves its registers), independently of tmk's own detection.
+cpu_runs() {
+  local flags need f
+  flags=" $(grep -m1 -E '^(flags|Features)' /proc/cpuinfo | cut -d: -f2) "
+  case $1 in
+    scalar) return 0 ;;
+    sse2) need="sse2" ;;
+    avx2) need="avx2 fma" ;;
+    avx512) need="avx512f avx512dq avx512vl avx2 fma" ;;
+    neon) need="asimd" ;;
+    *) return 1 ;;
+  esac
+  for f in $need; do [[ "$flags" == *" $f "* ]] || return 1; done
+}
+
+# The CPU models qemu-x86_64 emulates and the ISA tmk's detection must pick on each, as MODEL=ISA:
+# a CPU without FMA, AVX2, AVX, XSAVE (so no OS-saved YMM state) or cpuid leaf 7 must not get avx2.
+TMK_QEMU_PICKS="Nehalem=sse2 Haswell=avx2 Haswell,-fma=sse2 Haswell,-avx2=sse2 Haswell,-avx=sse2 Haswell,-xsave=sse2 Haswell,level=6=sse2"
+
+# picks WANT CMD... -- CMD (tests/isa_probe, maybe under qemu) prints WANT.
+picks() {
+  local want=$1 got; shift
+  got=$("$@" 2>/dev/null) || { echo "      exit status $? from: $*"; return 1; }
+  [ "$got" = "$want" ] || { echo "      got '$got', want '$want' from: $*"; return 1; }
 }

@@ -1,26 +1,17 @@
 # 30-qemu-x86 -- the dispatcher's real CPU detection under qemu-x86_64 CPU models, and the suite on an AVX2-only CPU.
 # x86-64 hosts only. tests/isa_probe prints the ISA tmk picked: Nehalem must give sse2, Haswell
-# avx2, this machine what /proc/cpuinfo implies; TMK_ISA forces or (unknown/unavailable) refuses.
+# avx2, Haswell without one of AVX2's prerequisites sse2 (lib.sh's TMK_QEMU_PICKS), this machine
+# what /proc/cpuinfo implies; TMK_ISA forces or (unknown/unavailable) refuses.
 if [ "$(uname -m)" != x86_64 ]; then
   echo "not an x86-64 host: nothing to emulate"
   return 0
 fi
 need_pkgs qemu-user
 failed=
-if [ -f build/test-native/build.ninja ]; then
-  ninja -C build/test-native | { grep -vE "^\[[0-9]+/[0-9]+\] |^ninja: (Entering|no work)" || true; }
-else
-  setup_build build/test-native --werror -Dbench=disabled
-fi
+native_build
 probe=build/test-native/tests/isa_probe
 checkexe=build/test-native/tests/check
 
-# picks WANT CMD... -- CMD (the probe, maybe under qemu) prints WANT.
-picks() {
-  local want=$1 got; shift
-  got=$("$@" 2>/dev/null) || { echo "      exit status $? from: $*"; return 1; }
-  [ "$got" = "$want" ] || { echo "      got '$got', want '$want' from: $*"; return 1; }
-}
 # quiet CMD... -- run CMD, show its output (without qemu's TCG warnings) only when it fails.
 quiet() {
   local log rc=0
@@ -33,17 +24,13 @@ quiet() {
 # skips CMD... -- CMD exits 77 (the check program's "this ISA cannot run here").
 skips() { local rc=0; "$@" >/dev/null 2>&1 || rc=$?; [ "$rc" -eq 77 ] || { echo "      exit status $rc, want 77"; return 1; }; }
 
-flags=" $(grep -m1 '^flags' /proc/cpuinfo | cut -d: -f2) "
-has() { [[ "$flags" == *" $1 "* ]]; }
-if has avx512f && has avx512dq && has avx512vl && has avx2 && has fma; then native=avx512
-elif has avx2 && has fma; then native=avx2
-elif has sse2; then native=sse2
-else native=scalar
-fi
+native=scalar
+for isa in sse2 avx2 avx512; do cpu_runs $isa && native=$isa; done
 
 check "natively picks $native (/proc/cpuinfo)" picks "$native" "$probe" || failed=1
-check "qemu -cpu Nehalem picks sse2" picks sse2 qemu-x86_64 -cpu Nehalem "$probe" || failed=1
-check "qemu -cpu Haswell picks avx2" picks avx2 qemu-x86_64 -cpu Haswell "$probe" || failed=1
+for mp in $TMK_QEMU_PICKS; do
+  check "qemu -cpu ${mp%=*} picks ${mp##*=}" picks "${mp##*=}" qemu-x86_64 -cpu "${mp%=*}" "$probe" || failed=1
+done
 for isa in scalar sse2 avx2; do
   check "qemu -cpu Haswell, TMK_ISA=$isa forces $isa" picks "$isa" env TMK_ISA=$isa qemu-x86_64 -cpu Haswell "$probe" || failed=1
 done

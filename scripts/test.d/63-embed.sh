@@ -1,29 +1,16 @@
-# 63-embed -- tmk as users embed it: exports, soname and version; a meson subproject, CMake find_package and a C++17 program, each built and run in a temporary directory.
-# (The pkg-config C consumer is 50-install's.)
+# 63-embed -- tmk as users embed it: soname and version; a meson subproject, CMake find_package and a C++17 program, each built and run in a temporary directory.
+# (The pkg-config C consumer and the exports are 50-install's; both stages use lib.sh's install_tmk.)
 need_pkgs gcc g++ cmake make binutils  # cmake's default generator needs make
 failed=
+install_tmk  # lib.sh: the install 50-install checks (files, exports), made once per test command
+prefix=$TMK_PREFIX
 emb=$(mktemp -d)
 trap 'rm -rf "$emb"' EXIT
-prefix=$emb/prefix
-setup_build "$emb/build" --prefix="$prefix" --werror -Dbench=disabled -Dtests=false
-meson install -C "$emb/build" --quiet >/dev/null
-version=$(meson introspect --projectinfo "$emb/build" | sed -n 's/.*"version": *"\([^"]*\)".*/\1/p')
-so=$(find "$prefix" -name "libtmk.so.$version" | head -n 1)
-[ -n "$version" ] && [ -n "$so" ] || { echo "no libtmk.so.$version under $prefix"; exit 1; }
-libdir=$(dirname "$so")
+version=$(meson introspect --projectinfo "$TMK_INSTALL_BUILD" | sed -n 's/.*"version": *"\([^"]*\)".*/\1/p')
+so=$TMK_LIBDIR/libtmk.so.$version
+[ -n "$version" ] && [ -f "$so" ] || { echo "no libtmk.so.$version in $TMK_LIBDIR"; exit 1; }
+libdir=$TMK_LIBDIR
 cp -r tests/embed/consumers/. "$emb/"
-
-exports() {
-  nm -D --defined-only "$so" | awk 'NF >= 3 { print $3 }' | sort > "$emb/exported"
-  sed -n 's/^TMK_API [^(]*[ *]\(tmk_[a-z0-9_]*\)(.*/\1/p' include/tmk.h | sort > "$emb/declared"
-  local other
-  other=$(grep -v '^tmk_' "$emb/exported" || true)
-  [ -z "$other" ] || { echo "      exported, not tmk_: $other"; return 1; }
-  diff "$emb/declared" "$emb/exported" > "$emb/exports.diff" ||
-    { sed 's/^/      /' "$emb/exports.diff"; echo "      (<: declared TMK_API, not exported; >: exported, not declared)"; return 1; }
-  echo "      $(wc -l < "$emb/exported") symbols, all tmk_, all declared TMK_API in tmk.h"
-}
-check "libtmk.so exports exactly the TMK_API functions of tmk.h" exports || failed=1
 
 soname() {
   local got major=${version%%.*}
