@@ -76,3 +76,22 @@ executable('isa_probe', 'isa_probe.c', dependencies: tmk_testing_dep)
 # contract.h, the one oracle every checking program uses, can fail: just past the bound is rejected.
 contract_test_exe = executable('contract_test', 'contract_test.c', dependencies: tmk_testing_dep)
 test('contract', contract_test_exe, env: test_env)
+
+# Every kernel kind and element type past TMK_STREAM_MIN_N, direct and single-channel batched
+# (the streaming branches exist once per kind and type), per ISA like check.
+stream_exe = executable('stream', 'stream.c', dependencies: tmk_testing_dep)
+foreach isa : test_isas
+  test('stream-' + isa, stream_exe, args: ['--isa', isa], env: test_env, timeout: 300, suite: 'stream')
+endforeach
+
+# What ordinary calls cannot steer into: an allocation failing in tmk_lut_create, a tmk_isa_select
+# landing while first use resolves, refusal on every entry point, a float spline's last segment.
+# libtmk.a's calls to the allocator and getenv go through reach.c's wrappers (GNU ld --wrap).
+reach_wrap = ['-Wl,--wrap=malloc', '-Wl,--wrap=aligned_alloc', '-Wl,--wrap=free', '-Wl,--wrap=getenv']
+if cc.has_multi_link_arguments(reach_wrap)
+  reach_exe = executable('reach', 'reach.c', dependencies: tmk_testing_dep, link_args: reach_wrap)
+  foreach c : [['nomem', test_env], ['select-first', test_env], ['unsupported', {'TMK_ISA': 'bogus'}],
+               ['spline-end', test_env]]
+    test('reach-' + c[0], reach_exe, args: [c[0]], env: c[1], suite: 'reach')
+  endforeach
+endif

@@ -1,0 +1,205 @@
+/* reach.c -- the library's paths that ordinary calls cannot steer into: allocation failure, a lost dispatch race, refusal everywhere, a float spline's last segment. */
+/*
+ * Usage: reach nomem|select-first|unsupported|spline-end
+ * Built with -Wl,--wrap for malloc, aligned_alloc, free and getenv (tests/meson.build), so that
+ * the calls libtmk.a makes go through the wrappers below: a chosen allocation fails, or reading
+ * TMK_ISA is the moment another thread selects an ISA. One case per process (the dispatcher
+ * resolves once per process).
+ */
+#define _POSIX_C_SOURCE 200809L
+#define TT_WANT_CHECK
+#include "contract.h"
+#include "testing.h"
+#include "testutil.h"
+
+/* ---- allocation: the fail_at-th call fails; what succeeds while armed is tracked until freed -- */
+
+void *__real_malloc(size_t n);
+void *__real_aligned_alloc(size_t a, size_t n);
+void __real_free(void *p);
+char *__real_getenv(const char *name);
+void *__wrap_malloc(size_t n);
+void *__wrap_aligned_alloc(size_t a, size_t n);
+void __wrap_free(void *p);
+char *__wrap_getenv(const char *name);
+
+enum { MAXLIVE = 16 };
+static int armed, calls, fail_at;
+static void *live[MAXLIVE];
+static int nlive;
+
+static void *tracked(void *p)
+{
+    if (p && armed && nlive < MAXLIVE) live[nlive++] = p;
+    return p;
+}
+
+static int inject(void)
+{
+    return armed && ++calls == fail_at;
+}
+
+void *__wrap_malloc(size_t n) { return inject() ? NULL : tracked(__real_malloc(n)); }
+void *__wrap_aligned_alloc(size_t a, size_t n) { return inject() ? NULL : tracked(__real_aligned_alloc(a, n)); }
+void __wrap_free(void *p)
+{
+    for (int i = 0; i < nlive; i++)
+        if (live[i] == p) live[i] = live[--nlive];
+    __real_free(p);
+}
+
+/* tmk.h: TMK_ERR_NOMEM and *lut = NULL when an allocation fails, whichever it is, with nothing
+ * left allocated; with every allocation granted, a working table. */
+static void nomem(void)
+{
+    const tmk_basis m = tmk_basis_catmull_rom();
+    int failed_calls = 0;
+    for (fail_at = 1;; fail_at++) {
+        tmk_lut *lut = (tmk_lut *)&lut; /* not NULL: the call must clear it */
+        calls = 0, nlive = 0, armed = 1;
+        const tmk_status s = tmk_lut_create(&m, 1000, &lut);
+        armed = 0;
+        if (calls < fail_at) { /* every allocation was granted */
+            CHECK(s == TMK_OK && lut && tmk_lut_entries(lut) == 1000, "no failure injected: status %d", (int)s);
+            tmk_lut_destroy(lut);
+            CHECK(nlive == 0, "tmk_lut_destroy left %d blocks allocated", nlive);
+            break;
+        }
+        failed_calls++;
+        CHECK(s == TMK_ERR_NOMEM, "allocation %d of tmk_lut_create failing: status %d, want TMK_ERR_NOMEM", fail_at, (int)s);
+        CHECK(lut == NULL, "allocation %d failing: *lut not set to NULL", fail_at);
+        CHECK(nlive == 0, "allocation %d failing: %d blocks left allocated", fail_at, nlive);
+        for (int i = 0; i < nlive; i++) __real_free(live[i]);
+    }
+    /* The struct and its two row arrays: fewer means these wrappers no longer see the allocator. */
+    CHECK(failed_calls >= 3, "only %d allocations seen in tmk_lut_create", failed_calls);
+}
+
+/* ---- dispatch: another thread's tmk_isa_select lands while first use resolves --------------- */
+
+static int select_in_getenv;
+
+char *__wrap_getenv(const char *name)
+{
+    if (select_in_getenv && strcmp(name, "TMK_ISA") == 0) {
+        select_in_getenv = 0;
+        CHECK(tmk_isa_select(TMK_ISA_SCALAR) == TMK_OK, "tmk_isa_select(scalar) during resolution");
+    }
+    return __real_getenv(name);
+}
+
+/* dispatch.c: resolution only replaces NULL, so a select that comes before its store wins, and the
+ * first use returns the selected ISA, not the one resolution picked. */
+static void select_first(void)
+{
+    select_in_getenv = 1;
+    CHECK(tmk_isa_active() == TMK_ISA_SCALAR, "first use with a racing select: active %s, want scalar",
+          tmk_isa_name(tmk_isa_active()));
+    CHECK(select_in_getenv == 0, "first use did not read TMK_ISA");
+}
+
+/* ---- refusal: TMK_ISA names no ISA, so every dispatched entry point refuses and writes nothing - */
+
+enum { NU = 40 };
+
+static int untouched(const void *p, size_t bytes)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < bytes; i++)
+        if (b[i] != 0xA5) return 0;
+    return 1;
+}
+
+static void unsupported(void)
+{
+    CHECK(tmk_isa_active() == TMK_ISA_COUNT, "TMK_ISA=%s: active %s, want none", getenv("TMK_ISA"),
+          tmk_isa_name(tmk_isa_active()));
+    const tmk_basis m = tmk_basis_catmull_rom();
+    static float tf[NU], of[NU], of2[NU];
+    static double td[NU], od[NU], od2[NU];
+    for (int i = 0; i < NU; i++) tf[i] = (float)i / NU, td[i] = (double)i / NU;
+    const tmk_knots_f32 kf = {{tf, tf, tf, tf}};
+    const tmk_knots_f64 kd = {{td, td, td, td}};
+    float *const outf[2] = {of, of2};
+    double *const outd[2] = {od, od2};
+    const float *const pf[2] = {tf, tf};
+    const double *const pd[2] = {td, td};
+    tmk_lut *lut = NULL;
+    CHECK(tmk_lut_create(&m, 16, &lut) == TMK_OK, "tmk_lut_create is not dispatched");
+    /* Each call refuses, and the outputs keep their canary. */
+#define REFUSES(call)                                                                              \
+    do {                                                                                           \
+        memset(of, 0xA5, sizeof of), memset(of2, 0xA5, sizeof of2);                                \
+        memset(od, 0xA5, sizeof od), memset(od2, 0xA5, sizeof od2);                                \
+        const tmk_status s_ = (call);                                                              \
+        CHECK(s_ == TMK_ERR_UNSUPPORTED, "%s = %d, want TMK_ERR_UNSUPPORTED", #call, (int)s_);     \
+        CHECK(untouched(of, sizeof of) && untouched(of2, sizeof of2) && untouched(od, sizeof od) && \
+                  untouched(od2, sizeof od2), "%s wrote", #call);                                  \
+    } while (0)
+    REFUSES(tmk_eval_f32(&m, tf, kf, of, NU));
+    REFUSES(tmk_eval_f64(&m, td, kd, od, NU));
+    REFUSES(tmk_eval_batched_f32(&m, tf, (tmk_knots_f32[2]){kf, kf}, outf, 2, NU));
+    REFUSES(tmk_eval_batched_f64(&m, td, (tmk_knots_f64[2]){kd, kd}, outd, 2, NU));
+    REFUSES(tmk_eval_lut_f32(lut, tf, kf, of, NU));
+    REFUSES(tmk_eval_lut_f64(lut, td, kd, od, NU));
+    REFUSES(tmk_spline_eval_f32(&m, 1, tf, NU, tf, of, NU));
+    REFUSES(tmk_spline_eval_f64(&m, 1, td, NU, td, od, NU));
+    REFUSES(tmk_spline_eval_batched_f32(&m, 1, pf, NU, tf, outf, 2, NU));
+    REFUSES(tmk_spline_eval_batched_f64(&m, 1, pd, NU, td, outd, 2, NU));
+    REFUSES(tmk_spline_sample_f32(&m, 1, tf, NU, 1, of, NU - 3 + 1));
+    REFUSES(tmk_spline_sample_f64(&m, 1, td, NU, 1, od, NU - 3 + 1));
+#undef REFUSES
+    /* The literal reference is never dispatched. */
+    CHECK(tmk_eval_reference_f32(&m, tf, kf, of, NU) == TMK_OK, "tmk_eval_reference_f32 refused");
+    tmk_lut_destroy(lut);
+}
+
+/* ---- a float spline with more segments than float resolves ------------------------------------ */
+
+/* nseg = 2^24 + 3 rounds up to 2^24 + 4 in float: clamping u at that would put a parameter past the
+ * last segment's end (t = 2), extrapolating. tmk.h: a float u resolves a segment only to ulp(u)
+ * (2 here), and u is clamped to [0, nseg], so u at or past the end must land on the last segment,
+ * between its ends. Points 4, 5, 6, 7 end the chain (the rest 0): Catmull-Rom on them is the line
+ * 5 + t, so the last segment spans exactly [5, 6]. */
+static void spline_end(void)
+{
+    const size_t nseg = ((size_t)1 << 24) + 3, npoints = nseg + 3;
+    float *p = calloc(npoints, sizeof *p);
+    if (!p) {
+        fprintf(stderr, "reach: out of memory\n");
+        exit(1);
+    }
+    for (int j = 0; j < 4; j++) p[npoints - 4 + (size_t)j] = (float)(4 + j);
+    const tmk_basis m = tmk_basis_catmull_rom();
+    const float u[] = {(float)nseg, INFINITY, FLT_MAX, 0x1p25f, (float)(nseg - 1), NAN};
+    const size_t nu = sizeof u / sizeof u[0];
+    float out[sizeof u / sizeof u[0]];
+    for (size_t n = 1; n <= nu; n++) { /* every u as the first lane of a vector and in a tail */
+        for (size_t i = 0; i + n <= nu; i++) {
+            CHECK(tmk_spline_eval_f32(&m, 1, p, npoints, u + i, out, n) == TMK_OK, "spline eval");
+            for (size_t j = 0; j < n; j++) {
+                if (u[i + j] != u[i + j])
+                    CHECK(out[j] != out[j], "u = NaN gave %a", (double)out[j]);
+                else
+                    CHECK(out[j] >= 5.0f && out[j] <= 6.0f, "u = %a (of %zu in a call) gave %a, not on the last segment [5, 6]",
+                          (double)u[i + j], n, (double)out[j]);
+            }
+        }
+    }
+    free(p);
+}
+
+int main(int argc, char **argv)
+{
+    const char *mode = argc == 2 ? argv[1] : "";
+    if (strcmp(mode, "nomem") == 0) nomem();
+    else if (strcmp(mode, "select-first") == 0) select_first();
+    else if (strcmp(mode, "unsupported") == 0) unsupported();
+    else if (strcmp(mode, "spline-end") == 0) spline_end();
+    else {
+        fprintf(stderr, "usage: reach nomem|select-first|unsupported|spline-end\n");
+        return 2;
+    }
+    printf("reach %s: %d checks, %d failures\n", mode, checks, failures);
+    return failures ? 1 : 0;
+}
