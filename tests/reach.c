@@ -93,8 +93,9 @@ char *__wrap_getenv(const char *name)
 static void select_first(void)
 {
     select_in_getenv = 1;
-    CHECK(tmk_isa_active() == TMK_ISA_SCALAR, "first use with a racing select: active %s, want scalar",
-          tmk_isa_name(tmk_isa_active()));
+    const tmk_isa first = tmk_isa_active();
+    CHECK(first == TMK_ISA_SCALAR, "first use with a racing select returned %s, want scalar", tmk_isa_name(first));
+    CHECK(tmk_isa_active() == TMK_ISA_SCALAR, "then active: %s, want scalar", tmk_isa_name(tmk_isa_active()));
     CHECK(select_in_getenv == 0, "first use did not read TMK_ISA");
 }
 
