@@ -1,0 +1,48 @@
+# 70-coverage -- line and branch coverage of src/ and kernels/ by the whole suite on every ISA this machine runs, per file,
+# with every line not covered and why it cannot be reached here; fails below 99 % of lines or 90 % of branches.
+# What is measured: a -O0 build with gcov (-Db_coverage=true), where each line and branch of the source is one of the
+# object (optimisation merges, duplicates and removes them), running tests/meson.build's suite and the dispatcher under
+# 30-qemu-x86's emulated CPUs. Only the library's objects count (tests/fused_model.c instantiates kernels/body_tmpl.h
+# over its own model ops: not the library's code). The templates are instantiated per kind x element type x ISA;
+# gcovr merges one source line's branches over the instantiations by position, so a branch counts as taken when one
+# of them took it, and an ISA this CPU cannot run is left out with its objects (said below). always_inline bodies are
+# counted per inlined copy instead: batched_pass is inlined with nt a constant, so on its nt lines (the test and the
+# two store loops) half of each copy's branches cannot be taken, and those lines' branches are left out.
+# --exclude-unreachable-branches drops what gcc attributes to lines without code; C throws nothing, so
+# --exclude-throw-branches would change nothing. scripts/coverage-reasons.txt says why each remaining line or branch
+# cannot be reached; scripts/coverage.py prints the report and the verdict.
+need_pkgs gcovr
+cov=build/test-coverage
+setup_build "$cov" -Dbench=disabled -Dbuildtype=debug -Db_coverage=true
+find "$cov" -name '*.gcda' -delete
+rc=0
+meson_test "$cov" --timeout-multiplier 3 || rc=1
+if [ "$(uname -m)" = x86_64 ]; then
+  need_pkgs qemu-user
+  for mp in $TMK_QEMU_PICKS; do
+    check "coverage build: qemu -cpu ${mp%=*} picks ${mp##*=}" \
+      picks "${mp##*=}" qemu-x86_64 -cpu "${mp%=*}" "$cov/tests/isa_probe" || rc=1
+  done
+fi
+
+# The library's objects, but not those of an ISA this CPU cannot run; what is left out, and why.
+dirs=("$cov"/libtmk.a.p "$cov"/libtmk.so.*.p "$cov"/libtmk_reference.a.p)
+notes=()
+for k in kernels/*.c; do
+  isa=$(basename "$k" .c)
+  if [ ! -d "$cov/libtmk_kernels_$isa.a.p" ]; then
+    notes+=("$k, kernels/vec_$isa.h: not built for $(uname -m) (40-aarch64 runs every test on neon under qemu-aarch64)")
+  elif cpu_runs "$isa"; then
+    dirs+=("$cov/libtmk_kernels_$isa.a.p")
+  else
+    notes+=("$k, kernels/vec_$isa.h: this CPU cannot run $isa (/proc/cpuinfo), so its tests skip; a CPU that has it covers them")
+  fi
+done
+notes+=("branches of kernels/body_kind.h's nt lines in batched_pass (always_inline, nt constant in each copy)")
+notes+=("src/cpu.c's AArch64 and -Ddispatch=native code: compiled out here (#if), gcov sees no lines")
+gcovr -r . --filter 'src/' --filter 'kernels/' --exclude-unreachable-branches \
+  --exclude-branches-by-pattern '.*(\bif \(nt\)|T_O\(stream\)\(o \+ i|T_O\(storeu\)\(o \+ i \+ u)' \
+  --json "$cov/coverage.json" "${dirs[@]}"
+check "coverage of src/ and kernels/: >= 99 % of lines, >= 90 % of branches, a reason for each line not covered" \
+  /usr/bin/python3 scripts/coverage.py "$cov/coverage.json" scripts/coverage-reasons.txt 99 90 "${notes[@]}" || rc=1
+[ "$rc" -eq 0 ]
