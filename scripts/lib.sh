@@ -54,13 +54,24 @@ check() {
   fi
 }
 
+# child_cpu -- TMK_CPU: CPU seconds (user + system) of every finished child of this shell, from
+# bash's times (run in this shell: in a command substitution it would see only that subshell).
+child_cpu() {
+  times > "$TMK_TALLY_FILE.times"
+  TMK_CPU=$(awk 'NR == 2 { s = 0
+    for (i = 1; i <= NF; i++) { m = $i; sub(/m.*/, "", m); x = $i; sub(/^[0-9]+m/, "", x); sub(/s$/, "", x); s += m * 60 + x }
+    printf "%d\n", s }' "$TMK_TALLY_FILE.times")
+  rm -f "$TMK_TALLY_FILE.times"
+}
+
 # stage FILE -- source one stage script under a timer; a failing stage is reported, not fatal.
 stage() {
-  local f=$1 name t0 t1
+  local f=$1 name t0 t1 c0 c1
   name=$(basename "$f" .sh)
   echo
   echo "=== stage $name"
   t0=$(date +%s)
+  child_cpu; c0=$TMK_CPU
   # Not under "if": bash ignores set -e in a tested context, even inside a subshell.
   ( set -e; . "$f" )
   if [ $? -ne 0 ]; then
@@ -69,7 +80,9 @@ stage() {
     tally 0 1   # the stage itself (a build error, a missing tool) counts as a failure
   fi
   t1=$(date +%s)
-  TMK_STAGE_TIMES="$TMK_STAGE_TIMES$(printf '%-24s %4ds' "$name" $((t1 - t0)))\n"
+  child_cpu; c1=$TMK_CPU
+  # Wall time, and CPU time, which other load on the machine disturbs much less.
+  TMK_STAGE_TIMES="$TMK_STAGE_TIMES$(printf '%-24s %4ds  (cpu %4ds)' "$name" $((t1 - t0)) $((c1 - c0)))\n"
 }
 
 # ninja's parallel jobs: one a core (ninja's default, cores + 2, only adds contention on 2 cores).

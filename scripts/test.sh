@@ -37,7 +37,8 @@ rm -f "$TMK_TALLY_FILE"
 echo
 echo "=== stage times"
 printf "%b" "$TMK_STAGE_TIMES"
-printf '%-24s %4ds\n' "total" $(( $(date +%s) - t_start ))
+child_cpu
+printf '%-24s %4ds  (cpu %4ds)\n' "total" $(( $(date +%s) - t_start )) "$TMK_CPU"
 [ -n "$TMK_STAGE_FAILED" ] && echo "failed stages:$TMK_STAGE_FAILED"
 echo "tmk: $TMK_PASSED passed, $TMK_FAILED failed"
 [ "$TMK_FAILED" -eq 0 ] && [ -z "$TMK_STAGE_FAILED" ]

@@ -8,6 +8,9 @@ meson_test build/test-aarch64 --timeout-multiplier 4 || rc=1
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
   -Dbuildtype=debugoptimized -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
-UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
+# Every test, at a quarter of its random cases (TMK_AARCH64_ASAN_SCALE): the run above checks the
+# values at full count, and what the sanitizers look for needs the code paths, not the case count
+# (emulated and instrumented, the full count was half this stage's time).
+TMK_TEST_SCALE="${TMK_AARCH64_ASAN_SCALE:-0.25}" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
   meson_test build/test-aarch64-asan --timeout-multiplier 4 || rc=1
 [ "$rc" -eq 0 ]
