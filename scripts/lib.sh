@@ -88,17 +88,23 @@ stage() {
 # ninja's parallel jobs: one a core (ninja's default, cores + 2, only adds contention on 2 cores).
 : "${TMK_JOBS:=$(nproc)}"
 
-# setup_build DIR [MESON ARGS...] [-- TARGETS...] -- configure DIR (reconfigure if it exists) and
-# build it: everything, or only TARGETS.
+# setup_build DIR [MESON ARGS...] [-- TARGETS...] -- configure DIR (unless it is configured with
+# these arguments already) and build it: everything, or only TARGETS.
 setup_build() {
   local dir=$1 args=() targets=(); shift
   while [ $# -gt 0 ] && [ "$1" != "--" ]; do args+=("$1"); shift; done
   [ $# -gt 0 ] && { shift; targets=("$@"); }
-  if [ -f "$dir/build.ninja" ]; then
-    meson setup --reconfigure "$dir" "${args[@]}" >/dev/null ||
-      { rm -rf "$dir"; meson setup "$dir" "${args[@]}" >/dev/null; }
-  else
-    rm -rf "$dir"; meson setup "$dir" "${args[@]}" >/dev/null
+  # A tree configured with other arguments starts over: meson setup --reconfigure (1.0) keeps the
+  # old c_args. With the same ones ninja reruns meson itself when a meson.build changed.
+  local want
+  want=$(printf '%s\n' "CC=${CC:-}" "${args[@]}")
+  if ! [ -f "$dir/build.ninja" ] || [ "$(cat "$dir/tmk-setup-args" 2>/dev/null)" != "$want" ]; then
+    rm -rf "$dir"
+    local log
+    log=$(mktemp)
+    meson setup "$dir" "${args[@]}" > "$log" 2>&1 || { tail -25 "$log"; rm -f "$log"; return 1; }
+    rm -f "$log"
+    echo "$want" > "$dir/tmk-setup-args"
   fi
   ninja_build "$dir" "${targets[@]}"
 }

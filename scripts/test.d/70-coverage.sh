@@ -3,17 +3,18 @@
 # What is measured: a -O0 build with gcov (-Db_coverage=true), where each line and branch of the source is one of the
 # object (optimisation merges, duplicates and removes them), running tests/meson.build's suite and the dispatcher under
 # 30-qemu-x86's emulated CPUs. Only the library's objects count (tests/fused_model.c instantiates kernels/body_tmpl.h
-# over its own model ops: not the library's code). The templates are instantiated per kind x element type x ISA;
-# gcovr merges one source line's branches over the instantiations by position, so a branch counts as taken when one
-# of them took it, and an ISA this CPU cannot run is left out with its objects (said below). always_inline bodies are
-# counted per inlined copy instead: batched_pass is inlined with nt a constant, so on its nt lines (the test and the
-# two store loops) half of each copy's branches cannot be taken, and those lines' branches are left out.
+# over its own model ops: not the library's code). What a branch is in the templates: each kind x element type x ISA
+# is its own instantiation, and gcovr merges one source line's branches over them by position, so a branch counts as
+# taken when one instantiation took it; an ISA this CPU cannot run is left out with its objects (said below).
+# always_inline bodies would instead be counted once per inlined copy, and their callers pass constants (batched_pass's
+# nt, the curve loops' dim and nd), so half of a copy's branches could never be taken: here always_inline means
+# noinline (-Dalways_inline=noinline), which at -O0 changes what is counted, not what runs.
 # --exclude-unreachable-branches drops what gcc attributes to lines without code; C throws nothing, so
 # --exclude-throw-branches would change nothing. scripts/coverage-reasons.txt says why each remaining line or branch
 # cannot be reached; scripts/coverage.py prints the report and the verdict.
 need_pkgs gcovr
 cov=build/test-coverage
-setup_build "$cov" -Dbench=disabled -Dbuildtype=debug -Db_coverage=true
+setup_build "$cov" -Dbench=disabled -Dbuildtype=debug -Db_coverage=true -Dc_args=-Dalways_inline=noinline
 find "$cov" -name '*.gcda' -delete
 rc=0
 meson_test "$cov" --timeout-multiplier 3 || rc=1
@@ -38,10 +39,8 @@ for k in kernels/*.c; do
     notes+=("$k, kernels/vec_$isa.h: this CPU cannot run $isa (/proc/cpuinfo), so its tests skip; a CPU that has it covers them")
   fi
 done
-notes+=("branches of kernels/body_kind.h's nt lines in batched_pass (always_inline, nt constant in each copy)")
 notes+=("src/cpu.c's AArch64 and -Ddispatch=native code: compiled out here (#if), gcov sees no lines")
 gcovr -r . --filter 'src/' --filter 'kernels/' --exclude-unreachable-branches \
-  --exclude-branches-by-pattern '.*(\bif \(nt\)|T_O\(stream\)\(o \+ i|T_O\(storeu\)\(o \+ i \+ u)' \
   --json "$cov/coverage.json" "${dirs[@]}"
 check "coverage of src/ and kernels/: >= 99 % of lines, >= 90 % of branches, a reason for each line not covered" \
   /usr/bin/python3 scripts/coverage.py "$cov/coverage.json" scripts/coverage-reasons.txt 99 90 "${notes[@]}" || rc=1
