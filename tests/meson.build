@@ -79,7 +79,7 @@ test('contract', contract_test_exe, env: test_env)
 
 # Every kernel kind and element type past TMK_STREAM_MIN_N, direct and single-channel batched
 # (the streaming branches exist once per kind and type), per ISA like check.
-stream_exe = executable('stream', 'stream.c', dependencies: tmk_testing_dep)
+stream_exe = executable('stream', 'stream.c', c_args: test_args, dependencies: tmk_testing_dep)
 foreach isa : test_isas
   test('stream-' + isa, stream_exe, args: ['--isa', isa], env: test_env, timeout: 300, suite: 'stream')
 endforeach

@@ -222,11 +222,12 @@ int main(int argc, char **argv)
     }
     /* A wrong "unavailable" must fail, never turn into a skip. */
     if (!tmk_isa_available(isa)) {
-        if (isa == TMK_ISA_SCALAR || tt_cpu_has(isa)) {
-            fprintf(stderr, "stream: %s is not available although this CPU has it: FAIL\n", want);
+        if (isa == TMK_ISA_SCALAR || (tt_in_list(TMK_TEST_BUILT, isa) && tt_cpu_has(isa))) {
+            fprintf(stderr, "stream: %s is not available although built in (%s) and this CPU has it: FAIL\n",
+                    want, TMK_TEST_BUILT);
             return 1;
         }
-        printf("stream: %s cannot run on this machine: SKIP\n", want);
+        printf("stream: %s is not built in or cannot run on this machine: SKIP\n", want);
         return 77;
     }
     const uint64_t seed = tt_seed(argc, argv);
