@@ -85,7 +85,8 @@ stage() {
   TMK_STAGE_TIMES="$TMK_STAGE_TIMES$(printf '%-24s %4ds  (cpu %4ds)' "$name" $((t1 - t0)) $((c1 - c0)))\n"
 }
 
-# ninja's parallel jobs: one a core (ninja's default, cores + 2, only adds contention on 2 cores).
+# ninja's parallel jobs: one a core (ninja's default is cores + 2, more compilers at once than cores
+# on a machine that other builds share); TMK_JOBS overrides.
 : "${TMK_JOBS:=$(nproc)}"
 
 # setup_build DIR [MESON ARGS...] [-- TARGETS...] -- configure DIR (unless it is configured with
