@@ -98,14 +98,15 @@ foreach isa : test_isas
   test('stream-' + isa, stream_exe, args: ['--isa', isa], env: test_env, timeout: 300, suite: 'stream')
 endforeach
 
-# What ordinary calls cannot steer into: an allocation failing in tmk_lut_create, a tmk_isa_select
-# landing while first use resolves, refusal on every entry point, a float spline's last segment.
+# What ordinary calls cannot steer into: an allocation failing in tmk_lut_create or
+# tmk_curve_create, a curve's coefficients as bench/ reads them, a tmk_isa_select landing while
+# first use resolves, refusal on every entry point, a float spline's last segment.
 # libtmk.a's calls to the allocator and getenv go through reach.c's wrappers (GNU ld --wrap).
 reach_wrap = ['-Wl,--wrap=malloc', '-Wl,--wrap=aligned_alloc', '-Wl,--wrap=free', '-Wl,--wrap=getenv']
 if cc.has_multi_link_arguments(reach_wrap)
   reach_exe = executable('reach', 'reach.c', dependencies: tmk_testing_dep, link_args: reach_wrap)
-  foreach c : [['nomem', test_env], ['select-first', test_env], ['unsupported', {'TMK_ISA': 'bogus'}],
-               ['spline-end', test_env]]
+  foreach c : [['nomem', test_env], ['coefficients', test_env], ['select-first', test_env],
+               ['unsupported', {'TMK_ISA': 'bogus'}], ['spline-end', test_env]]
     test('reach-' + c[0], reach_exe, args: [c[0]], env: c[1], suite: 'reach')
   endforeach
 endif

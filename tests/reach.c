@@ -1,6 +1,6 @@
-/* reach.c -- the library's paths that ordinary calls cannot steer into: allocation failure, a lost dispatch race, refusal everywhere, a float spline's last segment. */
+/* reach.c -- the library's paths that ordinary calls cannot steer into: allocation failure, a lost dispatch race, refusal everywhere, a float spline's last segment, a curve's coefficients. */
 /*
- * Usage: reach nomem|select-first|unsupported|spline-end
+ * Usage: reach nomem|coefficients|select-first|unsupported|spline-end
  * Built with -Wl,--wrap for malloc, aligned_alloc, free and getenv (tests/meson.build), so that
  * the calls libtmk.a makes go through the wrappers below: a chosen allocation fails, or reading
  * TMK_ISA is the moment another thread selects an ISA. One case per process (the dispatcher
@@ -48,31 +48,97 @@ void __wrap_free(void *p)
     __real_free(p);
 }
 
-/* tmk.h: TMK_ERR_NOMEM and *lut = NULL when an allocation fails, whichever it is, with nothing
- * left allocated; with every allocation granted, a working table. */
-static void nomem(void)
+/* One object the library allocates: make it (status, and the object or NULL in *obj), check a
+ * working one, free it. */
+typedef struct maker {
+    const char *what;
+    int min_allocs; /* allocations it makes: fewer seen means the wrappers miss the allocator */
+    tmk_status (*make)(void **obj);
+    int (*works)(const void *obj);
+    void (*destroy)(void *obj);
+} maker;
+
+static const tmk_basis *cr(void)
 {
-    const tmk_basis m = tmk_basis_catmull_rom();
+    static tmk_basis m;
+    m = tmk_basis_catmull_rom();
+    return &m;
+}
+static tmk_status make_lut(void **o) { return tmk_lut_create(cr(), 1000, (tmk_lut **)o); }
+static int lut_works(const void *o) { return tmk_lut_entries(o) == 1000; }
+static void lut_destroy(void *o) { tmk_lut_destroy(o); }
+
+static const double bz_points[7][2] = {{0, 0}, {1, 3}, {4, 3}, {5, 0}, {7, -2}, {8, 1}, {9, 0}};
+static const tmk_curve_spec bz_spec = {TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 0, 2, 0u};
+static tmk_status make_curve(void **o) { return tmk_curve_create_f64(&bz_spec, &bz_points[0][0], 7, 2, (tmk_curve **)o); }
+static int curve_works(const void *o) { return tmk_curve_segments(o) == 2; }
+static void curve_destroy(void *o) { tmk_curve_destroy(o); }
+
+/* tmk.h: TMK_ERR_NOMEM and a NULL object when an allocation fails, whichever it is, with nothing
+ * left allocated; with every allocation granted, a working object. */
+static void nomem_of(const maker *mk)
+{
     int failed_calls = 0;
     for (fail_at = 1;; fail_at++) {
-        tmk_lut *lut = (tmk_lut *)&lut; /* not NULL: the call must clear it */
+        void *obj = &obj; /* not NULL: the call must clear it */
         calls = 0, nlive = 0, armed = 1;
-        const tmk_status s = tmk_lut_create(&m, 1000, &lut);
+        const tmk_status s = mk->make(&obj);
         armed = 0;
         if (calls < fail_at) { /* every allocation was granted */
-            CHECK(s == TMK_OK && lut && tmk_lut_entries(lut) == 1000, "no failure injected: status %d", (int)s);
-            tmk_lut_destroy(lut);
-            CHECK(nlive == 0, "tmk_lut_destroy left %d blocks allocated", nlive);
+            CHECK(s == TMK_OK && obj && mk->works(obj), "%s, no failure injected: status %d", mk->what, (int)s);
+            if (s == TMK_OK) mk->destroy(obj);
+            CHECK(nlive == 0, "%s: destroy left %d blocks allocated", mk->what, nlive);
             break;
         }
         failed_calls++;
-        CHECK(s == TMK_ERR_NOMEM, "allocation %d of tmk_lut_create failing: status %d, want TMK_ERR_NOMEM", fail_at, (int)s);
-        CHECK(lut == NULL, "allocation %d failing: *lut not set to NULL", fail_at);
-        CHECK(nlive == 0, "allocation %d failing: %d blocks left allocated", fail_at, nlive);
+        CHECK(s == TMK_ERR_NOMEM, "%s with allocation %d failing: status %d, want TMK_ERR_NOMEM", mk->what, fail_at, (int)s);
+        CHECK(obj == NULL, "%s with allocation %d failing: the object not set to NULL", mk->what, fail_at);
+        CHECK(nlive == 0, "%s with allocation %d failing: %d blocks left allocated", mk->what, fail_at, nlive);
         for (int i = 0; i < nlive; i++) __real_free(live[i]);
     }
-    /* The struct and its two row arrays: fewer means these wrappers no longer see the allocator. */
-    CHECK(failed_calls >= 3, "only %d allocations seen in tmk_lut_create", failed_calls);
+    CHECK(failed_calls >= mk->min_allocs, "%s: only %d allocations seen", mk->what, failed_calls);
+}
+
+static void nomem(void)
+{
+    /* A table is its struct and two row arrays; a curve one block (two with arc-length tables). */
+    const maker makers[] = {{"tmk_lut_create", 3, make_lut, lut_works, lut_destroy},
+                            {"tmk_curve_create_f64", 1, make_curve, curve_works, curve_destroy}};
+    for (size_t i = 0; i < sizeof makers / sizeof makers[0]; i++) nomem_of(&makers[i]);
+}
+
+/* ---- a curve's coefficients (src/testing.h), as bench/ reads them ------------------------------ */
+
+/* The Bezier segment on p0..p3 in power form, by hand: a3 = -p0 + 3p1 - 3p2 + p3,
+ * a2 = 3p0 - 6p1 + 3p2, a1 = 3(p1 - p0), a0 = p0 (exact for these small integers), in rows of
+ * TMK_CURVE_PAD(2) = 4 elements, coordinates then zeros, in double and rounded to float. */
+static void coefficients(void)
+{
+    tmk_curve *c = NULL;
+    CHECK(tmk_curve_create_f64(&bz_spec, &bz_points[0][0], 7, 2, &c) == TMK_OK, "create");
+    size_t pad = 99, pad32 = 99;
+    const double *cd = tmk_curve_coefficients_f64(c, &pad);
+    const float *cf = tmk_curve_coefficients_f32(c, &pad32);
+    CHECK(cd && cf && pad == 4 && pad32 == 4, "pads %zu and %zu, want 4", pad, pad32);
+    for (size_t s = 0; cd && cf && pad == 4 && s < 2; s++)
+        for (size_t d = 0; d < 4; d++) {
+            const double *p[4];
+            for (int j = 0; j < 4; j++) p[j] = &bz_points[3 * s + (size_t)j][0];
+            const double want[4] = {d < 2 ? -p[0][d] + 3 * p[1][d] - 3 * p[2][d] + p[3][d] : 0.0,
+                                    d < 2 ? 3 * p[0][d] - 6 * p[1][d] + 3 * p[2][d] : 0.0,
+                                    d < 2 ? 3 * (p[1][d] - p[0][d]) : 0.0, d < 2 ? p[0][d] : 0.0};
+            for (int r = 0; r < 4; r++) {
+                const size_t at = (4 * s + (size_t)r) * pad + d;
+                CHECK(cd[at] == want[r] && cf[at] == (float)want[r], "segment %zu row a%d coordinate %zu: %g and %g, want %g",
+                      s, 3 - r, d, cd[at], (double)cf[at], want[r]);
+            }
+        }
+    tmk_curve_destroy(c);
+    pad = 99;
+    CHECK(tmk_curve_coefficients_f64(NULL, &pad) == NULL && pad == 0, "NULL curve: f64 coefficients");
+    pad = 99;
+    CHECK(tmk_curve_coefficients_f32(NULL, &pad) == NULL && pad == 0, "NULL curve: f32 coefficients");
+    CHECK(tmk_curve_coefficients_f64(NULL, NULL) == NULL, "NULL curve and pad");
 }
 
 /* ---- dispatch: another thread's tmk_isa_select lands while first use resolves --------------- */
@@ -194,11 +260,12 @@ int main(int argc, char **argv)
 {
     const char *mode = argc == 2 ? argv[1] : "";
     if (strcmp(mode, "nomem") == 0) nomem();
+    else if (strcmp(mode, "coefficients") == 0) coefficients();
     else if (strcmp(mode, "select-first") == 0) select_first();
     else if (strcmp(mode, "unsupported") == 0) unsupported();
     else if (strcmp(mode, "spline-end") == 0) spline_end();
     else {
-        fprintf(stderr, "usage: reach nomem|select-first|unsupported|spline-end\n");
+        fprintf(stderr, "usage: reach nomem|coefficients|select-first|unsupported|spline-end\n");
         return 2;
     }
     printf("reach %s: %d checks, %d failures\n", mode, checks, failures);
