@@ -37,6 +37,8 @@ template <> struct Api<float> {
     static constexpr auto curve_create = tmk_curve_create_f32;
     static constexpr auto curve_eval = tmk_curve_eval_f32;
     static constexpr auto curve_coefficients = tmk_curve_coefficients_f32;
+    static constexpr auto u_at_length = tmk_curve_u_at_length_f32;
+    static constexpr auto sample_by_length = tmk_curve_sample_by_length_f32;
     static const tmk_kernels_f32_part *part(const tmk_kernels *k) { return k->f32; }
 };
 template <> struct Api<double> {
@@ -52,6 +54,8 @@ template <> struct Api<double> {
     static constexpr auto curve_create = tmk_curve_create_f64;
     static constexpr auto curve_eval = tmk_curve_eval_f64;
     static constexpr auto curve_coefficients = tmk_curve_coefficients_f64;
+    static constexpr auto u_at_length = tmk_curve_u_at_length_f64;
+    static constexpr auto sample_by_length = tmk_curve_sample_by_length_f64;
     static const tmk_kernels_f64_part *part(const tmk_kernels *k) { return k->f64; }
 };
 
@@ -115,6 +119,15 @@ class Pool {
         return get<S>(n, {2, nseg, sorted, 0, 0}, n, 60 + sorted, [nseg, sorted](S *p, size_t len) {
             spline_u_values(p, len, nseg);
             if (sorted) std::sort(p, p + len);
+        });
+    }
+    // Arc lengths: the spline parameters' values scaled from [0, nseg] to [0, length].
+    template <class S> std::shared_ptr<Buffer> arclen_s(size_t n, size_t nseg, double length, bool sorted)
+    {
+        return get<S>(n, {5, nseg, sorted, 0, 0}, n, 62 + sorted, [nseg, length, sorted](S *p, size_t len) {
+            spline_u_values(p, len, nseg);
+            if (sorted) std::sort(p, p + len);
+            for (size_t i = 0; i < len; i++) p[i] = (S)((double)p[i] * length / (double)nseg);
         });
     }
     // Control values of channel c, in [-1,1).
@@ -181,6 +194,7 @@ template <class S> struct Io {
     const tmk_curve *curve = nullptr;
     const S *cpts = nullptr, *coef = nullptr;
     size_t pad = 0;
+    const peer_arclen *peer = nullptr; // the arc-length peer rows' tables
     std::vector<std::shared_ptr<Buffer>> keep;
 };
 
@@ -192,6 +206,19 @@ template <class S> Io<S> io_for(Session &session, const Row &r)
         io.keep.push_back(b);
         return b->get<S>();
     };
+    if (r.is_arclen()) {
+        // The curve with its arc-length tables; t holds the arc lengths (u_at_length rows), out
+        // one array: u, or the sampled points.
+        const CurveEntry<S> &e = session.curves.get<S>(r.shape, r.dim, r.npoints, TMK_CURVE_ARC_LENGTH);
+        io.curve = e.curve, io.cpts = e.points.data();
+        if (r.kind == Kind::arclen_create) return io;
+        if (r.kind == Kind::arclen_peer_u || r.kind == Kind::arclen_peer_sample)
+            io.peer = session.curves.peer(r.shape, r.dim, r.npoints);
+        const bool sampling = r.kind == Kind::arclen_sample || r.kind == Kind::arclen_peer_sample;
+        if (!sampling) io.t = hold(session.pool.arclen_s<S>(r.n, r.nseg(), tmk_curve_length(e.curve), r.sorted));
+        io.out.push_back(hold(session.pool.curve_out<S>(r.n, sampling ? r.n * r.dim : r.n, 0)));
+        return io;
+    }
     if (r.is_curve()) {
         const CurveEntry<S> &e = session.curves.get<S>(r.shape, r.dim, r.npoints);
         io.curve = e.curve, io.cpts = e.points.data();
@@ -318,9 +345,22 @@ template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Vi
         visit([&, c, nd, dim, outs] { return A::curve_eval(c, t, n, nd, outs, dim); });
         return;
     }
-    case Kind::curve_create: {
+    case Kind::arclen_u: {
+        const tmk_curve *c = io.curve;
+        visit([&, c] { return A::u_at_length(c, t, out, n); });
+        return;
+    }
+    case Kind::arclen_sample: {
+        const tmk_curve *c = io.curve;
+        const size_t dim = r.dim;
+        S *const *outs = io.out.data();
+        visit([&, c, dim, outs] { return A::sample_by_length(c, n, 0, outs, dim); });
+        return;
+    }
+    case Kind::curve_create:
+    case Kind::arclen_create: {
         // A curve made and destroyed: what a user pays to get one (one block allocated, freed).
-        const tmk_curve_spec sp = spec_of(r.shape, r.dim);
+        const tmk_curve_spec sp = spec_of(r.shape, r.dim, r.kind == Kind::arclen_create ? TMK_CURVE_ARC_LENGTH : 0);
         const S *p = io.cpts;
         const size_t np = r.npoints, dim = r.dim;
         visit([&, sp, p, np, dim] {
@@ -391,6 +431,22 @@ template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Vi
             const float alpha = (float)spec_of(r.shape, r.dim).alpha;
             visit([&, p, np, dim, alpha] {
                 tmk_peer_curve_user(p, np, dim, alpha, t, n, out);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::arclen_peer_u: {
+            const peer_arclen *p = io.peer;
+            visit([&, p] {
+                peer_arclen_u_at_length(p, t, out, n);
+                return TMK_OK;
+            });
+            break;
+        }
+        case Kind::arclen_peer_sample: {
+            const peer_arclen *p = io.peer;
+            visit([&, p] {
+                peer_arclen_sample(p, n, out);
                 return TMK_OK;
             });
             break;

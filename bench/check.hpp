@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include "calls.hpp"
+#include "check_arclen.hpp"
 #include "check_curve.hpp"
 #include "oracle.hpp"
 
@@ -70,7 +71,9 @@ template <class S> void check_row(const Row &r, const Io<S> &io)
 template <class S> void check_once(Session &session, const Row &r, const Io<S> &io)
 {
     if (r.is_limit() || !session.checked.insert(r.name()).second) return;
-    if (r.is_curve())
+    if (r.is_arclen())
+        check_arclen(r, io);
+    else if (r.is_curve())
         check_curve(r, io);
     else
         check_row(r, io);

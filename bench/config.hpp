@@ -25,6 +25,7 @@ struct Config {
     double round_ms = 2;       // CPU time of one variant's batch of calls in a round
     std::vector<tmk_isa> contest_isas; // ISAs of the interleaved comparison
     std::vector<size_t> matrix_sizes;  // every n some strategy row was registered at
+    std::vector<std::string> families; // row families to time (matrix.hpp's names; empty: all)
     // The best of isas, as tmk's dispatcher ranks them: tmk_isa orders each architecture's ISAs
     // narrowest first.
     tmk_isa best() const { return isas.empty() ? TMK_ISA_SCALAR : *std::max_element(isas.begin(), isas.end()); }

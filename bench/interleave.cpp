@@ -144,7 +144,7 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
     // Curves by n, each n's rows with what they are compared with.
     std::map<size_t, std::vector<Row>> curves;
     for (const Row &r : rows)
-        if (r.is_curve() && on(r) && !(r.kind == Kind::curve_create && r.npoints > curve_points)) curves[r.n].push_back(r);
+        if (r.is_curve() && on(r) && !(r.is_create() && r.npoints > curve_points)) curves[r.n].push_back(r);
     for (const Row &r : rows)
         if (r.is_spline() && r.n == curve_n && on(r) && curves.count(r.n)) curves[r.n].insert(curves[r.n].begin(), r);
     // The streaming limits of the curve rows at 10^4 (no rows of their own: the share of each
@@ -184,6 +184,18 @@ std::vector<std::vector<Row>> contests(const Config &cfg, const std::vector<Row>
     mem.push_back(mk(Kind::stream, big));
     if (stream_nontemporal_supported()) mem.push_back(mk(Kind::stream_nt, big));
     if (mem.front().bytes() <= cfg.max_bytes) out.push_back(mem);
+    // --families: only the contests that time some row the chosen families wanted.
+    if (!cfg.families.empty()) {
+        std::set<std::string> wanted;
+        for (const Row &r : rows) wanted.insert(r.name());
+        std::vector<std::vector<Row>> some;
+        for (const std::vector<Row> &c : out) {
+            bool any = false;
+            for (const Row &r : c) any = any || wanted.count(r.name());
+            if (any) some.push_back(c);
+        }
+        out = some;
+    }
     // One contest per row: drop the rows an earlier contest has.
     std::set<std::string> placed;
     for (std::vector<Row> &c : out) {

@@ -39,6 +39,8 @@ void usage(const char *argv0)
         "  --accuracy_samples=N t values for the accuracy table (default 2^20)\n"
         "  --max_gib=X         leave out rows whose arrays exceed X GiB (default 3.5)\n"
         "  --rows=compact|full how to show rows (default: compact with --report, else full)\n"
+        "  --families=LIST     only these row families (and so contests and report parts): strategies,\n"
+        "                      targets, splines, curves, arclen (default: all), e.g. --families=arclen\n"
         "Besides the matrix, the default run times on the best ISA only the rows a target names\n"
         "(spline_eval with sorted u, spline_sample at 256 per segment, f64 direct at n = 512 and 1024,\n"
         "direct and batched, served and forced general, at n = 512 and 4096); --full times every row\n"
@@ -172,6 +174,13 @@ int main(int argc, char **argv)
             cfg.accuracy_samples = parse_count(v, a);
         } else if (value_of(a, "--max_gib", v)) {
             cfg.max_bytes = std::atof(v.c_str()) * (1ull << 30);
+        } else if (value_of(a, "--families", v)) {
+            for (const std::string &f : split(v)) {
+                if (std::find_if(std::begin(family_names), std::end(family_names),
+                                 [&](const char *x) { return f == x; }) == std::end(family_names))
+                    bad_arg(a, ("unknown family " + f).c_str());
+                cfg.families.push_back(f);
+            }
         } else if (value_of(a, "--rows", v) && (v == "compact" || v == "full")) {
             rows_mode = v;
         } else {

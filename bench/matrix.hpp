@@ -33,6 +33,7 @@ Family strategy_rows; // family_strategies.cpp: limits and the strategy matrix (
 Family target_rows;   // family_targets.cpp: the rows a target line names that the matrix may lack
 Family spline_rows;   // family_splines.cpp: whole splines, each after the direct row it is compared with
 Family curve_rows;    // family_curves.cpp: curve objects (eval, create, peers, their streaming limits)
+Family arclen_rows;   // family_arclen.cpp: arc length (u at length, sampling, create, the user's peer)
 
 // A new family: family_NAME.cpp defining NAME_rows, declared above, listed in matrix.cpp's
 // families and in bench/meson.build. A new kind of call also needs its Kind (row.hpp: the enum,
@@ -40,7 +41,9 @@ Family curve_rows;    // family_curves.cpp: curve objects (eval, create, peers, 
 // in oracle.hpp (and its inputs in check.hpp's check_row), and for the roofline its counts in
 // Model::kind_of and fma_ops; the report reads it by building the same Row (mk).
 
-// Every family's rows, ordered for registration.
+// The families' names, in the order they are asked (--families picks some).
+extern const char *const family_names[5];
+// Every family's rows (those cfg.families names, or all), ordered for registration.
 std::vector<Row> wanted_rows(const Config &cfg, const Model &model);
 
 } // namespace tb

@@ -30,6 +30,10 @@ peer_libs += static_library('tmk_peer_curve', 'peer_curve.cpp',
   cpp_args: ['-O3', '-ffp-contract=fast'] + native_args,
   override_options: cpp17)
 
+# Issue 13's peer: the arc-length code a user writes without tmk, in C, -O3 -march=native.
+peer_libs += static_library('tmk_peer_arclen', 'peer_arclen.c',
+  c_args: ['-O3', '-ffp-contract=fast'] + (meson.is_cross_build() ? [] : cc.get_supported_arguments('-march=native')))
+
 bench_args = []
 # Issue 14's yardsticks: plain intrinsics kernels built once per x86 vector ISA with that ISA's
 # flags (the harness calls the avx512 build only where tmk_isa_available says it runs).
@@ -67,8 +71,8 @@ contract_inc = include_directories('../tests')
 # A row family a file (family_*.cpp, listed in matrix.cpp); the report a part a file.
 tmk_bench = executable('tmk_bench',
   'main.cpp', 'row.cpp', 'model.cpp', 'results.cpp', 'run.cpp', 'interleave.cpp', 'matrix.cpp',
-  'family_strategies.cpp', 'family_targets.cpp', 'family_splines.cpp', 'family_curves.cpp',
-  'report.cpp', 'tables.cpp', 'tables_curves.cpp', 'tradeoff.cpp', 'targets.cpp', 'json.cpp', 'format.cpp',
+  'family_strategies.cpp', 'family_targets.cpp', 'family_splines.cpp', 'family_curves.cpp', 'family_arclen.cpp',
+  'report.cpp', 'tables.cpp', 'tables_curves.cpp', 'tables_arclen.cpp', 'arclen_check.c', 'tradeoff.cpp', 'targets.cpp', 'json.cpp', 'format.cpp',
   'cpu.cpp', 'counts.cpp', 'limits.cpp',
   cpp_args: bench_args,
   include_directories: contract_inc,

@@ -84,6 +84,10 @@ void print_tables(const View &v);
 // layouts of 4 KiB aliasing.
 void print_curves(const View &v);
 void print_yardsticks(const View &v);
+// tables_arclen.cpp: arc length (issue 13): u at length and sampling per point against the
+// curve's eval, the user's peer and its measured accuracy, create, and the spacing of uniform-u
+// sampling against sampling by length.
+void print_arclen(const View &v);
 
 // tradeoff.cpp: is a precomputed t*M table worth it? Operation counts, accuracy against
 // tests/contract.h, time, and the verdict computed from them.

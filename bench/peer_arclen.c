@@ -11,9 +11,8 @@
  * dim 3, 10^3 points uniform in [-1, 1]^3, 10^4 random s; worst |L(u) - s| over tmk's f32 bound
  * 2^-18 length + ulp(u) v): tol_rel = 2^-14: 2.5 (misses; 118 steps a segment), 2^-16: 0.65
  * (meets it; 232 steps a segment), 2^-18: 0.18 (458 steps). So the user's code that meets the
- * bound is tol_rel = 2^-16. Measured on the development VM (loaded, AVX2, tol_rel 2^-16): per
- * sample, sorted 10^4, u_at_length 56 ns vs tmk's 9.0 ns (6.3x), sampling 73 ns vs 12.1 ns (6.0x);
- * create 4.6 us a point vs tmk's 5.5 us with TMK_CURVE_ARC_LENGTH.
+ * bound is tol_rel = 2^-16. tmk_bench times it (rows peer/arclen_u, peer/arclen_sample) and measures
+ * its accuracy again each report (the arc-length section, bench/tables_arclen.cpp).
  */
 #include "peer_arclen.h"
 #include <math.h>

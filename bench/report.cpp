@@ -31,6 +31,7 @@ void print_report(const Config &cfg, const Model &model, const std::vector<Row> 
     if (busy) std::printf("%s\n", noise.c_str());
     print_tables(v);
     print_curves(v);
+    print_arclen(v);
     print_yardsticks(v);
     const Tradeoff tr = print_tradeoff(v);
     std::vector<std::string> ver = tr.verdict;

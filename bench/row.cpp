@@ -32,6 +32,11 @@ const char *kind_name(Kind k)
     case Kind::curve_peer_user: return "peer/curve_user";
     case Kind::curve_stream: return "limit/curve_stream";
     case Kind::curve_stream_nt: return "limit/curve_stream_nt";
+    case Kind::arclen_u: return "arclen_u";
+    case Kind::arclen_sample: return "arclen_sample";
+    case Kind::arclen_create: return "arclen_create";
+    case Kind::arclen_peer_u: return "peer/arclen_u";
+    case Kind::arclen_peer_sample: return "peer/arclen_sample";
     case Kind::yard_general: return "yard/general";
     case Kind::yard_catmull_rom: return "yard/catmull_rom";
     case Kind::yard_batched: return "yard/batched";
@@ -43,7 +48,8 @@ const char *kind_name(Kind k)
 // "table/.*/e:1000/", "^limit/", "_f64/", "^spline_eval/.*/sorted/". float64 rows carry "_f64"
 // after the strategy, as the entry points do.
 // Curves: "curve/avx2/cr0.5/d:3/o:1/p:1000/sorted/n:10000" (o: the highest derivative order),
-// "curve_create/cr0.5/d:3/n:1000" (n: points). Rows in another layout than the staggered one end
+// "curve_create/cr0.5/d:3/n:1000" (n: points); arc length: "arclen_u/avx2/cr0.5/d:3/o:0/p:1000/sorted/n:10000"
+// (n arc lengths), "arclen_sample/avx2/cr0.5/d:3/o:0/p:1000/n:10000" (n points), "arclen_create/cr0.5/d:3/n:1000". Rows in another layout than the staggered one end
 // in "/malloc" or "/page" before n.
 std::string Row::name() const
 {
@@ -53,9 +59,10 @@ std::string Row::name() const
     if (has_isa()) s += std::string("/") + tmk_isa_name(isa);
     if (is_curve()) {
         s += std::string("/") + shape_name(shape) + "/d:" + std::to_string(dim);
-        if (kind != Kind::curve_create) {
+        if (!is_create()) {
             s += "/o:" + std::to_string(nderiv) + "/p:" + std::to_string(npoints);
-            if (!is_limit()) s += sorted ? "/sorted" : "/random";
+            const bool sampling = kind == Kind::arclen_sample || kind == Kind::arclen_peer_sample;
+            if (!is_limit() && !sampling) s += sorted ? "/sorted" : "/random";
             if (every_block) s += "/every_block";
         }
         return s + "/n:" + std::to_string(n);
@@ -108,7 +115,7 @@ Row mk_curve(Kind k, Shape sh, size_t dim, int nderiv, size_t npoints, size_t n,
 {
     Row r = mk(k, n, isa, 1, 0, Basis::catmull_rom, p);
     r.shape = sh, r.dim = dim, r.nderiv = nderiv, r.npoints = npoints, r.sorted = sorted;
-    if (k == Kind::curve_create) r.n = npoints, r.nderiv = 0, r.sorted = false;
+    if (r.is_create()) r.n = npoints, r.nderiv = 0, r.sorted = false;
     return r;
 }
 

@@ -36,6 +36,12 @@ enum class Kind {
     curve_peer_user,   // peer: the loop a user writes without tmk (segment, centripetal tangents, Hermite)
     curve_stream,      // machine limit: a curve row's bytes streamed (u and coefficients in, outputs out)
     curve_stream_nt,   // ... with non-temporal stores
+    // Arc length (issue 13), on the curve of the row's shape made with TMK_CURVE_ARC_LENGTH:
+    arclen_u,           // tmk_curve_u_at_length_f32 (_f64): n arc lengths s over [0, length]
+    arclen_sample,      // tmk_curve_sample_by_length_f32 (_f64): n points, value only
+    arclen_create,      // tmk_curve_create_f32 (_f64) with TMK_CURVE_ARC_LENGTH, and destroy, per point
+    arclen_peer_u,      // peer: the user's trapezoid tables and bisection (peer_arclen.c), u at length
+    arclen_peer_sample, // ... and its evenly spaced sampling
     // Yardsticks (issue 14): plain intrinsics kernels of the same formulas (yardstick.cpp), built
     // for the row's isa (avx2 or avx512); interleaved rounds only.
     yard_general,     // weights by Horner, then the dot (the general kernel's 16 ops)
@@ -73,7 +79,8 @@ struct Row {
     {
         return kind == Kind::direct || kind == Kind::direct_general || kind == Kind::batched ||
                kind == Kind::batched_general || kind == Kind::table || kind == Kind::kernel ||
-               kind == Kind::kernel_general || kind == Kind::curve || is_spline();
+               kind == Kind::kernel_general || kind == Kind::curve || kind == Kind::arclen_u ||
+               kind == Kind::arclen_sample || is_spline();
     }
     bool is_spline() const
     {
@@ -83,12 +90,21 @@ struct Row {
     {
         return kind == Kind::yard_general || kind == Kind::yard_catmull_rom || kind == Kind::yard_batched;
     }
-    // Every row of a curve (its shape, dim, orders and points in the name).
+    // Every row of a curve (its shape, dim, orders and points in the name), arc length's included.
     bool is_curve() const
     {
         return kind == Kind::curve || kind == Kind::curve_create || kind == Kind::curve_peer_coeffs ||
-               kind == Kind::curve_peer_user || kind == Kind::curve_stream || kind == Kind::curve_stream_nt;
+               kind == Kind::curve_peer_user || kind == Kind::curve_stream || kind == Kind::curve_stream_nt ||
+               is_arclen();
     }
+    // The arc-length rows: no streaming or FMA limit describes a table search and a Newton step.
+    bool is_arclen() const
+    {
+        return kind == Kind::arclen_u || kind == Kind::arclen_sample || kind == Kind::arclen_create ||
+               kind == Kind::arclen_peer_u || kind == Kind::arclen_peer_sample;
+    }
+    // Rows made and destroyed once a call (n = npoints, per point).
+    bool is_create() const { return kind == Kind::curve_create || kind == Kind::arclen_create; }
     // Rows that run on one ISA's code, named by it: tmk's dispatched rows and the yardsticks.
     bool has_isa() const { return is_tmk() || is_yard(); }
     bool is_limit() const
@@ -182,8 +198,8 @@ struct Row {
 // A row of the given shape; the fields a kind does not use stay at their defaults.
 Row mk(Kind k, size_t n, tmk_isa isa = TMK_ISA_SCALAR, size_t nch = 1, size_t entries = 0,
        Basis b = Basis::catmull_rom, Prec p = Prec::f32);
-// A curve row (Kind::curve*): the curve's shape, dim and points, the orders and parameters of the
-// call (curve_create: n = npoints, per point).
+// A curve row (Kind::curve*, Kind::arclen*): the curve's shape, dim and points, the orders and
+// parameters of the call (curve_create, arclen_create: n = npoints, per point).
 Row mk_curve(Kind k, Shape sh, size_t dim, int nderiv, size_t npoints, size_t n, bool sorted = true,
              tmk_isa isa = TMK_ISA_SCALAR, Prec p = Prec::f32);
 // The curve rows' two cases (issue 12): 10^3 points and 10^4 parameters (cache-resident), and

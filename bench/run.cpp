@@ -43,7 +43,7 @@ double Runner::dependency_ns(const Row &dep)
 std::string Runner::kernel_label(const Row &r) const
 {
     if (r.kind == Kind::spline_sample || r.kind == Kind::curve) return "horner";
-    return r.is_tmk() && r.kind != Kind::table ? tmk_kind_name(model_.kind_of(r)) : "";
+    return r.is_tmk() && r.kind != Kind::table && !r.is_arclen() ? tmk_kind_name(model_.kind_of(r)) : "";
 }
 
 template <class S> void Runner::run_row_as(benchmark::State &st, const Row &r)
@@ -59,8 +59,9 @@ template <class S> void Runner::run_row_as(benchmark::State &st, const Row &r)
     std::string which;
     if (!r.is_limit()) {
         ref = r.has_reference() ? dependency_ns(reference_of(r)) : NAN;
-        // create allocates and computes per segment: no streaming or FMA limit describes it.
-        if (r.kind != Kind::curve_create)
+        // create allocates and computes per segment, arc length searches tables: no streaming or
+        // FMA limit describes them.
+        if (!r.is_create() && !r.is_arclen())
             bound = roofline_ns(model_, r, [this](const Row &x) { return dependency_ns(x); }, which);
         if (r.is_spline()) direct = dependency_ns(direct_of_spline(r));
     }

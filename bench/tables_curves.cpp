@@ -18,7 +18,7 @@ struct Timed {
 Timed timed(const View &v, const Row &r)
 {
     Timed t{v.nsi(r), NAN, ""};
-    if (r.kind != Kind::curve_create && r.kind != Kind::fma_peak)
+    if (!r.is_create() && !r.is_arclen() && r.kind != Kind::fma_peak)
         t.share = roofline_ns(v.model, r, [&v](const Row &x) { return v.nsi(x); }, t.which) / t.ns;
     return t;
 }

@@ -35,6 +35,10 @@ enum class G {
     curve_vs_user,
     curve_stream,
     curve_create,
+    arclen_sample,
+    arclen_u,
+    arclen_create,
+    arclen_vs_peer,
     yard,
     served_shared,
     served_separate,
@@ -96,6 +100,15 @@ const Goal goals[] = {
     {G::curve_stream, "12", "curve value, cr0.5 d3, 10^6 pts, 10^6 sorted u, {isa}: share of the streaming limit (same bytes)",
      0.85, false, Unit::percent},
     {G::curve_create, "12", "curve_create cr0.5 d3, 10^3 pts, flags 0: time per point", 100, true, Unit::ns},
+    // Issue 13: arc length on the same curve with its tables, against tmk_curve_eval on as many
+    // sorted u, and against the user's trapezoid tables and bisection (bench/peer_arclen.c).
+    {G::arclen_sample, "13", "sample_by_length 10^4 pts, value, {case}, {isa}: time / curve_eval's at 10^4 sorted u", 3,
+     true, Unit::ratio},
+    {G::arclen_u, "13", "u_at_length 10^4 sorted s, {case}, {isa}: time / curve_eval's at 10^4 sorted u", 3, true,
+     Unit::ratio},
+    {G::arclen_create, "13", "curve_create cr0.5 d3, 10^3 pts, TMK_CURVE_ARC_LENGTH: time per point", 1000, true, Unit::ns},
+    {G::arclen_vs_peer, "13", "{call}, {case}, {isa}: speed / the user's trapezoid tables and bisection", 5, false,
+     Unit::times},
     // Issue 14: every kernel within 5 % of a plain intrinsics yardstick of its formula; the
     // basis-aware kinds' gains on arrays as users allocate them, by the CPU's kind of FP pipes
     // (goal = the factor below times the line's named ratio); the general kernel at the FMA limit.
@@ -177,6 +190,24 @@ template <class Add, class Ratio, class Values> void curve_targets(const View &v
         const Row cr_create = mk_curve(Kind::curve_create, cr, 3, 0, curve_points, 0);
         add(G::curve_create, {}, values({cr_create})(cr_create));
     }
+}
+
+// Issue 13, on the best ISA: the targets' case (centripetal, dim 3, 10^3 points, 10^4 outputs).
+template <class Add, class Ratio, class Values> void arclen_targets(const View &v, Add &add, Ratio &ratio, Values &values)
+{
+    const tmk_isa best = v.cfg.best();
+    const std::string b = tmk_isa_name(best), cs = "cr0.5 d3, 10^3 pts";
+    const Shape cr = Shape::cr_centripetal;
+    auto row = [&](Kind k, bool isa) { return mk_curve(k, cr, 3, 0, curve_points, curve_n, true, isa ? best : TMK_ISA_SCALAR); };
+    const Row eval = row(Kind::curve, true), sample = row(Kind::arclen_sample, true), u = row(Kind::arclen_u, true);
+    add(G::arclen_sample, {{"case", cs}, {"isa", b}}, ratio(sample, eval));
+    add(G::arclen_u, {{"case", cs}, {"isa", b}}, ratio(u, eval));
+    const Row create = mk_curve(Kind::arclen_create, cr, 3, 0, curve_points, 0);
+    add(G::arclen_create, {}, values({create})(create));
+    add(G::arclen_vs_peer, {{"call", "u_at_length 10^4 sorted s"}, {"case", cs}, {"isa", b}},
+        ratio(row(Kind::arclen_peer_u, false), u));
+    add(G::arclen_vs_peer, {{"call", "sample_by_length 10^4 pts"}, {"case", cs}, {"isa", b}},
+        ratio(row(Kind::arclen_peer_sample, false), sample));
 }
 
 // Issue 14, from the interleaved rounds (the yardstick rows run nowhere else).
@@ -341,13 +372,14 @@ std::vector<Target> targets(const View &v)
     for (size_t n : {(size_t)1, (size_t)4, (size_t)16})
         add(G::small_n, {{"n", std::to_string(n)}, {"isa", b}}, ratio(mk(Kind::direct, n, best), mk(Kind::direct_general, n, best)));
     curve_targets(v, add, ratio, values);
+    arclen_targets(v, add, ratio, values);
     yard_targets(v, add, ratio, values);
     return t;
 }
 
 void print_targets(const std::vector<Target> &ts, const View &v)
 {
-    std::printf("\n==== Targets (issues 3, 6, 8, 12, 14), computed from this run on %s\n"
+    std::printf("\n==== Targets (issues 3, 6, 8, 12, 13, 14), computed from this run on %s\n"
                 "(rounds: medians of the %d interleaved rounds; rows: the google-benchmark rows above)\n",
                 cpu_id().tag().c_str(), v.cfg.rounds);
     size_t pass = 0, miss = 0;
