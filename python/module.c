@@ -20,6 +20,7 @@ const char *tmkpy_status_name(tmk_status s)
     case TMK_ERR_UNSUPPORTED: return "TMK_ERR_UNSUPPORTED";
     case TMK_ERR_NOMEM: return "TMK_ERR_NOMEM";
     case TMK_ERR_DOMAIN: return "TMK_ERR_DOMAIN";
+    case TMK_ERR_INVALID: return "TMK_ERR_INVALID";
     }
     return "unknown tmk_status";
 }
@@ -31,6 +32,7 @@ PyObject *tmkpy_status_error(tmk_status s, const char *fname, const char *what)
     case TMK_ERR_SIZE:
     case TMK_ERR_OVERLAP:
     case TMK_ERR_DOMAIN:
+    case TMK_ERR_INVALID:
         PyErr_Format(PyExc_ValueError, "%s: %s: %s (%s)", fname, what, text, name);
         break;
     case TMK_ERR_UNSUPPORTED: {
@@ -203,15 +205,16 @@ static struct PyModuleDef tmk_module = {
     .m_size = -1,
 };
 
-/* Each file of the module contributes a table of functions or a type (tmkpy.h); a new one (the
- * curve objects of issues 12-13, when their C API lands) adds its line here. */
+/* Each file of the module contributes a table of functions or a type (tmkpy.h); a new one adds
+ * its line here (arclen.c: issue 13's calls, each on a curve made for the call). */
 PyMODINIT_FUNC PyInit_tmk(void)
 {
     import_array();
     PyObject *m = PyModule_Create(&tmk_module);
     if (!m) return NULL;
     if (add_functions(m, module_functions) || add_functions(m, tmkpy_basis_functions) ||
-        add_functions(m, tmkpy_eval_functions) || add_type(m, &tmkpy_basis_type, "Basis") ||
+        add_functions(m, tmkpy_eval_functions) ||
+        add_functions(m, tmkpy_arclen_functions) || add_type(m, &tmkpy_basis_type, "Basis") ||
         add_type(m, &tmkpy_lut_type, "Lut") ||
         add_names(m, "ISAS", TMK_ISA_COUNT, isa_name_i) ||
         add_names(m, "KINDS", TMK_KIND_COUNT, kind_name_i) ||

@@ -69,8 +69,8 @@ static inline char *tmkpy_row(PyArrayObject *a, npy_intp i)
 void tmkpy_extent(PyArrayObject *a, char **lo, char **hi);
 
 /* ---- Statuses -------------------------------------------------------------------------------- */
-/* Sets the exception for a failed tmk call and returns NULL: TMK_ERR_SIZE, _OVERLAP and _DOMAIN
- * raise ValueError (with the status text and what: the argument at fault), _UNSUPPORTED
+/* Sets the exception for a failed tmk call and returns NULL: TMK_ERR_SIZE, _OVERLAP, _DOMAIN and
+ * _INVALID raise ValueError (with the status text and what: the argument at fault), _UNSUPPORTED
  * RuntimeError, _NOMEM MemoryError, anything else SystemError (a binding bug). */
 PyObject *tmkpy_status_error(tmk_status s, const char *fname, const char *what);
 const char *tmkpy_status_name(tmk_status s);
@@ -102,6 +102,7 @@ int tmkpy_basis_arg(PyObject *obj, const char *fname, const char *argname, tmk_b
 /* ---- What each file adds to the module -------------------------------------------------------- */
 extern PyMethodDef tmkpy_basis_functions[];
 extern PyMethodDef tmkpy_eval_functions[];
+extern PyMethodDef tmkpy_arclen_functions[];
 extern PyTypeObject tmkpy_lut_type;
 
 #endif /* TMKPY_H */

@@ -20,6 +20,15 @@ class Knots64(C.Structure):
     _fields_ = [("k", F64P * 4)]
 
 
+class CurveSpec(C.Structure):
+    _fields_ = [("kind", C.c_int), ("ends", C.c_int), ("alpha", C.c_double), ("basis", C.c_void_p),
+                ("step", C.c_size_t), ("dim", C.c_size_t), ("flags", C.c_uint)]
+
+
+CURVE_KINDS = ("catmull_rom", "bspline", "bezier", "hermite")  # tmk_curve_kind order
+CURVE_ENDS = ("open", "through", "closed")                       # tmk_curve_ends order
+
+
 def _ptr(a, dt):
     assert a.dtype == dt and (a.ndim == 0 or a.strides[-1] == a.itemsize), "clib wants contiguous rows"
     return a.ctypes.data_as(F32P if dt == np.float32 else F64P)
@@ -62,6 +71,15 @@ class CLib:
                                                                      C.c_size_t]
             getattr(L, f"tmk_spline_sample_{sfx}").argtypes = [C.POINTER(Basis), C.c_size_t, P, C.c_size_t,
                                                                C.c_size_t, P, C.c_size_t]
+            getattr(L, f"tmk_curve_create_{sfx}").argtypes = [C.POINTER(CurveSpec), P, C.c_size_t, C.c_size_t,
+                                                              C.POINTER(C.c_void_p)]
+            for name in ("length_at", "u_at_length"):
+                getattr(L, f"tmk_curve_{name}_{sfx}").argtypes = [C.c_void_p, P, P, C.c_size_t]
+            getattr(L, f"tmk_curve_sample_by_length_{sfx}").argtypes = [C.c_void_p, C.c_size_t, C.c_int,
+                                                                        C.POINTER(P), C.c_size_t]
+        L.tmk_curve_destroy.argtypes = [C.c_void_p]
+        L.tmk_curve_length.argtypes = [C.c_void_p]
+        L.tmk_curve_length.restype = C.c_double
 
     # ---- small things
     def version(self):
@@ -184,6 +202,34 @@ class CLib:
             self._ok(getattr(self.lib, f"tmk_spline_sample_{sfx}")(C.byref(self._b(m)), step, _ptr(rows[c], dt),
                                                                    rows.shape[1], per_segment, _ptr(out[c], dt), nout))
         return out.reshape(points.shape[:-1] + (nout,))
+
+    # ---- arc length: a curve with TMK_CURVE_ARC_LENGTH made from (npoints, dim) points per call
+    def arclen(self, what, points, arg=None, kind="catmull_rom", ends="open", alpha=0.5, nderiv=0):
+        """what: "length" (a float), "length_at" / "u_at_length" (arg: the u or s array) or
+        "sample_by_length" (arg: nout; the points as (nderiv + 1, nout, dim))."""
+        dt = points.dtype.type
+        sfx = "f32" if dt == np.float32 else "f64"
+        P = F32P if dt == np.float32 else F64P
+        points = np.ascontiguousarray(points)
+        sp = CurveSpec(CURVE_KINDS.index(kind), CURVE_ENDS.index(ends), alpha, None, 0, points.shape[1], 1)
+        curve = C.c_void_p()
+        self._ok(getattr(self.lib, f"tmk_curve_create_{sfx}")(C.byref(sp), _ptr(points, dt), points.shape[0],
+                                                              points.shape[1], C.byref(curve)))
+        try:
+            if what == "length":
+                return self.lib.tmk_curve_length(curve)
+            if what == "sample_by_length":
+                out = np.empty((nderiv + 1, arg, points.shape[1]), dt)
+                outs = (P * 3)(*[_ptr(out[min(o, nderiv)], dt) for o in range(3)])
+                self._ok(getattr(self.lib, f"tmk_curve_sample_by_length_{sfx}")(curve, arg, nderiv, outs,
+                                                                                points.shape[1]))
+                return out
+            a = np.ascontiguousarray(arg)
+            out = np.empty(len(a), dt)
+            self._ok(getattr(self.lib, f"tmk_curve_{what}_{sfx}")(curve, _ptr(a, dt), _ptr(out, dt), len(a)))
+            return out
+        finally:
+            self.lib.tmk_curve_destroy(curve)
 
 
 def find_libtmk():

@@ -74,3 +74,24 @@ def assert_same(a, b, what=""):
     u = np.uint32 if a.dtype == np.float32 else np.uint64
     diff = np.flatnonzero(a.view(u).ravel() != b.view(u).ravel())
     assert diff.size == 0, f"{what}: {diff.size} of {a.size} values differ, first at {diff[0]}: {a.ravel()[diff[0]]!r} vs {b.ravel()[diff[0]]!r}"
+
+
+# ---- Arc length (tmk.h's arc-length section; tests/contract.h's tc_arclen_*) ----------------------
+def arclen_length_bound(length):
+    """tmk.curve_length: relative error <= 1e-11."""
+    return 1e-11 * abs(length)
+
+
+def arclen_at_bound(dtype, length, s):
+    """length_at: |s - L(u)| <= 2^-21 length + ulp(s) (float32), 2^-40 length (float64)."""
+    if np.dtype(dtype) == np.float32:
+        return 2.0 ** -21 * length + np.spacing(np.abs(np.asarray(s, np.float32))).astype(np.float64)
+    return np.full(np.shape(s), 2.0 ** -40 * length)
+
+
+def arclen_u_bound(dtype, length, u, v):
+    """u_at_length: |L(u) - s| <= 2^-18 length + ulp(u) v (float32), 2^-38 length + ulp(u) v
+    (float64), v the speed |C'| next to u."""
+    f32 = np.dtype(dtype) == np.float32
+    ulp = np.spacing(np.abs(np.asarray(u, dtype))).astype(np.float64)
+    return (2.0 ** -18 if f32 else 2.0 ** -38) * length + ulp * v
