@@ -109,7 +109,7 @@ endforeach
 # tmk_curve_create, a curve's coefficients as bench/ reads them, a tmk_isa_select landing while
 # first use resolves, refusal on every entry point, a float spline's last segment.
 # libtmk.a's calls to the allocator and getenv go through reach.c's wrappers (GNU ld --wrap).
-reach_wrap = ['-Wl,--wrap=malloc', '-Wl,--wrap=aligned_alloc', '-Wl,--wrap=free', '-Wl,--wrap=getenv']
+reach_wrap = ['-Wl,--wrap=malloc', '-Wl,--wrap=calloc', '-Wl,--wrap=realloc', '-Wl,--wrap=aligned_alloc', '-Wl,--wrap=free', '-Wl,--wrap=getenv']
 if cc.has_multi_link_arguments(reach_wrap)
   reach_exe = executable('reach', 'reach.c', dependencies: tmk_testing_dep, link_args: reach_wrap)
   foreach c : [['nomem', test_env], ['coefficients', test_env], ['select-first', test_env],

@@ -1,12 +1,13 @@
 /* reach.c -- the library's paths that ordinary calls cannot steer into: allocation failure, a lost dispatch race, refusal everywhere, a float spline's last segment, a curve's coefficients. */
 /*
  * Usage: reach nomem|coefficients|select-first|unsupported|spline-end
- * Built with -Wl,--wrap for malloc, aligned_alloc, free and getenv (tests/meson.build), so that
+ * Built with -Wl,--wrap for malloc, calloc, realloc, aligned_alloc, free and getenv (tests/meson.build), so that
  * the calls libtmk.a makes go through the wrappers below: a chosen allocation fails, or reading
  * TMK_ISA is the moment another thread selects an ISA. One case per process (the dispatcher
  * resolves once per process).
  */
 #define _POSIX_C_SOURCE 200809L
+#include <malloc.h>
 #define TT_WANT_CHECK
 #include "contract.h"
 #include "testing.h"
@@ -15,16 +16,21 @@
 /* ---- allocation: the fail_at-th call fails; what succeeds while armed is tracked until freed -- */
 
 void *__real_malloc(size_t n);
+void *__real_calloc(size_t n, size_t size);
+void *__real_realloc(void *p, size_t n);
 void *__real_aligned_alloc(size_t a, size_t n);
 void __real_free(void *p);
 char *__real_getenv(const char *name);
 void *__wrap_malloc(size_t n);
+void *__wrap_calloc(size_t n, size_t size);
+void *__wrap_realloc(void *p, size_t n);
 void *__wrap_aligned_alloc(size_t a, size_t n);
 void __wrap_free(void *p);
 char *__wrap_getenv(const char *name);
 
 enum { MAXLIVE = 16 };
 static int armed, calls, fail_at;
+static int shrink_failed; /* the failed call was a realloc that does not grow its block */
 static void *live[MAXLIVE];
 static int nlive;
 
@@ -40,11 +46,27 @@ static int inject(void)
 }
 
 void *__wrap_malloc(size_t n) { return inject() ? NULL : tracked(__real_malloc(n)); }
-void *__wrap_aligned_alloc(size_t a, size_t n) { return inject() ? NULL : tracked(__real_aligned_alloc(a, n)); }
-void __wrap_free(void *p)
+void *__wrap_calloc(size_t n, size_t size) { return inject() ? NULL : tracked(__real_calloc(n, size)); }
+static void untrack(void *p)
 {
     for (int i = 0; i < nlive; i++)
         if (live[i] == p) live[i] = live[--nlive];
+}
+/* A failing realloc keeps its block; one that moves it frees the old one. */
+void *__wrap_realloc(void *p, size_t n)
+{
+    if (inject()) {
+        shrink_failed = p && n <= malloc_usable_size(p);
+        return NULL;
+    }
+    void *q = __real_realloc(p, n);
+    if (q) untrack(p), tracked(q);
+    return q;
+}
+void *__wrap_aligned_alloc(size_t a, size_t n) { return inject() ? NULL : tracked(__real_aligned_alloc(a, n)); }
+void __wrap_free(void *p)
+{
+    untrack(p);
     __real_free(p);
 }
 
@@ -72,23 +94,29 @@ static const double bz_points[7][2] = {{0, 0}, {1, 3}, {4, 3}, {5, 0}, {7, -2}, 
 static const tmk_curve_spec bz_spec = {TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 0, 2, 0u};
 static tmk_status make_curve(void **o) { return tmk_curve_create_f64(&bz_spec, &bz_points[0][0], 7, 2, (tmk_curve **)o); }
 static int curve_works(const void *o) { return tmk_curve_segments(o) == 2; }
+/* The same curve with its arc-length tables: its length is finite and positive. */
+static const tmk_curve_spec bz_arclen_spec = {TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 0, 2, TMK_CURVE_ARC_LENGTH};
+static tmk_status make_arclen(void **o) { return tmk_curve_create_f64(&bz_arclen_spec, &bz_points[0][0], 7, 2, (tmk_curve **)o); }
+static int arclen_works(const void *o) { return curve_works(o) && tmk_curve_length(o) > 0; }
 static void curve_destroy(void *o) { tmk_curve_destroy(o); }
 
 /* tmk.h: TMK_ERR_NOMEM and a NULL object when an allocation fails, whichever it is, with nothing
- * left allocated; with every allocation granted, a working object. */
+ * left allocated; with every allocation granted, a working object. A realloc that shrinks may
+ * fail either way: the object keeps the larger block and works, or the call is refused as above. */
 static void nomem_of(const maker *mk)
 {
     int failed_calls = 0;
     for (fail_at = 1;; fail_at++) {
         void *obj = &obj; /* not NULL: the call must clear it */
-        calls = 0, nlive = 0, armed = 1;
+        calls = 0, nlive = 0, armed = 1, shrink_failed = 0;
         const tmk_status s = mk->make(&obj);
         armed = 0;
-        if (calls < fail_at) { /* every allocation was granted */
+        if (calls < fail_at || (shrink_failed && s == TMK_OK)) { /* granted, or a shrink kept the block */
             CHECK(s == TMK_OK && obj && mk->works(obj), "%s, no failure injected: status %d", mk->what, (int)s);
             if (s == TMK_OK) mk->destroy(obj);
             CHECK(nlive == 0, "%s: destroy left %d blocks allocated", mk->what, nlive);
-            break;
+            if (calls < fail_at) break;
+            continue;
         }
         failed_calls++;
         CHECK(s == TMK_ERR_NOMEM, "%s with allocation %d failing: status %d, want TMK_ERR_NOMEM", mk->what, fail_at, (int)s);
@@ -101,9 +129,11 @@ static void nomem_of(const maker *mk)
 
 static void nomem(void)
 {
-    /* A table is its struct and two row arrays; a curve one block (two with arc-length tables). */
+    /* A table is its struct and two row arrays; a curve one block (six with arc-length tables,
+     * and temporary ones). */
     const maker makers[] = {{"tmk_lut_create", 3, make_lut, lut_works, lut_destroy},
-                            {"tmk_curve_create_f64", 1, make_curve, curve_works, curve_destroy}};
+                            {"tmk_curve_create_f64", 1, make_curve, curve_works, curve_destroy},
+                            {"tmk_curve_create_f64 (TMK_CURVE_ARC_LENGTH)", 6, make_arclen, arclen_works, curve_destroy}};
     for (size_t i = 0; i < sizeof makers / sizeof makers[0]; i++) nomem_of(&makers[i]);
 }
 
@@ -215,6 +245,15 @@ static void unsupported(void)
     REFUSES(tmk_spline_eval_batched_f64(&m, 1, pd, NU, td, outd, 2, NU));
     REFUSES(tmk_spline_sample_f32(&m, 1, tf, NU, 1, of, NU - 3 + 1));
     REFUSES(tmk_spline_sample_f64(&m, 1, td, NU, 1, od, NU - 3 + 1));
+    tmk_curve *c = NULL;
+    CHECK(tmk_curve_create_f64(&bz_arclen_spec, &bz_points[0][0], 7, 2, &c) == TMK_OK, "tmk_curve_create is not dispatched");
+    REFUSES(tmk_curve_length_at_f32(c, tf, of, NU));
+    REFUSES(tmk_curve_length_at_f64(c, td, od, NU));
+    REFUSES(tmk_curve_u_at_length_f32(c, tf, of, NU));
+    REFUSES(tmk_curve_u_at_length_f64(c, td, od, NU));
+    REFUSES(tmk_curve_sample_by_length_f32(c, NU / 2, 0, outf, 2));
+    REFUSES(tmk_curve_sample_by_length_f64(c, NU / 2, 0, outd, 2));
+    tmk_curve_destroy(c);
 #undef REFUSES
     /* The literal reference is never dispatched. */
     CHECK(tmk_eval_reference_f32(&m, tf, kf, of, NU) == TMK_OK, "tmk_eval_reference_f32 refused");
