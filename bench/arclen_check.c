@@ -3,7 +3,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include "arclen_ref.h"
-#include "contract.h"
 
 struct tb_arclen_ref {
     ar_curve c;
@@ -58,25 +57,6 @@ double tb_arclen_u_worst(const tb_arclen_ref *r, int f64, const void *s, const v
     return worst;
 }
 
-/* The norm over the coordinates of tmk_curve_eval's value bound on the segments at and next to
- * u (a sample may sit on either side of a joint). */
-static long double eval_bound(const ar_curve *c, tc_prec p, long double u)
-{
-    long double best = 0;
-    const long sf = (long)floorl(u);
-    for (long k = sf - 1; k <= sf + 1; k++) {
-        if (k < 0 || k >= (long)c->nseg) continue;
-        long double q = 0;
-        for (size_t d = 0; d < c->dim; d++) {
-            const long double a[4] = {c->a[k][0][d], c->a[k][1][d], c->a[k][2][d], c->a[k][3][d]};
-            const long double b = tc_curve(p, 0, a, 0.5L).bound;
-            q += b * b;
-        }
-        best = sqrtl(q) > best ? sqrtl(q) : best;
-    }
-    return best;
-}
-
 double tb_arclen_sample_worst(const tb_arclen_ref *r, int f64, const void *out, size_t nout, size_t stride)
 {
     const ar_curve *c = &r->c;
@@ -89,18 +69,14 @@ double tb_arclen_sample_worst(const tb_arclen_ref *r, int f64, const void *out, 
         const int end = i == 0 || i == nout - 1;
         const long double target = length * (long double)i / (long double)(nout - 1);
         const long double us = i == 0 ? 0 : i == nout - 1 ? (long double)nseg : ar_u_at(c, target);
-        long double sf = floorl(us);
-        if (sf > (long double)nseg - 1) sf = (long double)nseg - 1;
-        const size_t sg = (size_t)sf;
-        const long double tau = us - sf;
-        long double dist = 0;
+        long double cv[TMK_CURVE_MAX_DIM], dist = 0;
+        ar_point_at(c, us, cv);
         for (size_t d = 0; d < dim; d++) {
-            const long double cv = ((c->a[sg][3][d] * tau + c->a[sg][2][d]) * tau + c->a[sg][1][d]) * tau + c->a[sg][0][d];
-            const long double df = at(out, f64, i * dim + d) - cv;
+            const long double df = at(out, f64, i * dim + d) - cv[d];
             dist += df * df;
         }
         const long double ul = tc_ulp(p, us);
-        const tc_expect x = tc_arclen_sample(p, length, c->mag, us, ar_speed_near(c, us, 2 * ul), eval_bound(c, p, us), end);
+        const tc_expect x = tc_arclen_sample(p, length, c->mag, us, ar_speed_near(c, us, 2 * ul), ar_eval_bound(c, p, us), end);
         const double q = ratio(sqrtl(dist), &x);
         worst = q > worst ? q : worst;
         if (i == nout - 1) break;

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "contract.h"
 #include "tmk.h"
 
 typedef struct ar_curve {
@@ -274,6 +275,36 @@ static long double ar_speed_near(const ar_curve *c, long double u, long double w
             v = l > v ? l : v, v = r > v ? r : v;
         }
     return v;
+}
+
+/* The exact point at u (in [0, nseg]) into p[0 .. dim-1]. */
+static void ar_point_at(const ar_curve *c, long double u, long double *p)
+{
+    long double sf = floorl(u);
+    if (sf > (long double)c->nseg - 1) sf = (long double)c->nseg - 1;
+    const size_t s = (size_t)sf;
+    const long double t = u - sf;
+    for (size_t d = 0; d < c->dim; d++)
+        p[d] = ((c->a[s][3][d] * t + c->a[s][2][d]) * t + c->a[s][1][d]) * t + c->a[s][0][d];
+}
+
+/* The norm over the coordinates of tmk_curve_eval's value bound (tests/contract.h's tc_curve) on
+ * the segments at and next to u (a sample may sit on either side of a joint). */
+static long double ar_eval_bound(const ar_curve *c, tc_prec p, long double u)
+{
+    long double best = 0;
+    const long sf = (long)floorl(u);
+    for (long k = sf - 1; k <= sf + 1; k++) {
+        if (k < 0 || k >= (long)c->nseg) continue;
+        long double q = 0;
+        for (size_t d = 0; d < c->dim; d++) {
+            const long double a[4] = {c->a[k][0][d], c->a[k][1][d], c->a[k][2][d], c->a[k][3][d]};
+            const long double b = tc_curve(p, 0, a, 0.5L).bound;
+            q += b * b;
+        }
+        best = sqrtl(q) > best ? sqrtl(q) : best;
+    }
+    return best;
 }
 
 /* The reference for n points (float or double, stride as tmk_curve_create's) of the spec;

@@ -84,25 +84,6 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
     guard_free(s, N * sizeof(R));
 }
 
-/* The norm over the coordinates of tmk_curve_eval's value bound on the segments at and next to
- * u (a sample may sit on either side of a joint). */
-static long double F(eval_bound)(const ar_curve *ref, long double u)
-{
-    long double best = 0;
-    const long double sf = floorl(u);
-    for (long k = (long)sf - 1; k <= (long)sf + 1; k++) {
-        if (k < 0 || k >= (long)ref->nseg) continue;
-        long double q = 0;
-        for (size_t d = 0; d < ref->dim; d++) {
-            const long double a[4] = {ref->a[k][0][d], ref->a[k][1][d], ref->a[k][2][d], ref->a[k][3][d]};
-            const long double b = tc_curve(PREC, 0, a, 0.5L).bound;
-            q += b * b;
-        }
-        best = sqrtl(q) > best ? sqrtl(q) : best;
-    }
-    return best;
-}
-
 /* sample_by_length: nout points, orders 0..nd; each layout (one array per order with padding,
  * or the orders interleaved in an array of structs) equals tmk_curve_eval at u_at_length's u for
  * the targets the kernel computes, bit for bit, and the values are within tc_arclen_sample's
@@ -161,18 +142,14 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
         const long double target = length * (long double)i / (long double)(nout - 1);
         const int end = i == 0 || i == nout - 1;
         const long double us = i == 0 ? 0 : i == nout - 1 ? (long double)nseg : ar_u_at(ref, target);
-        long double sf = floorl(us);
-        if (sf > (long double)nseg - 1) sf = (long double)nseg - 1;
-        const size_t sg = (size_t)sf;
-        const long double tau = us - sf;
-        long double dist = 0;
+        long double cv[TMK_CURVE_MAX_DIM], dist = 0;
+        ar_point_at(ref, us, cv);
         for (size_t d = 0; d < dim; d++) {
-            const long double cv = ((ref->a[sg][3][d] * tau + ref->a[sg][2][d]) * tau + ref->a[sg][1][d]) * tau + ref->a[sg][0][d];
-            const long double df = (long double)o[0][i * stride + d] - cv;
+            const long double df = (long double)o[0][i * stride + d] - cv[d];
             dist += df * df;
         }
         const long double ul = tc_ulp(PREC, us);
-        const tc_expect x = tc_arclen_sample(PREC, length, ref->mag, us, ar_speed_near(ref, us, 2 * ul), F(eval_bound)(ref, us), end);
+        const tc_expect x = tc_arclen_sample(PREC, length, ref->mag, us, ar_speed_near(ref, us, 2 * ul), ar_eval_bound(ref, PREC, us), end);
         note(PREC, TC_ARCLEN_SAMPLE, what, i, target, sqrtl(dist), &x);
     }
     free(t);
