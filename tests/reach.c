@@ -94,10 +94,15 @@ static const double bz_points[7][2] = {{0, 0}, {1, 3}, {4, 3}, {5, 0}, {7, -2}, 
 static const tmk_curve_spec bz_spec = {TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 0, 2, 0u};
 static tmk_status make_curve(void **o) { return tmk_curve_create_f64(&bz_spec, &bz_points[0][0], 7, 2, (tmk_curve **)o); }
 static int curve_works(const void *o) { return tmk_curve_segments(o) == 2; }
-/* The same curve with its arc-length tables: its length is finite and positive. */
+static int plain_curve_works(const void *o) { return curve_works(o) && tmk_curve_arclen_pieces(o) == 0 && tmk_curve_arclen_bytes(o) == 0; }
+/* The same curve with its arc-length tables: its length is positive, its tables hold a piece or
+ * more a segment (src/testing.h's counts, which a curve without them gives as 0). */
 static const tmk_curve_spec bz_arclen_spec = {TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 0, 2, TMK_CURVE_ARC_LENGTH};
 static tmk_status make_arclen(void **o) { return tmk_curve_create_f64(&bz_arclen_spec, &bz_points[0][0], 7, 2, (tmk_curve **)o); }
-static int arclen_works(const void *o) { return curve_works(o) && tmk_curve_length(o) > 0; }
+static int arclen_works(const void *o)
+{
+    return curve_works(o) && tmk_curve_length(o) > 0 && tmk_curve_arclen_pieces(o) >= 2 && tmk_curve_arclen_bytes(o) > 0;
+}
 static void curve_destroy(void *o) { tmk_curve_destroy(o); }
 
 /* tmk.h: TMK_ERR_NOMEM and a NULL object when an allocation fails, whichever it is, with nothing
@@ -132,7 +137,7 @@ static void nomem(void)
     /* A table is its struct and two row arrays; a curve one block (six with arc-length tables,
      * and temporary ones). */
     const maker makers[] = {{"tmk_lut_create", 3, make_lut, lut_works, lut_destroy},
-                            {"tmk_curve_create_f64", 1, make_curve, curve_works, curve_destroy},
+                            {"tmk_curve_create_f64", 1, make_curve, plain_curve_works, curve_destroy},
                             {"tmk_curve_create_f64 (TMK_CURVE_ARC_LENGTH)", 6, make_arclen, arclen_works, curve_destroy}};
     for (size_t i = 0; i < sizeof makers / sizeof makers[0]; i++) nomem_of(&makers[i]);
 }
@@ -169,6 +174,7 @@ static void coefficients(void)
     pad = 99;
     CHECK(tmk_curve_coefficients_f32(NULL, &pad) == NULL && pad == 0, "NULL curve: f32 coefficients");
     CHECK(tmk_curve_coefficients_f64(NULL, NULL) == NULL, "NULL curve and pad");
+    CHECK(tmk_curve_arclen_pieces(NULL) == 0 && tmk_curve_arclen_bytes(NULL) == 0, "NULL curve: arc-length table counts");
 }
 
 /* ---- dispatch: another thread's tmk_isa_select lands while first use resolves --------------- */
