@@ -27,12 +27,16 @@ extern "C" {
 #endif
 
 #define TMK_VERSION_MAJOR 0
-#define TMK_VERSION_MINOR 1
+#define TMK_VERSION_MINOR 2
 #define TMK_VERSION_PATCH 0
 /* The version as one number, MAJOR * 10000 + MINOR * 100 + PATCH, for compile-time checks. */
 #define TMK_VERSION (TMK_VERSION_MAJOR * 10000 + TMK_VERSION_MINOR * 100 + TMK_VERSION_PATCH)
 
-/* The version of the library actually linked, as "MAJOR.MINOR.PATCH"; never NULL. */
+/* The version of the library actually linked, as "MAJOR.MINOR.PATCH"; never NULL.
+ * 0.2.0 adds the curve layer (tmk_curve_*) and arc length; its cardinal, cardinal_derivative and
+ * bspline kernels take fewer register copies and round differently in the last bits than 0.1.0
+ * (every ISA together, same fusedness groups, same accuracy contract); every other result is
+ * unchanged bit for bit. */
 TMK_API const char *tmk_version(void);
 
 /*

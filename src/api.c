@@ -6,7 +6,7 @@
 TMK_DIRECT_SIG(tmk_reference_kernel_f32, float);
 TMK_DIRECT_SIG(tmk_reference_kernel_f64, double);
 
-const char *tmk_version(void) { return "0.1.0"; }
+const char *tmk_version(void) { return "0.2.0"; }
 
 const char *tmk_status_string(tmk_status status)
 {
