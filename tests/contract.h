@@ -18,7 +18,8 @@
  * max(1,|k_j|) below big = FLT_MAX/64 (DBL_MAX/64); f32 nonzero |M_rj| in [2^-100, 2^100], f64
  * |M_rj| below big; the reference also |t|^3 < big; the table t in [0,1] and max(1,|k_j|)
  * sum_r |M_rj| < big. NaN in t, or in a knot whose column of M is not all zero, gives NaN on every
- * path, in or out of that domain.
+ * path, in or out of that domain. The table's E itself: at most 1.5 h^2/8 max_j max_t |w_j''(t)|
+ * (tc_lut_weight_error_max).
  */
 #ifndef TMK_TESTS_CONTRACT_H
 #define TMK_TESTS_CONTRACT_H
@@ -96,6 +97,14 @@ TC_INLINE int tc_ld_resolves(tc_prec p)
     return LDBL_MANT_DIG >= 64 && one + tiny != one;
 }
 
+/* The slack as a multiple of the magnitudes, for the long double really computed here: TC_LD_SLACK
+ * where it has 64 significand bits or more, else that of a 53-bit one (128 roundings at 2^-53:
+ * valgrind), still far below any f32 bound, so float results stay judged there. */
+TC_INLINE long double tc_ld_slack(void)
+{
+    return tc_ld_resolves(TC_F64) ? TC_LD_SLACK : 0x1p-45L;
+}
+
 /* One sample of a segment on any path: m the (double) basis, t and k[4] the inputs as given
  * (converted exactly to long double), E the table's tmk_lut_weight_error (table path only),
  * drop the TC_COND_ bits not to require. For TC_SPLINE_SAMPLE, t is the real t = j/per_segment
@@ -153,7 +162,7 @@ TC_INLINE tc_expect tc_point_ex(tc_prec prec, tc_path path, const tmk_basis *m, 
         x.bound = c.eps * S + c.eps_sample * A + U;
     else
         x.bound = c.eps * S + U;
-    x.slack = TC_LD_SLACK * (S + K + A);
+    x.slack = tc_ld_slack() * (S + K + A);
     return x;
 }
 
@@ -190,6 +199,21 @@ TC_INLINE size_t tc_spline_segment(size_t nseg, long double u, long double *t)
 TC_INLINE long double tc_sample_t(size_t j, size_t per_segment)
 {
     return (long double)j / (long double)per_segment;
+}
+
+/* tmk.h's limit on tmk_lut_weight_error for a table of m with entries rows, h = 1/(entries - 1):
+ * E <= 1.5 h^2/8 max_j max_{t in [0,1]} |w_j''(t)|. w_j'' = 6 M_0j t + 2 M_1j is linear in t, so
+ * its largest magnitude on [0,1] is at an end. */
+TC_INLINE long double tc_lut_weight_error_max(const tmk_basis *m, size_t entries)
+{
+    long double w2 = 0.0L;
+    for (int j = 0; j < 4; j++) {
+        const long double a = fabsl(2.0L * m->m[1][j]), b = fabsl(6.0L * m->m[0][j] + 2.0L * m->m[1][j]);
+        w2 = a > w2 ? a : w2;
+        w2 = b > w2 ? b : w2;
+    }
+    const long double h = 1.0L / (long double)(entries - 1);
+    return 1.5L * (h * h / 8.0L * w2);
 }
 
 /* The verdict for one output: 1 when got meets x (NaN where NaN is due; within the bound where the

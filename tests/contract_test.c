@@ -4,18 +4,11 @@
  * returned, then moves the exact value by just less and just more than the bound (both signs)
  * and requires accept and reject. It also checks the NaN rule and that inputs outside the domain
  * are not held to the bound, and fails if any path was never exercised. */
-#include "testutil.h"
-#include "contract.h"
+#include "harness.h"
 
-static int failures, checked[TC_NPATHS][2];
+static int checked[TC_NPATHS][2];
 
-static void expect(int cond, const char *what, tc_prec p, tc_path path)
-{
-    if (!cond) {
-        printf("FAIL %s (%s, path %d)\n", what, p == TC_F32 ? "f32" : "f64", (int)path);
-        failures++;
-    }
-}
+#define expect(cond, what, p, path) TH_CHECK(cond, "%s (%s, path %d)", what, (p) == TC_F32 ? "f32" : "f64", (int)(path))
 
 /* got: the library's result for x. The oracle must accept it, accept exact +- (1 - 2^-8) bound,
  * and reject exact +- (bound + slack) (1 + 2^-8). */
@@ -55,17 +48,17 @@ static void rules(const tmk_basis *m)
 }
 
 #define CT_BODY(S, SFX, PREC)                                                                           \
-    static void run_##SFX(const tmk_basis *m, tt_rng *r)                                                \
+    static void run_##SFX(const tmk_basis *m, th_rng *r)                                                \
     {                                                                                                   \
         enum { N = 200, NP = 40 };                                                                      \
         static S t[N], k[4][N], out[N], ref[N], bat[2][N], lut_out[N], pts[NP], u[N], sp[N];           \
         static S smp[(NP - 3) * 5 + 1];                                                                 \
         for (int i = 0; i < N; i++) {                                                                   \
-            t[i] = (S)(tt_unit(r) * 1.5 - 0.25);                                                        \
-            u[i] = (S)(tt_unit(r) * (NP - 2) - 0.5);                                                    \
-            for (int j = 0; j < 4; j++) k[j][i] = (S)(tt_unit(r) * 8 - 4);                              \
+            t[i] = (S)(th_unit(r) * 1.5 - 0.25);                                                        \
+            u[i] = (S)(th_unit(r) * (NP - 2) - 0.5);                                                    \
+            for (int j = 0; j < 4; j++) k[j][i] = (S)(th_unit(r) * 8 - 4);                              \
         }                                                                                               \
-        for (int i = 0; i < NP; i++) pts[i] = (S)(tt_unit(r) * 8 - 4);                                  \
+        for (int i = 0; i < NP; i++) pts[i] = (S)(th_unit(r) * 8 - 4);                                  \
         tmk_knots_##SFX kn = {{k[0], k[1], k[2], k[3]}};                                                \
         tmk_knots_##SFX ch[2] = {kn, kn};                                                               \
         S *outs[2] = {bat[0], bat[1]};                                                                  \
@@ -108,17 +101,39 @@ static void rules(const tmk_basis *m)
 CT_BODY(float, f32, TC_F32)
 CT_BODY(double, f64, TC_F64)
 
+/* The pieces beside tc_point: the long double slack follows the long double really computed here
+ * (so it can neither swallow a bound nor miss the exact values' own rounding), and the table's
+ * limit on E accepts the library's E but nothing more than 1.5 times it. */
+static void slack_and_table_limit(const tmk_basis *m)
+{
+    const long double eps = th_ld_epsilon(), sl = tc_ld_slack();
+    expect(sl >= 64.0L * eps, "the slack covers 64 roundings of this long double", TC_F32, TC_DIRECT);
+    expect(sl <= 0x1p-40L, "the slack is far below the f32 bound", TC_F32, TC_DIRECT);
+    static const size_t entries[] = {2, 3, 16, 1000, 4096};
+    for (size_t q = 0; q < sizeof entries / sizeof entries[0]; q++) {
+        tmk_lut *lut = NULL;
+        if (!TH_OK(tmk_lut_create(m, entries[q], &lut))) continue;
+        const long double E = tmk_lut_weight_error(lut), most = tc_lut_weight_error_max(m, entries[q]);
+        expect(E <= most, "the library's E within the limit", TC_F32, TC_TABLE);
+        expect(most <= 1.5L * E * (1.0L + 0x1p-40L), "the limit at most 1.5 E (an E past it is rejected)", TC_F32,
+               TC_TABLE);
+        tmk_lut_destroy(lut);
+    }
+}
+
 int main(int argc, char **argv)
 {
-    const uint64_t seed = tt_seed(argc, argv);
-    printf("contract_test: seed %llu\n", (unsigned long long)seed);
-    tt_rng r;
-    tt_rng_seed(&r, seed);
+    th_start("contract_test");
+    const uint64_t seed = th_seed(argc, argv);
+    th_rng r;
+    th_rng_seed(&r, seed);
     const tmk_basis cr = tmk_basis_catmull_rom();
     tmk_basis g;
     for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) g.m[i][j] = tt_unit(&r) * 4 - 2;
+        for (int j = 0; j < 4; j++) g.m[i][j] = th_unit(&r) * 4 - 2;
     rules(&cr);
+    slack_and_table_limit(&cr);
+    slack_and_table_limit(&g);
     const tmk_basis bases[2] = {cr, g};
     for (int b = 0; b < 2; b++) {
         run_f32(&bases[b], &r);
@@ -126,10 +141,7 @@ int main(int argc, char **argv)
     }
     for (int p = 0; p < TC_NPATHS; p++)
         for (int q = 0; q < 2; q++)
-            if (tc_ld_resolves((tc_prec)q) && checked[p][q] == 0) {
-                printf("FAIL path %d (%s) never checked\n", p, q ? "f64" : "f32");
-                failures++;
-            }
-    printf("%s\n", failures ? "FAILED" : "ok: every path's oracle accepts the library, rejects past the bound");
-    return failures ? 1 : 0;
+            if (tc_ld_resolves((tc_prec)q)) expect(checked[p][q] > 0, "every path checked", (tc_prec)q, (tc_path)p);
+    if (!th_failures()) printf("contract_test: every path's oracle accepts the library, rejects past the bound\n");
+    return th_finish();
 }

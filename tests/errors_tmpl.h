@@ -1,16 +1,17 @@
-/* errors_tmpl.h -- errors.c's checks of the spline entry points (f32 and f64) and the f64 evaluation calls, written once over the element type. */
-/* Parameters: R (float, double), SFX (f32, f64), RK (the knots struct), EA (the arena of R, with
- * canaries re-armed by REFUSED), SAMPLE_MAX (2^24, 2^53), E_DIRECT (1: also the direct, batched,
- * reference and table calls, which errors.c's own functions cover for float), E_WRAP (1 where
- * nseg * per_segment can wrap size_t below the limits: f64). */
-#define E_CAT_(a, b) a##_##b
-#define E_CAT(a, b) E_CAT_(a, b)
-#define API(name) E_CAT(tmk_##name, SFX)
-#define NAME(name) "tmk_" #name "_" E_STR(SFX)
-#define E_STR_(x) #x
-#define E_STR(x) E_STR_(x)
+/* errors_tmpl.h -- errors' checks of the spline entry points (f32 and f64) and the f64 evaluation calls, written once over the element type (TH_F64 0 and 1). */
+/* For double also the direct, batched, reference and table calls, which errors_calls.c's own
+ * functions cover for float; and nseg * per_segment wrapping size_t below the limits, which only
+ * double's larger per_segment limit reaches. */
+#include "elem_tmpl.h"
+#if TH_F64
+#define EA arena64 /* the arena of R, re-armed by REFUSED */
+#else
+#define EA arena
+#endif
+#define SAMPLE_MAX ((size_t)1 << R_MANT) /* per_segment's limit: 2^24, 2^53 */
+#define NAME(name) "tmk_" #name "_" R_STR
 
-static void E_CAT(test_splines, SFX)(void)
+void F(test_splines)(void)
 {
     const tmk_basis cr = tmk_basis_catmull_rom(), *m = &cr;
     R *P = EA + 16, *U = EA + 64, *O = EA + 128, *O2 = EA + 200;
@@ -77,7 +78,7 @@ static void E_CAT(test_splines, SFX)(void)
     REFUSED(API(spline_sample)(m, 1, P, NP, (size_t)SAMPLE_MAX + 1, O, 7 * ((size_t)SAMPLE_MAX + 1) + 1), TMK_ERR_SIZE,
             "%s per_segment = limit + 1, matching nout", fs);
     REFUSED(API(spline_sample)(m, 1, P, NP, SIZE_MAX, O, 1), TMK_ERR_SIZE, "%s per_segment = SIZE_MAX", fs);
-#if E_WRAP
+#if TH_F64
     /* nseg * per_segment overflows size_t (P stands in for 2^20 + 4 points; nothing is read) */
     REFUSED(API(spline_sample)(m, 1, P, ((size_t)1 << 20) + 4, (size_t)SAMPLE_MAX, O,
                                (((size_t)1 << 20) + 1) * (size_t)SAMPLE_MAX + 1), TMK_ERR_SIZE,
@@ -124,22 +125,22 @@ static void E_CAT(test_splines, SFX)(void)
     memcpy(want, O, sizeof want);
     memcpy(O2, U, sizeof want);
     EXPECT(API(spline_eval)(m, 1, P, NP, O2, O2, N), TMK_OK, "%s out == u (in place)", f);
-    CHECK(memcmp(O2, want, sizeof want) == 0, "%s in place result", f);
+    TH_CHECK(memcmp(O2, want, sizeof want) == 0, "%s in place result", f);
     EXPECT(API(spline_eval)(m, 1, P, NP, U, P + NP, N), TMK_OK, "%s out starts right after points", f);
-    CHECK(memcmp(P + NP, want, sizeof want) == 0, "%s adjacent result", f);
+    TH_CHECK(memcmp(P + NP, want, sizeof want) == 0, "%s adjacent result", f);
     memcpy(O2 + N, P, NP * sizeof(R));
     EXPECT(API(spline_eval)(m, 1, O2 + N, NP, U, O2, N), TMK_OK, "%s out ends right before points", f);
-    CHECK(memcmp(O2, want, sizeof want) == 0, "%s adjacent result", f);
+    TH_CHECK(memcmp(O2, want, sizeof want) == 0, "%s adjacent result", f);
     const R *same[3] = {P, P, P};
     EXPECT(API(spline_eval_batched)(m, 1, same, NP, U, oo, 3, N), TMK_OK, "%s channels sharing points", fb);
-    for (int c = 0; c < 3; c++) CHECK(memcmp(oo[c], want, sizeof want) == 0, "%s channel %d", fb, c);
+    for (int c = 0; c < 3; c++) TH_CHECK(memcmp(oo[c], want, sizeof want) == 0, "%s channel %d", fb, c);
     R *adj[3] = {O2, O2 + N, O2 + 2 * N};
     EXPECT(API(spline_eval_batched)(m, 1, same, NP, U, adj, 3, N), TMK_OK, "%s outputs back to back", fb);
     EXPECT(API(spline_sample)(m, 1, P, NP, 2, P + NP, 15), TMK_OK, "%s out right after points", fs);
 }
 
-#if E_DIRECT
-static tmk_status E_CAT(single, SFX)(int which, int null_head, const R *t, RK k, R *out, size_t n)
+#if TH_F64
+static tmk_status F(single)(int which, int null_head, const R *t, RK k, R *out, size_t n)
 {
     switch (which) {
     case 0: return API(eval_reference)(null_head ? NULL : g_basis, t, k, out, n);
@@ -149,7 +150,7 @@ static tmk_status E_CAT(single, SFX)(int which, int null_head, const R *t, RK k,
 }
 
 /* The f64 evaluation calls: the same rules as errors.c's float checks, with double sizes. */
-static void E_CAT(test_direct, SFX)(void)
+void F(test_direct)(void)
 {
     static const char *const names[3] = {NAME(eval_reference), NAME(eval), NAME(eval_lut)};
     R *T = EA + 16, *K[4], *O = EA + 512;
@@ -158,41 +159,41 @@ static void E_CAT(test_direct, SFX)(void)
     RK k = {{K[0], K[1], K[2], K[3]}}, nk = {{NULL, NULL, NULL, NULL}};
     for (int w = 0; w < 3; w++) {
         const char *name = names[w];
-        EXPECT(E_CAT(single, SFX)(w, 1, NULL, nk, NULL, 0), TMK_OK, "%s n=0, all NULL", name);
-        REFUSED(E_CAT(single, SFX)(w, 1, T, k, O, N), TMK_ERR_NULL, "%s NULL basis/table", name);
-        REFUSED(E_CAT(single, SFX)(w, 0, NULL, k, O, N), TMK_ERR_NULL, "%s NULL t", name);
-        REFUSED(E_CAT(single, SFX)(w, 0, T, k, NULL, N), TMK_ERR_NULL, "%s NULL out", name);
+        EXPECT(F(single)(w, 1, NULL, nk, NULL, 0), TMK_OK, "%s n=0, all NULL", name);
+        REFUSED(F(single)(w, 1, T, k, O, N), TMK_ERR_NULL, "%s NULL basis/table", name);
+        REFUSED(F(single)(w, 0, NULL, k, O, N), TMK_ERR_NULL, "%s NULL t", name);
+        REFUSED(F(single)(w, 0, T, k, NULL, N), TMK_ERR_NULL, "%s NULL out", name);
         for (int j = 0; j < 4; j++) {
             RK kj = k;
             kj.k[j] = NULL;
-            REFUSED(E_CAT(single, SFX)(w, 0, T, kj, O, N), TMK_ERR_NULL, "%s NULL knot %d", name, j);
+            REFUSED(F(single)(w, 0, T, kj, O, N), TMK_ERR_NULL, "%s NULL knot %d", name, j);
         }
-        REFUSED(E_CAT(single, SFX)(w, 0, NULL, k, O, BIGN), TMK_ERR_NULL, "%s NULL t and huge n", name);
-        REFUSED(E_CAT(single, SFX)(w, 0, T, k, O, BIGN), TMK_ERR_SIZE, "%s n = PTRDIFF_MAX/8 + 1", name);
-        REFUSED(E_CAT(single, SFX)(w, 0, T, k, O, SIZE_MAX), TMK_ERR_SIZE, "%s n = SIZE_MAX", name);
-        REFUSED(E_CAT(single, SFX)(w, 0, T, k, T + 1, BIGN), TMK_ERR_SIZE, "%s huge n and an overlap", name);
+        REFUSED(F(single)(w, 0, NULL, k, O, BIGN), TMK_ERR_NULL, "%s NULL t and huge n", name);
+        REFUSED(F(single)(w, 0, T, k, O, BIGN), TMK_ERR_SIZE, "%s n = PTRDIFF_MAX/8 + 1", name);
+        REFUSED(F(single)(w, 0, T, k, O, SIZE_MAX), TMK_ERR_SIZE, "%s n = SIZE_MAX", name);
+        REFUSED(F(single)(w, 0, T, k, T + 1, BIGN), TMK_ERR_SIZE, "%s huge n and an overlap", name);
         const ptrdiff_t shifts[] = {1, -1, N - 1, -(N - 1), 3};
         for (size_t q = 0; q < 5; q++) {
-            REFUSED(E_CAT(single, SFX)(w, 0, T, k, T + shifts[q], N), TMK_ERR_OVERLAP, "%s out = t %+td", name, shifts[q]);
+            REFUSED(F(single)(w, 0, T, k, T + shifts[q], N), TMK_ERR_OVERLAP, "%s out = t %+td", name, shifts[q]);
             for (int j = 0; j < 4; j++)
-                REFUSED(E_CAT(single, SFX)(w, 0, T, k, K[j] + shifts[q], N), TMK_ERR_OVERLAP, "%s out = k%d %+td", name, j, shifts[q]);
+                REFUSED(F(single)(w, 0, T, k, K[j] + shifts[q], N), TMK_ERR_OVERLAP, "%s out = k%d %+td", name, j, shifts[q]);
         }
         for (int i = 0; i < 40; i++) {
             T[i] = (R)(i % 9) / 8;
             for (int j = 0; j < 4; j++) K[j][i] = (R)(i + 1) * (R)0.25 + (R)j;
         }
         R want[N], buf[N];
-        EXPECT(E_CAT(single, SFX)(w, 0, T, k, O, N), TMK_OK, "%s", name);
+        EXPECT(F(single)(w, 0, T, k, O, N), TMK_OK, "%s", name);
         memcpy(want, O, sizeof want);
         memcpy(buf, T, sizeof buf);
-        EXPECT(E_CAT(single, SFX)(w, 0, buf, k, buf, N), TMK_OK, "%s out == t", name);
-        CHECK(memcmp(buf, want, sizeof want) == 0, "%s in place over t", name);
+        EXPECT(F(single)(w, 0, buf, k, buf, N), TMK_OK, "%s out == t", name);
+        TH_CHECK(memcmp(buf, want, sizeof want) == 0, "%s in place over t", name);
         for (int j = 0; j < 4; j++) {
             RK kj = k;
             memcpy(buf, K[j], sizeof buf);
             kj.k[j] = buf;
-            EXPECT(E_CAT(single, SFX)(w, 0, T, kj, buf, N), TMK_OK, "%s out == k%d", name, j);
-            CHECK(memcmp(buf, want, sizeof want) == 0, "%s in place over k%d", name, j);
+            EXPECT(F(single)(w, 0, T, kj, buf, N), TMK_OK, "%s out == k%d", name, j);
+            TH_CHECK(memcmp(buf, want, sizeof want) == 0, "%s in place over k%d", name, j);
         }
     }
     /* batched */
@@ -248,9 +249,7 @@ static void E_CAT(test_direct, SFX)(void)
 }
 #endif
 
-#undef API
+#undef EA
+#undef SAMPLE_MAX
 #undef NAME
-#undef E_CAT
-#undef E_CAT_
-#undef E_STR
-#undef E_STR_
+#include "elem_end.h"

@@ -1,4 +1,4 @@
-# tests/meson.build -- the test programs: check and curves (once per ISA), basis, errors (+ its bad-input table), isa_env.
+# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check and curves (once per ISA), basis, errors (+ its bad-input table), isa_env, fused_model, contract.
 # The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
 # this machine cannot run it.
 test_cpu = host_machine.cpu_family()
@@ -15,6 +15,13 @@ test_built = ','.join(is_variable('isa_flags') ? isa_flags.keys() : test_isas)
 test_args = ['-DTMK_TEST_BUILT="' + test_built + '"']
 # A clean TMK_ISA for the tests that do not set it themselves.
 test_env = {'TMK_ISA': ''}
+# The one harness every test program links (harness.h: reports, counts, the ISA loop, guards,
+# canaries) and the one oracle it judges values by (contract.h); tmk.h's headers only, so the
+# embedding programs in tests/embed use it too, each with the libtmk it tests (static or shared).
+tests_inc = include_directories('.')
+harness_lib = static_library('tmk_test_harness', 'harness.c', c_args: test_args,
+  dependencies: tmk_dep.partial_dependency(includes: true, compile_args: true))
+harness_dep = declare_dependency(link_with: harness_lib, include_directories: tests_inc, dependencies: m_dep)
 
 check_exe = executable('check', 'check.c', c_args: test_args, dependencies: tmk_testing_dep)
 foreach isa : test_isas
@@ -31,13 +38,14 @@ endforeach
 
 # The fused ISAs against the body run over libm's fmaf/fma (vec_model.h), bit for bit: on AArch64
 # neon is the only fused ISA, and nothing else would show that it really fuses.
-fused_model_exe = executable('fused_model', 'fused_model.c', dependencies: tmk_testing_dep)
+fused_model_exe = executable('fused_model', 'fused_model.c', dependencies: [tmk_testing_dep, harness_dep])
 test('fused_model', fused_model_exe, env: test_env)
 
-basis_exe = executable('basis', 'basis.c', dependencies: tmk_testing_dep)
+basis_exe = executable('basis', 'basis.c', dependencies: [tmk_testing_dep, harness_dep])
 test('basis', basis_exe, env: test_env)
 
-errors_exe = executable('errors', 'errors.c', dependencies: tmk_testing_dep)
+errors_exe = executable('errors', 'errors.c', 'errors_calls.c', 'errors_table.c',
+  dependencies: [tmk_testing_dep, harness_dep])
 test('errors', errors_exe, env: test_env)
 # docs/bad-inputs.md is errors' own case list (errors --table); this fails when they drift apart.
 test('bad-inputs-table', errors_exe, args: ['--check-table', meson.project_source_root() / 'docs' / 'bad-inputs.md'],
@@ -45,7 +53,7 @@ test('bad-inputs-table', errors_exe, args: ['--check-table', meson.project_sourc
 
 # TMK_ISA: each name (available or not here), junk, empty and unset; isa_env computes what must
 # happen from --expect and its own cpuid, and checks that TMK_ISA really has the value given.
-isa_env_exe = executable('isa_env', 'isa_env.c', c_args: test_args, dependencies: tmk_testing_dep)
+isa_env_exe = executable('isa_env', 'isa_env.c', c_args: test_args, dependencies: [tmk_testing_dep, harness_dep])
 env_cases = []
 foreach name : ['scalar', 'sse2', 'avx2', 'avx512', 'neon']
   env_cases += [[name, name, 'named:' + name, 'active']]
@@ -74,5 +82,5 @@ test('isa_env-unset', isa_env_exe, args: ['--unset', '--expect', 'best', '--buil
 executable('isa_probe', 'isa_probe.c', dependencies: tmk_testing_dep)
 
 # contract.h, the one oracle every checking program uses, can fail: just past the bound is rejected.
-contract_test_exe = executable('contract_test', 'contract_test.c', dependencies: tmk_testing_dep)
+contract_test_exe = executable('contract_test', 'contract_test.c', dependencies: [tmk_testing_dep, harness_dep])
 test('contract', contract_test_exe, env: test_env)

@@ -2,8 +2,9 @@
 embed_threads_dep = dependency('threads')
 embed_env = {'TMK_ISA': ''}
 
+# On the public API, with tests/'s harness and oracle (harness_dep, built over tmk_dep too).
 embed_threads = executable('embed_threads', 'threads.c',
-  dependencies: [tmk_dep, embed_threads_dep])
+  dependencies: [tmk_dep, harness_dep, embed_threads_dep])
 test('embed-threads', embed_threads, env: embed_env, suite: 'embed', timeout: 300)
 
 # The interposers would fight the sanitizers' own malloc and locks: plain builds only. Static and
@@ -12,7 +13,7 @@ if get_option('b_sanitize') == 'none'
   embed_dl = cc.find_library('dl', required: false)
   foreach kind : ['static', 'shared']
     exe = executable('embed_noalloc_' + kind, 'noalloc.c',
-      dependencies: [kind == 'static' ? tmk_dep : tmk_shared_dep, m_dep, embed_threads_dep, embed_dl])
+      dependencies: [kind == 'static' ? tmk_dep : tmk_shared_dep, harness_dep, m_dep, embed_threads_dep, embed_dl])
     test('embed-noalloc-' + kind, exe, env: embed_env, suite: 'embed', timeout: 120)
   endforeach
 endif

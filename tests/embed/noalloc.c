@@ -26,6 +26,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "harness.h"
 #include "tmk.h"
 
 /* ---- Interposers ---------------------------------------------------------------------------- */
@@ -181,7 +182,8 @@ static void arm(void)
     atomic_store(&armed, 1);
 }
 
-/* Disarms; returns how many calls of any category were seen, after reporting them. */
+/* Disarms; returns how many calls of any category were seen, after reporting them (a failure
+ * unless expect_some). */
 static long disarm(const char *what, int expect_some)
 {
     atomic_store(&armed, 0);
@@ -189,22 +191,10 @@ static long disarm(const char *what, int expect_some)
     for (int c = 0; c < C_COUNT; c++) {
         const long k = atomic_load(&counts[c]);
         total += k;
-        if (k && !expect_some)
-            fprintf(stderr, "FAIL %s: %ld %s call(s), the last %s\n", what, k, cat_names[c],
-                    last_name[c]);
+        TH_CHECK(!k || expect_some, "%s: %ld %s call(s), the last %s", what, k, cat_names[c], last_name[c]);
     }
     return total;
 }
-
-static int failures;
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            fprintf(stderr, "FAIL: " __VA_ARGS__);                                                 \
-            fprintf(stderr, "\n");                                                                 \
-            failures++;                                                                            \
-        }                                                                                          \
-    } while (0)
 
 /* ---- The interposers work --------------------------------------------------------------------- */
 
@@ -219,16 +209,16 @@ static void self_test(void)
     arm();
     fp(mp(24));
     atomic_store(&armed, 0);
-    CHECK(atomic_load(&counts[C_ALLOC]) >= 2, "the malloc/free interposers saw nothing");
+    TH_CHECK(atomic_load(&counts[C_ALLOC]) >= 2, "the malloc/free interposers saw nothing");
     arm();
     lp(&mu);
     pthread_mutex_unlock(&mu);
     atomic_store(&armed, 0);
-    CHECK(atomic_load(&counts[C_LOCK]) >= 1, "the lock interposer saw nothing");
+    TH_CHECK(atomic_load(&counts[C_LOCK]) >= 1, "the lock interposer saw nothing");
     arm();
     wp(1, "", 0);
     atomic_store(&armed, 0);
-    CHECK(atomic_load(&counts[C_PRINT]) >= 1, "the write interposer saw nothing");
+    TH_CHECK(atomic_load(&counts[C_PRINT]) >= 1, "the write interposer saw nothing");
 }
 
 /* tmk_lut_create allocates (that is allowed): seeing it proves the library's own calls reach the
@@ -242,8 +232,8 @@ static void library_self_test(void)
     const tmk_status s = tmk_lut_create(&b, 64, &lut);
     tmk_lut_destroy(lut);
     atomic_store(&armed, 0);
-    CHECK(s == TMK_OK, "tmk_lut_create");
-    CHECK(atomic_load(&counts[C_ALLOC]) >= 2,
+    TH_CHECK(s == TMK_OK, "tmk_lut_create");
+    TH_CHECK(atomic_load(&counts[C_ALLOC]) >= 2,
           "tmk_lut_create's allocations were not seen: the interposition does not reach libtmk");
 }
 
@@ -355,11 +345,9 @@ static int first_call_child(const char *env)
         int want_ok = !env;
         for (int i = 0; env && i < TMK_ISA_COUNT; i++)
             if (!strcmp(env, tmk_isa_name((tmk_isa)i))) want_ok = tmk_isa_available((tmk_isa)i);
-        if (want_ok ? s != TMK_OK : s != TMK_ERR_UNSUPPORTED) {
-            fprintf(stderr, "FAIL: first call with TMK_ISA=%s returned %d\n", env ? env : "", s);
-            _exit(1);
-        }
-        _exit(seen_calls ? 1 : 0);
+        TH_CHECK(want_ok ? s == TMK_OK : s == TMK_ERR_UNSUPPORTED, "first call with TMK_ISA=%s returned %d",
+                 env ? env : "", s);
+        _exit(seen_calls || th_failures() ? 1 : 0);
     }
     int status = 0;
     waitpid(pid, &status, 0);
@@ -368,23 +356,24 @@ static int first_call_child(const char *env)
 
 int main(void)
 {
+    th_start("noalloc");
     resolve_reals();
     self_test();
     setup_inputs(); /* no tmk call yet but tmk_lut_create, which does not resolve the ISA */
 
     /* The process's first dispatched call, and the children's with TMK_ISA set. */
-    CHECK(first_call_child(NULL), "first call, TMK_ISA unset");
-    CHECK(first_call_child("sse2"), "first call, TMK_ISA=sse2");
-    CHECK(first_call_child("scalar"), "first call, TMK_ISA=scalar");
-    CHECK(first_call_child("bogus"), "first call, TMK_ISA=bogus (refusing must not print)");
+    TH_CHECK(first_call_child(NULL), "first call, TMK_ISA unset");
+    TH_CHECK(first_call_child("sse2"), "first call, TMK_ISA=sse2");
+    TH_CHECK(first_call_child("scalar"), "first call, TMK_ISA=scalar");
+    TH_CHECK(first_call_child("bogus"), "first call, TMK_ISA=bogus (refusing must not print)");
     unsetenv("TMK_ISA");
     {
         const tmk_basis b = tmk_basis_hermite();
         const tmk_knots_f32 k = {{kf[0], kf[1], kf[2], kf[3]}};
         arm();
         const tmk_status s = tmk_eval_f32(&b, tf, k, of, 1000);
-        CHECK(disarm("the first call in this process", 0) == 0, "the first call in this process");
-        CHECK(s == TMK_OK, "first call status %d", s);
+        disarm("the first call in this process", 0);
+        TH_CHECK(s == TMK_OK, "first call status %d", s);
     }
     library_self_test();
 
@@ -397,7 +386,7 @@ int main(void)
     for (int i = 0; i < TMK_ISA_COUNT; i++) {
         if (!tmk_isa_available((tmk_isa)i)) continue;
         isas++;
-        if (tmk_isa_select((tmk_isa)i) != TMK_OK) failures++;
+        TH_OK(tmk_isa_select((tmk_isa)i));
         for (int spec = 0; spec <= 1; spec++) {
             tmk_specialize(spec);
             for (int b = 0; b < nb; b++) {
@@ -408,14 +397,14 @@ int main(void)
                 char what[96];
                 snprintf(what, sizeof what, "%s, basis %d, specialise %d", tmk_isa_name((tmk_isa)i), b,
                          spec);
-                if (disarm(what, 0)) failures++;
+                disarm(what, 0);
             }
         }
     }
     tmk_specialize(1);
     tmk_lut_destroy(lut);
-    CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
-    printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry "
-           "point: %s\n", isas, nb, failures ? "FAILED" : "no allocation, lock or output");
-    return failures ? 1 : 0;
+    TH_CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
+    printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry point%s\n", isas, nb,
+           th_failures() ? "" : ": no allocation, lock or output");
+    return th_finish();
 }

@@ -123,7 +123,7 @@ static int first_use_race(int variant, uint64_t seed)
         u[i].go = &go;
         u[i].role = (variant == V_SELECT && i == NTHREADS - 1) ? 100 : i;
         u[i].seen = u[i].first_seen = (tmk_isa)-1;
-        if (pthread_create(&th[i], NULL, first_use_thread, &u[i])) EU_FAIL("pthread_create");
+        if (pthread_create(&th[i], NULL, first_use_thread, &u[i])) TH_FATAL("pthread_create");
     }
     for (int i = 0; i < NTHREADS; i++) pthread_join(th[i], NULL);
     pthread_barrier_destroy(&go);
@@ -136,12 +136,12 @@ static int first_use_race(int variant, uint64_t seed)
     for (int i = 0; i < NTHREADS; i++) {
         const int r = u[i].role;
         if (u[i].seen != want)
-            EU_FAIL("%s: thread %d (role %d) sees ISA %s, want %s", variant_names[variant], i, r,
+            TH_FATAL("%s: thread %d (role %d) sees ISA %s, want %s", variant_names[variant], i, r,
                     tmk_isa_name(u[i].seen), tmk_isa_name(want));
         /* A racing select may come before or after resolution; without one, the first answer is
          * already the final one. */
         if (r == 6 && variant != V_SELECT && u[i].first_seen != want)
-            EU_FAIL("%s: the first tmk_isa_active returned %s, want %s", variant_names[variant],
+            TH_FATAL("%s: the first tmk_isa_active returned %s, want %s", variant_names[variant],
                     tmk_isa_name(u[i].first_seen), tmk_isa_name(want));
         const int dispatched = r <= 4;
         const tmk_status st = variant == V_JUNK && dispatched && r != 3 ? TMK_ERR_UNSUPPORTED
@@ -150,44 +150,30 @@ static int first_use_race(int variant, uint64_t seed)
         const tmk_status st3 = variant == V_JUNK ? TMK_ERR_UNSUPPORTED : TMK_OK;
         const tmk_status expect = r == 3 ? st3 : st;
         if (u[i].status != expect)
-            EU_FAIL("%s: thread %d (role %d) got status %d, want %d", variant_names[variant], i,
+            TH_FATAL("%s: thread %d (role %d) got status %d, want %d", variant_names[variant], i,
                     r, (int)u[i].status, (int)expect);
         if (expect != TMK_OK) continue;
         size_t bad = 0;
-        if ((r <= 2 || r == 5) && !eu_check_f32(&basis1, in_t, kc, u[i].out, N1, &bad))
-            EU_FAIL("%s: role %d sample %zu = %a outside the contract", variant_names[variant], r,
-                    bad, (double)u[i].out[bad]);
-        if (r == 4 && !eu_check_f64(&basis1, in_t64, kc64, u[i].out64, N1, &bad))
-            EU_FAIL("%s: f64 sample %zu = %a outside the contract", variant_names[variant], bad,
-                    u[i].out64[bad]);
+        const tc_path path = r == 5 ? TC_REFERENCE : r == 2 ? TC_BATCHED : TC_DIRECT;
+        if ((r <= 2 || r == 5) && !eu_check_f32(&basis1, path, 0, in_t, kc, u[i].out, N1, &bad))
+            TH_FATAL("%s: role %d sample %zu = %a outside the contract", variant_names[variant], r, bad,
+                     (double)u[i].out[bad]);
+        if (r == 4 && !eu_check_f64(&basis1, TC_DIRECT, 0, in_t64, kc64, u[i].out64, N1, &bad))
+            TH_FATAL("%s: f64 sample %zu = %a outside the contract", variant_names[variant], bad, u[i].out64[bad]);
         if (r == 3) {
-            /* Table bound for t in [0,1] (tmk.h), E from the table itself. */
+            /* The table, E from the table itself, judged at the clamped t (contract.h). */
             tmk_lut *lut = NULL;
-            if (tmk_lut_create(&basis1, 4097, &lut) != TMK_OK) EU_FAIL("tmk_lut_create");
-            const long double E = tmk_lut_weight_error(lut);
+            if (tmk_lut_create(&basis1, 4097, &lut) != TMK_OK) TH_FATAL("tmk_lut_create");
+            const double E = tmk_lut_weight_error(lut);
             tmk_lut_destroy(lut);
-            for (size_t s = 0; s < N1; s++) {
-                if (!(in_t[s] >= 0.0f && in_t[s] <= 1.0f)) continue;
-                const long double kk[4] = {in_k0[s], in_k1[s], in_k2[s], in_k3[s]};
-                long double b;
-                const long double v = eu_exact(&basis1, in_t[s], kk, 0.0L, 0.0L, &b);
-                long double sk = 0.0L, skm = 0.0L;
-                for (int j = 0; j < 4; j++) {
-                    long double am = 0.0L;
-                    for (int q = 0; q < 4; q++) am += fabsl(basis1.m[q][j]);
-                    sk += fabsl(kk[j]);
-                    skm += am * fabsl(kk[j]);
-                }
-                const long double bound = E * sk + 0x1p-19L * skm + 0x1p-140L + 0x1p-56L * skm;
-                if (!(fabsl((long double)u[i].out[s] - v) <= bound))
-                    EU_FAIL("%s: table sample %zu = %a, exact %La", variant_names[variant], s,
-                            (double)u[i].out[s], v);
-            }
+            if (!eu_check_f32(&basis1, TC_TABLE, E, in_t, kc, u[i].out, N1, &bad))
+                TH_FATAL("%s: table sample %zu = %a outside the contract", variant_names[variant], bad,
+                         (double)u[i].out[bad]);
         }
     }
     /* Same input, same ISA (no select racing): the two direct threads agree bit for bit. */
     if (variant != V_SELECT && variant != V_JUNK && memcmp(u[0].out, u[1].out, sizeof u[0].out))
-        EU_FAIL("%s: two threads' direct results differ", variant_names[variant]);
+        TH_FATAL("%s: two threads' direct results differ", variant_names[variant]);
     return 0;
 }
 
@@ -241,7 +227,7 @@ static void *evaluator_thread(void *arg)
     for (long i = 0;; i++) {
         const int what = (int)((i + e->id) % 4);
         tmk_status s = what == 1 ? eval2_batched(spare, out) : eval2(what, out, outd);
-        if (s != TMK_OK) EU_FAIL("evaluator %d: status %d", e->id, (int)s);
+        if (s != TMK_OK) TH_FATAL("evaluator %d: status %d", e->id, (int)s);
         int match = -1;
         for (int a = 0; a < navail && match < 0; a++) {
             const int isa = avail[a];
@@ -250,7 +236,7 @@ static void *evaluator_thread(void *arg)
                 match = isa;
         }
         if (match < 0)
-            EU_FAIL("evaluator %d call %ld (kind %d): output equals no ISA's, a call mixed ISAs or "
+            TH_FATAL("evaluator %d call %ld (kind %d): output equals no ISA's, a call mixed ISAs or "
                     "raced", e->id, i, what);
         e->seen_group[fused_group[match]] = 1;
         e->calls++;
@@ -259,7 +245,7 @@ static void *evaluator_thread(void *arg)
         for (int a = 0; a < navail; a++) groups_here |= 1 << fused_group[avail[a]];
         if (e->calls >= MIN_CALLS && (both || groups_here != 3)) break;
         if (time(NULL) > deadline)
-            EU_FAIL("evaluator %d: after %ld calls and %ld selects it has not seen both fusedness "
+            TH_FATAL("evaluator %d: after %ld calls and %ld selects it has not seen both fusedness "
                     "groups", e->id, e->calls, atomic_load(&selects_done));
     }
     atomic_fetch_sub(&evaluators_running, 1);
@@ -271,11 +257,11 @@ static void *selector_thread(void *arg)
     (void)arg;
     for (long i = 0; atomic_load(&evaluators_running) > 0; i++) {
         const tmk_isa want = avail[i % navail];
-        if (tmk_isa_select(want) != TMK_OK) EU_FAIL("tmk_isa_select(%s)", tmk_isa_name(want));
+        if (tmk_isa_select(want) != TMK_OK) TH_FATAL("tmk_isa_select(%s)", tmk_isa_name(want));
         const tmk_isa now = tmk_isa_active();
-        if (!tmk_isa_available(now)) EU_FAIL("active ISA %d is not available", (int)now);
+        if (!tmk_isa_available(now)) TH_FATAL("active ISA %d is not available", (int)now);
         if (tmk_isa_select((tmk_isa)TMK_ISA_COUNT) != TMK_ERR_UNSUPPORTED)
-            EU_FAIL("tmk_isa_select(TMK_ISA_COUNT) accepted");
+            TH_FATAL("tmk_isa_select(TMK_ISA_COUNT) accepted");
         atomic_fetch_add(&selects_done, 1);
     }
     return NULL;
@@ -292,7 +278,7 @@ static int select_race(void)
     uint64_t s = 99;
     for (int r = 0; r < 4; r++)
         for (int j = 0; j < 4; j++) basis2.m[r][j] = eu_uniform(&s, -3.0, 3.0);
-    if (tmk_lut_create(&basis2, 1000, &lut2) != TMK_OK) EU_FAIL("tmk_lut_create");
+    if (tmk_lut_create(&basis2, 1000, &lut2) != TMK_OK) TH_FATAL("tmk_lut_create");
     for (int i = 0; i < TMK_ISA_COUNT; i++)
         if (tmk_isa_available((tmk_isa)i)) avail[navail++] = (tmk_isa)i;
     const float *const kc[4] = {k2[0], k2[1], k2[2], k2[3]};
@@ -300,25 +286,26 @@ static int select_race(void)
     static float spare[N2];
     for (int a = 0; a < navail; a++) {
         const tmk_isa isa = avail[a];
-        if (tmk_isa_select(isa) != TMK_OK) EU_FAIL("select %s", tmk_isa_name(isa));
+        if (tmk_isa_select(isa) != TMK_OK) TH_FATAL("select %s", tmk_isa_name(isa));
         if (eval2(0, expect_f[0][isa], NULL) != TMK_OK ||
             eval2_batched(spare, expect_f[1][isa]) != TMK_OK ||
             eval2(2, expect_f[2][isa], NULL) != TMK_OK || eval2(3, NULL, expect_d[isa]) != TMK_OK)
-            EU_FAIL("expected outputs on %s", tmk_isa_name(isa));
+            TH_FATAL("expected outputs on %s", tmk_isa_name(isa));
         size_t bad = 0;
-        if (!eu_check_f32(&basis2, t2, kc, expect_f[0][isa], N2, &bad) ||
-            !eu_check_f32(&basis2, t2, kc, expect_f[1][isa], N2, &bad) ||
-            !eu_check_f64(&basis2, t2d, kdc, expect_d[isa], N2, &bad))
-            EU_FAIL("%s: sample %zu outside the contract", tmk_isa_name(isa), bad);
+        if (!eu_check_f32(&basis2, TC_DIRECT, 0, t2, kc, expect_f[0][isa], N2, &bad) ||
+            !eu_check_f32(&basis2, TC_BATCHED, 0, t2, kc, expect_f[1][isa], N2, &bad) ||
+            !eu_check_f32(&basis2, TC_TABLE, tmk_lut_weight_error(lut2), t2, kc, expect_f[2][isa], N2, &bad) ||
+            !eu_check_f64(&basis2, TC_DIRECT, 0, t2d, kdc, expect_d[isa], N2, &bad))
+            TH_FATAL("%s: sample %zu outside the contract", tmk_isa_name(isa), bad);
     }
     atomic_store(&evaluators_running, NEVAL);
     pthread_t sel, ev[NEVAL];
     static evaluator e[NEVAL];
     for (int i = 0; i < NEVAL; i++) {
         e[i].id = i;
-        if (pthread_create(&ev[i], NULL, evaluator_thread, &e[i])) EU_FAIL("pthread_create");
+        if (pthread_create(&ev[i], NULL, evaluator_thread, &e[i])) TH_FATAL("pthread_create");
     }
-    if (pthread_create(&sel, NULL, selector_thread, NULL)) EU_FAIL("pthread_create");
+    if (pthread_create(&sel, NULL, selector_thread, NULL)) TH_FATAL("pthread_create");
     for (int i = 0; i < NEVAL; i++) pthread_join(ev[i], NULL);
     pthread_join(sel, NULL);
     long calls = 0;
@@ -336,14 +323,14 @@ static int in_child(int (*fn)(int, uint64_t), int variant, uint64_t seed)
 {
     fflush(stdout);
     const pid_t pid = fork();
-    if (pid < 0) EU_FAIL("fork");
+    if (pid < 0) TH_FATAL("fork");
     if (pid == 0) {
         const int rc = fn(variant, seed);
         fflush(stdout);
         _exit(rc);
     }
     int status = 0;
-    if (waitpid(pid, &status, 0) != pid) EU_FAIL("waitpid");
+    if (waitpid(pid, &status, 0) != pid) TH_FATAL("waitpid");
     return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
@@ -356,6 +343,7 @@ static int select_race_adapter(int variant, uint64_t seed)
 
 int main(int argc, char **argv)
 {
+    th_start("embed_threads");
     int rounds = 6;
     if (argc == 3 && !strcmp(argv[1], "--rounds")) rounds = atoi(argv[2]);
     int failed = 0, races = 0;
