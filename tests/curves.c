@@ -1,170 +1,28 @@
-/* curves.c -- checkasm-style test of the float64 entry points and of whole splines (f32 and f64) on every ISA against long double. */
+/* curves.c -- checkasm-style test of the float64 entry points and of whole splines (f32 and f64) on every ISA against the contract. */
 /*
  * Usage: curves [--isa NAME] [--seed N]     (env: TMK_SEED, TMK_TEST_SCALE, TMK_TEST_GUARD)
  * With --isa, that ISA runs, followed by the other available ISAs of its fusedness group, whose
  * results must agree bit for bit; without it every available ISA runs. Exit 0 pass, 1 fail, 77
  * when the named ISA cannot run here.
  *
- * The checks are written once in curves_tmpl.h and included for float and for double, each with
- * its contract from tmk.h: 2^-20 / 2^-49 for direct, batched, reference and splines, the table's
- * E * K + 2^-19 / 2^-48 A, sampling's extra 2^-21 / 2^-50 A, and the underflow term U with 2^-140
- * / 2^-1060. Exact values are computed in long double (64 mantissa bits on x86, 113 on aarch64),
- * whose own rounding is allowed as 64 ulps of the sum of |terms|. Spline parameters are checked
- * against an independent evaluation: clamp u to [0, nseg], s = min(floor(u), nseg - 1), t = u - s.
- * Everything runs with tmk_specialize(0) and (1); calls below TMK_SPECIALIZE_MIN_N must equal the
- * general kernel's results, batched ones the single-channel ones bit for bit; past it the basis's
- * own kind must run (cardinal, B-spline, Bezier and Hermite round some of 1000 samples differently
- * from the general kernel; quadratic and linear equal it). Each built-in kind's matrix with one
- * entry moved by one ulp must take the general kernel (equal bits with specialisation on and off)
- * and meet the bound.
+ * The checks are written once in curves_tmpl.h and included for float and for double; every
+ * value is judged by contract.h on its path (direct, batched, reference, table, spline eval,
+ * spline sample). Spline parameters are checked at contract.h's independent segment rule: clamp u
+ * to [0, nseg], s = min(floor(u), nseg - 1), t = u - s. Everything runs with tmk_specialize(0)
+ * and (1); calls below TMK_SPECIALIZE_MIN_N must equal the general kernel's results, batched ones
+ * the single-channel ones bit for bit; past it the basis's own kind must run (cardinal, B-spline,
+ * Bezier and Hermite round some of 1000 samples differently from the general kernel; quadratic
+ * and linear equal it). Each built-in kind's matrix with one entry moved by one ulp must take the
+ * general kernel (equal bits with specialisation on and off) and meet the bound.
  */
-#define _POSIX_C_SOURCE 200809L
-#define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
-#include <signal.h>
-#include <stdarg.h>
-#include <sys/mman.h>
-#include "testutil.h"
+#include "harness.h"
 
-static long failures;
-static const char *cur_isa = "-";
-
-static void fail(const char *fmt, ...)
-{
-    failures++;
-    if (failures > 30) return;
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "FAIL [%s] ", cur_isa);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
-
-static void on_fault(int sig)
-{
-    static const char msg[] = "FAIL: fault (an access outside the arrays: guard page) on ";
-    (void)sig;
-    if (write(2, msg, sizeof msg - 1) < 0 || write(2, cur_isa, strlen(cur_isa)) < 0 || write(2, "\n", 1) < 0) _exit(1);
-    _exit(1);
-}
-
-#define EXPECT_OK(call)                                                                      \
-    do {                                                                                     \
-        tmk_status s_ = (call);                                                              \
-        if (s_ != TMK_OK) fail("%s:%d: %s returned %d (%s)", __FILE__, __LINE__, #call, (int)s_, \
-                               tmk_status_string(s_));                                       \
-    } while (0)
-
-static void *xcalloc(size_t n, size_t size)
-{
-    void *p = calloc(n ? n : 1, size);
-    if (!p) {
-        fprintf(stderr, "curves: out of memory\n");
-        exit(1);
-    }
-    return p;
-}
-
-/* w_j(t) = sum_r t^(3-r) M_rj and s_j = sum_r |t|^(3-r) |M_rj| in long double. */
-static void weights_ld(const tmk_basis *m, long double t, long double w[4], long double s[4])
-{
-    const long double a = fabsl(t);
-    const long double p[4] = {t * t * t, t * t, t, 1.0L}, q[4] = {a * a * a, a * a, a, 1.0L};
-    for (int j = 0; j < 4; j++) {
-        w[j] = s[j] = 0.0L;
-        for (int r = 0; r < 4; r++) {
-            w[j] += p[r] * (long double)m->m[r][j];
-            s[j] += q[r] * fabsl((long double)m->m[r][j]);
-        }
-    }
-}
-static long double colabs(const tmk_basis *m, int j)
-{
-    long double s = 0.0L;
-    for (int r = 0; r < 4; r++) s += fabsl((long double)m->m[r][j]);
-    return s;
-}
-static long double ld_slack;
-static int f64_values = 1; /* main clears it where long double cannot resolve the f64 bound */
-
-/* Arrays that end (or start) at an inaccessible page; TMK_TEST_GUARD=0 keeps them away from it. */
-typedef struct guard_t { char *map; size_t len; char *begin, *end; } guard_t;
-static int guard_on = 1;
-static void guard_init(guard_t *g, size_t bytes)
-{
-    const size_t page = (size_t)sysconf(_SC_PAGESIZE), body = (bytes + 8192 + page - 1) / page * page;
-    g->len = body + 2 * page;
-    g->map = mmap(NULL, g->len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (g->map == MAP_FAILED || mprotect(g->map, page, PROT_NONE) || mprotect(g->map + page + body, page, PROT_NONE)) {
-        perror("curves: mmap");
-        exit(1);
-    }
-    g->begin = g->map + page;
-    g->end = g->map + page + body;
-}
-static void guard_free(guard_t *g) { munmap(g->map, g->len); }
-
-/* Bit-for-bit agreement within a fusedness group: the first ISA of each group to produce a
- * result (by key) stores it, the others must match it. */
-typedef struct rec_t { char key[160]; int fused; void *data; size_t bytes; } rec_t;
-static rec_t *recs;
-static size_t nrecs, caprecs;
-static int cur_fused;
-static unsigned long long group_compared;
-static void group_record(const char *key, const void *data, size_t bytes)
-{
-    for (size_t i = 0; i < nrecs; i++)
-        if (recs[i].fused == cur_fused && strcmp(recs[i].key, key) == 0) {
-            if (recs[i].bytes != bytes || memcmp(recs[i].data, data, bytes) != 0)
-                fail("%s: differs from the other %s ISA's bits", key, cur_fused ? "fused" : "unfused");
-            group_compared += bytes;
-            return;
-        }
-    if (nrecs == caprecs) {
-        caprecs = caprecs ? 2 * caprecs : 256;
-        recs = realloc(recs, caprecs * sizeof *recs);
-        if (!recs) exit(1);
-    }
-    rec_t *r = &recs[nrecs++];
-    snprintf(r->key, sizeof r->key, "%s", key);
-    r->fused = cur_fused;
-    r->bytes = bytes;
-    r->data = xcalloc(bytes, 1);
-    memcpy(r->data, data, bytes);
-}
-
-#define R float
-#define SFX f32
-#define RK tmk_knots_f32
-#define R_EPS 0x1p-20L
-#define R_LUT 0x1p-19L
-#define R_SMP 0x1p-21L
-#define R_UND 0x1p-140L
-#define R_MINSUB 0x1p-149
-#define R_VALUES 1 /* any long double (>= 53 bits) resolves 2^-20 */
-#define C_NEXT nextafterf
+#define TH_F64 0
 #include "curves_tmpl.h"
-#undef R
-#undef SFX
-#undef RK
-#undef R_EPS
-#undef R_LUT
-#undef R_SMP
-#undef R_UND
-#undef R_MINSUB
-#undef R_VALUES
-#undef C_NEXT
-#define R double
-#define SFX f64
-#define RK tmk_knots_f64
-#define R_EPS 0x1p-49L
-#define R_LUT 0x1p-48L
-#define R_SMP 0x1p-50L
-#define R_UND 0x1p-1060L
-#define R_MINSUB 0x1p-1074
-#define R_VALUES f64_values
-#define C_NEXT nextafter
+#undef TH_F64
+#define TH_F64 1
 #include "curves_tmpl.h"
+#undef TH_F64
 
 /* ---- bases: one of each kernel kind, a non-kind cardinal, a near miss, a random matrix -------- */
 
@@ -177,7 +35,7 @@ static void add(const char *name, tmk_basis b, size_t step)
     bases[nbases].b = b;
     bases[nbases++].step = step;
 }
-static void make_bases(tt_rng *r)
+static void make_bases(th_rng *r)
 {
     tmk_basis b = tmk_basis_bezier(), c = tmk_basis_catmull_rom(), s = tmk_basis_bspline();
     add("bezier", b, 3);
@@ -196,160 +54,61 @@ static void make_bases(tt_rng *r)
     add("catmull_rom-1ulp", near, 1);
     tmk_basis rm;
     for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) rm.m[i][j] = tt_below(r, 5) ? ldexp((double)(tt_next(r) >> 11) * 0x1p-53 - 0.5, 3) : 0.0;
+        for (int j = 0; j < 4; j++) rm.m[i][j] = th_below(r, 5) ? ldexp(th_unit64(r) - 0.5, 3) : 0.0;
     add("random", rm, 3);
 }
 
 int main(int argc, char **argv)
 {
-    const char *want = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--isa") == 0 && i + 1 < argc) want = argv[++i];
-        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) i++;
-        else {
-            fprintf(stderr, "usage: curves [--isa scalar|sse2|avx2|avx512|neon] [--seed N]\n");
-            return 2;
-        }
-    }
-    const uint64_t seed = tt_seed(argc, argv);
-    const double scale = tt_scale();
-    ld_slack = 64.0L * tt_ld_epsilon();
-    const char *ge = getenv("TMK_TEST_GUARD");
-    guard_on = !(ge && strcmp(ge, "0") == 0);
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_fault;
-    sigaction(SIGSEGV, &sa, NULL);
-    sigaction(SIGBUS, &sa, NULL);
-    printf("curves: seed %llu (repeat with TMK_SEED=%llu), scale %g\n", (unsigned long long)seed,
-           (unsigned long long)seed, scale);
-    if (tt_ld_epsilon() > 0x1p-60L) {
-        /* valgrind runs x87 long double in 64 bits: keep every other check (bits between paths
-         * and ISAs, NaN rules, guards, writes, statuses) so memcheck still sees every f64 path. */
-        f64_values = 0;
-        printf("curves: long double has %d bits here, too few for the f64 bound: f64 values are not "
-               "compared with the exact ones in this run\n", -ilogbl(tt_ld_epsilon()) + 1);
-    }
-
-    tmk_isa run[TMK_ISA_COUNT];
-    int nrun = 0;
-    if (want) {
-        const tmk_isa isa = tt_isa_parse(want);
-        if (isa == TMK_ISA_COUNT) {
-            fprintf(stderr, "curves: unknown ISA '%s'\n", want);
-            return 2;
-        }
-        if (!tmk_isa_available(isa)) {
-            if (isa == TMK_ISA_SCALAR) return 1;
-            printf("curves: %s cannot run on this machine: SKIP\n", want);
-            return 77;
-        }
-        run[nrun++] = isa;
-        for (int i = 0; i < TMK_ISA_COUNT; i++)
-            if (i != (int)isa && tmk_isa_available((tmk_isa)i) && tt_isa_fused((tmk_isa)i) == tt_isa_fused(isa))
-                run[nrun++] = (tmk_isa)i;
-    } else {
-        for (int i = 0; i < TMK_ISA_COUNT; i++)
-            if (tmk_isa_available((tmk_isa)i)) run[nrun++] = (tmk_isa)i;
-    }
-    tt_rng rng;
-    tt_rng_seed(&rng, seed);
+    th_start("curves");
+    const char *want;
+    if (th_args(argc, argv, &want)) return 2;
+    const uint64_t seed = th_seed(argc, argv);
+    const double scale = th_scale();
+    if (!tc_ld_resolves(TC_F64))
+        /* valgrind runs x87 long double in 64 bits: every other check (bits between paths and
+         * ISAs, NaN rules, guards, writes, statuses) still runs, so memcheck sees every f64 path. */
+        printf("curves: long double cannot resolve the f64 bound here: f64 values are not compared with the "
+               "exact ones in this run\n");
+    th_isas plan;
+    const int rc = th_isa_plan(want, 1, &plan);
+    if (rc) return rc;
+    th_rng rng;
+    th_rng_seed(&rng, seed);
     make_bases(&rng);
     const size_t nd = (size_t)(500 * scale) < 300 ? 300 : (size_t)(500 * scale);
     const size_t nu = (size_t)(400 * scale) < 200 ? 200 : (size_t)(400 * scale);
     static const size_t pers[] = {1, 2, 3, 7, 16, 256, 4096, 65536};
-    double w_dir[2] = {0}, w_spl[2] = {0}, w_smp[2] = {0};
+    th_stat st_dir[2] = {{0}}, st_spl[2] = {{0}}, st_smp[2] = {{0}};
 
-    for (int q = 0; q < nrun; q++) {
-        const tmk_isa isa = run[q];
-        cur_isa = tmk_isa_name(isa);
-        cur_fused = tt_isa_fused(isa);
-        EXPECT_OK(tmk_isa_select(isa));
+    for (int q = 0; q < plan.n; q++) {
+        th_select(plan.isa[q]);
         for (int spec = 0; spec < 2; spec++) {
             tmk_specialize(spec);
             for (int b = 0; b < nbases; b++) {
                 const basis_case *bc = &bases[b];
-                tt_rng r;
-                tt_rng_seed(&r, seed ^ ((uint64_t)(b + 1) << 40) ^ (uint64_t)spec << 52);
+                th_set_case("%s, specialize %d", bc->name, spec);
+                th_rng r;
+                th_rng_seed(&r, seed ^ ((uint64_t)(b + 1) << 40) ^ (uint64_t)spec << 52);
                 tmk_lut *lut = NULL;
-                EXPECT_OK(tmk_lut_create(&bc->b, 1000, &lut));
-                char key[80];
-                /* f32 and f64 direct, batched, table, reference */
-                {
-                    dcase_f32 d;
-                    dcase_fill_f32(&d, &r, nd);
-                    float *w[2] = {xcalloc(nd, sizeof(float)), xcalloc(nd, sizeof(float))};
-                    snprintf(key, sizeof key, "f32 %.40s p%d", bc->name, spec);
-                    tmk_specialize(0);
-                    direct_suite_f32(&bc->b, &d, lut, 0, key, w[0], &w_dir[0]);
-                    tmk_specialize(1);
-                    direct_suite_f32(&bc->b, &d, lut, 1, key, w[1], &w_dir[0]);
-                    tmk_specialize(spec);
-                    {
-                        const tmk_kind k = tmk_basis_kind(&bc->b);
-                        const int structural = k == TMK_KIND_GENERAL || k == TMK_KIND_QUADRATIC || k == TMK_KIND_LINEAR;
-                        /* tmk.h: the quadratic and linear kinds equal the general kernel; the others
-                         * restructure the formula, so some of these samples must round differently
-                         * (else the kind's kernel never ran). */
-                        if (structural != same_f32(w[0], w[1], nd))
-                            fail("f32 %s (kind %s): specialised direct results %s the general kernel's", bc->name,
-                                 tmk_kind_name(k), structural ? "differ from" : "equal bit for bit");
-                    }
-                    direct_lengths_f32(&bc->b, &d, w, spec, key);
-                    direct_nan_f32(&bc->b, &d, lut, w[spec], key);
-                    free(w[0]);
-                    free(w[1]);
-                    dcase_free_f32(&d);
-                }
-                {
-                    dcase_f64 d;
-                    dcase_fill_f64(&d, &r, nd);
-                    double *w[2] = {xcalloc(nd, sizeof(double)), xcalloc(nd, sizeof(double))};
-                    snprintf(key, sizeof key, "f64 %.40s p%d", bc->name, spec);
-                    tmk_specialize(0);
-                    direct_suite_f64(&bc->b, &d, lut, 0, key, w[0], &w_dir[1]);
-                    tmk_specialize(1);
-                    direct_suite_f64(&bc->b, &d, lut, 1, key, w[1], &w_dir[1]);
-                    tmk_specialize(spec);
-                    {
-                        const tmk_kind k = tmk_basis_kind(&bc->b);
-                        const int structural = k == TMK_KIND_GENERAL || k == TMK_KIND_QUADRATIC || k == TMK_KIND_LINEAR;
-                        /* tmk.h: the quadratic and linear kinds equal the general kernel; the others
-                         * restructure the formula, so some of these samples must round differently
-                         * (else the kind's kernel never ran). */
-                        if (structural != same_f64(w[0], w[1], nd))
-                            fail("f64 %s (kind %s): specialised direct results %s the general kernel's", bc->name,
-                                 tmk_kind_name(k), structural ? "differ from" : "equal bit for bit");
-                    }
-                    direct_lengths_f64(&bc->b, &d, w, spec, key);
-                    direct_nan_f64(&bc->b, &d, lut, w[spec], key);
-                    free(w[0]);
-                    free(w[1]);
-                    dcase_free_f64(&d);
-                }
+                TH_OK(tmk_lut_create(&bc->b, 1000, &lut));
+                direct_block_f32(&bc->b, bc->name, lut, spec, nd, &r, &st_dir[0]);
+                direct_block_f64(&bc->b, bc->name, lut, spec, nd, &r, &st_dir[1]);
                 tmk_lut_destroy(lut);
                 /* splines: step 1 for every basis, the basis's own step too (3 for Bezier chains) */
                 for (int st = 0; st < 2; st++) {
                     const size_t step = st ? bc->step : 1;
                     if (st && step == 1) continue;
-                    snprintf(key, sizeof key, "f32 %.40s p%d", bc->name, spec);
-                    spline_suite_f32(&bc->b, step, 4 + 9 * step, &r, nu, spec, key, &w_spl[0]);
-                    spline_suite_f32(&bc->b, step, 4 + 1 * step, &r, nu, spec, key, &w_spl[0]);
-                    spline_lengths_f32(&bc->b, step, &r, spec, key);
-                    snprintf(key, sizeof key, "f64 %.40s p%d", bc->name, spec);
-                    spline_suite_f64(&bc->b, step, 4 + 9 * step, &r, nu, spec, key, &w_spl[1]);
-                    spline_suite_f64(&bc->b, step, 4 + 1 * step, &r, nu, spec, key, &w_spl[1]);
-                    spline_lengths_f64(&bc->b, step, &r, spec, key);
+                    spline_block_f32(&bc->b, bc->name, step, &r, nu, spec, &st_spl[0]);
+                    spline_block_f64(&bc->b, bc->name, step, &r, nu, spec, &st_spl[1]);
                     /* sampling has no kinds: once, with specialisation on; the largest counts for a few bases */
                     if (spec == 0) continue;
                     for (size_t p = 0; p < sizeof pers / sizeof pers[0]; p++) {
                         const size_t per = pers[p];
                         if ((per >= 4096 && !(b == 0 || b == 1 || b == nbases - 1)) || (per >= 65536 && b != 1)) continue;
                         const size_t nseg = per >= 65536 ? 2 : per >= 4096 ? 3 : 9;
-                        snprintf(key, sizeof key, "f32 %.40s p%d", bc->name, spec);
-                        sample_suite_f32(&bc->b, step, nseg, per, &r, key, &w_smp[0]);
-                        snprintf(key, sizeof key, "f64 %.40s p%d", bc->name, spec);
-                        sample_suite_f64(&bc->b, step, nseg, per, &r, key, &w_smp[1]);
+                        sample_suite_f32(&bc->b, bc->name, spec, step, nseg, per, &r, &st_smp[0]);
+                        sample_suite_f64(&bc->b, bc->name, spec, step, nseg, per, &r, &st_smp[1]);
                     }
                 }
             }
@@ -357,33 +116,38 @@ int main(int argc, char **argv)
                 for (int b = 0; b < nbases; b++) {
                     const tmk_kind k = tmk_basis_kind(&bases[b].b);
                     if (k == TMK_KIND_GENERAL || k == TMK_KIND_QUADRATIC || k == TMK_KIND_LINEAR) continue;
-                    tt_rng r;
-                    tt_rng_seed(&r, seed ^ ((uint64_t)(b + 1) << 44));
+                    th_set_case("%s one ulp off", bases[b].name);
+                    th_rng r;
+                    th_rng_seed(&r, seed ^ ((uint64_t)(b + 1) << 44));
                     char key[80];
                     snprintf(key, sizeof key, "f32 %.40s", bases[b].name);
-                    near_miss_f32(&bases[b].b, key, &r, &w_dir[0]);
+                    near_miss_f32(&bases[b].b, key, &r, &st_dir[0]);
                     snprintf(key, sizeof key, "f64 %.40s", bases[b].name);
-                    near_miss_f64(&bases[b].b, key, &r, &w_dir[1]);
+                    near_miss_f64(&bases[b].b, key, &r, &st_dir[1]);
                 }
             /* Long splines: 2^16 + 1 segments (a float u resolves 2^-8 there; the exact value is
              * taken at the float u given) and 2^17 + 1 for f64. */
-            tt_rng r;
-            tt_rng_seed(&r, seed ^ 0xabcdefull ^ (uint64_t)spec << 52);
-            spline_suite_f32(&bases[1].b, 1, ((size_t)1 << 16) + 4, &r, 4 * nu, spec, "f32 long catmull_rom", &w_spl[0]);
-            spline_suite_f32(&bases[0].b, 3, 3 * ((size_t)1 << 16) + 4, &r, 4 * nu, spec, "f32 long bezier", &w_spl[0]);
-            spline_suite_f64(&bases[1].b, 1, ((size_t)1 << 17) + 4, &r, 4 * nu, spec, "f64 long catmull_rom", &w_spl[1]);
+            th_set_case("long splines, specialize %d", spec);
+            th_rng r;
+            th_rng_seed(&r, seed ^ 0xabcdefull ^ (uint64_t)spec << 52);
+            spline_suite_f32(&bases[1].b, 1, ((size_t)1 << 16) + 4, &r, 4 * nu, spec, "f32 long catmull_rom", &st_spl[0]);
+            spline_suite_f32(&bases[0].b, 3, 3 * ((size_t)1 << 16) + 4, &r, 4 * nu, spec, "f32 long bezier", &st_spl[0]);
+            spline_suite_f64(&bases[1].b, 1, ((size_t)1 << 17) + 4, &r, 4 * nu, spec, "f64 long catmull_rom", &st_spl[1]);
         }
         tmk_specialize(1);
     }
     printf("curves: %d bases on", nbases);
-    for (int q = 0; q < nrun; q++) printf(" %s", tmk_isa_name(run[q]));
+    for (int q = 0; q < plan.n; q++) printf(" %s", tmk_isa_name(plan.isa[q]));
     printf("; worst |err|/bound f32/f64: direct+batched+table %.3f/%.3f, spline %.3f/%.3f, sample %.3f/%.3f;"
            " %llu bytes compared within fusedness groups\n",
-           w_dir[0], w_dir[1], w_spl[0], w_spl[1], w_smp[0], w_smp[1], group_compared);
-    if (failures) {
-        printf("curves: %ld failures (seed %llu)\n", failures, (unsigned long long)seed);
-        return 1;
-    }
-    printf("curves: ok\n");
-    return 0;
+           st_dir[0].worst, st_dir[1].worst, st_spl[0].worst, st_spl[1].worst, st_smp[0].worst, st_smp[1].worst,
+           th_group_compared());
+    printf("curves: values held to the bound f32/f64: %llu/%llu (outside the contract's domain %llu/%llu, "
+           "unresolved here %llu/%llu)\n",
+           st_dir[0].held + st_spl[0].held + st_smp[0].held, st_dir[1].held + st_spl[1].held + st_smp[1].held,
+           st_dir[0].outside + st_spl[0].outside + st_smp[0].outside,
+           st_dir[1].outside + st_spl[1].outside + st_smp[1].outside,
+           st_dir[0].unresolved + st_spl[0].unresolved + st_smp[0].unresolved,
+           st_dir[1].unresolved + st_spl[1].unresolved + st_smp[1].unresolved);
+    return th_finish();
 }

@@ -30,7 +30,7 @@ foreach isa : test_isas
 endforeach
 
 # The float64 entry points and whole splines (f32 and f64), per ISA like check.
-curves_exe = executable('curves', 'curves.c', dependencies: tmk_testing_dep)
+curves_exe = executable('curves', 'curves.c', dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('curves-' + isa, curves_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curves', priority: isa == 'scalar' ? 10 : 5)
