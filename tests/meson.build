@@ -23,7 +23,14 @@ harness_lib = static_library('tmk_test_harness', 'harness.c', c_args: test_args,
   dependencies: tmk_dep.partial_dependency(includes: true, compile_args: true))
 harness_dep = declare_dependency(link_with: harness_lib, include_directories: tests_inc, dependencies: m_dep)
 
-check_exe = executable('check', 'check.c', c_args: test_args, dependencies: tmk_testing_dep)
+# check.c drives check_prec.c, built once for float and once for double.
+check_prec = []
+foreach p : ['0', '1']
+  check_prec += static_library('check_prec' + p, 'check_prec.c', c_args: test_args + ['-DTH_F64=' + p],
+    dependencies: [tmk_testing_dep, harness_dep])
+endforeach
+check_exe = executable('check', 'check.c', c_args: test_args, link_with: check_prec,
+  dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('check-' + isa, check_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'check', priority: isa == 'scalar' ? 10 : 5)
