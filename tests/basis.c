@@ -8,7 +8,7 @@
 #include "harness.h"
 
 /* Tolerance for sums of basis entries that are each within 2^-53 relative of exact. */
-#define TOL(scale) (0x1p-50L * (scale))
+#define TOL(scale) (4.0L * DBL_EPSILON * (scale))
 
 typedef long double ld;
 

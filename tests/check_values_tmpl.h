@@ -87,8 +87,8 @@ void F(case_free)(F(case) *cs)
     free(cs);
 }
 
-/* Halve k until every term |t|^(3-r) |M_rj| |k| is below the contract's limit (FLT_MAX/64 or
- * DBL_MAX/64), to keep inputs near the top of its domain. */
+/* Halve k until every term |t|^(3-r) |M_rj| |k| is below the contract's limit (its big), to keep
+ * inputs near the top of its domain. */
 static R F(limit_knot)(const tmk_basis *m, R t, int j, R k)
 {
     const long double big = tc_consts_of(R_PREC).big;
