@@ -382,11 +382,10 @@ int main(void)
                                tmk_basis_hermite(), tmk_basis_cardinal(0.3),
                                {{{0.5, -1.25, 2, 0.1}, {1, 0.3, -0.7, 2}, {0, 1, 0.25, -1}, {1, 0, 0.5, 0}}}};
     const int nb = (int)(sizeof bases / sizeof bases[0]);
-    int isas = 0;
-    for (int i = 0; i < TMK_ISA_COUNT; i++) {
-        if (!tmk_isa_available((tmk_isa)i)) continue;
-        isas++;
-        TH_OK(tmk_isa_select((tmk_isa)i));
+    th_isas plan;
+    th_isa_plan(NULL, 0, &plan);
+    for (int q = 0; q < plan.n; q++) {
+        th_select(plan.isa[q]);
         for (int spec = 0; spec <= 1; spec++) {
             tmk_specialize(spec);
             for (int b = 0; b < nb; b++) {
@@ -395,7 +394,7 @@ int main(void)
                 evaluate_all(&bases[b], b == 0);
                 evaluate_all(&d, 0);
                 char what[96];
-                snprintf(what, sizeof what, "%s, basis %d, specialise %d", tmk_isa_name((tmk_isa)i), b,
+                snprintf(what, sizeof what, "%s, basis %d, specialise %d", tmk_isa_name(plan.isa[q]), b,
                          spec);
                 disarm(what, 0);
             }
@@ -404,7 +403,7 @@ int main(void)
     tmk_specialize(1);
     tmk_lut_destroy(lut);
     TH_CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
-    printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry point%s\n", isas, nb,
+    printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry point%s\n", plan.n, nb,
            th_failures() ? "" : ": no allocation, lock or output");
     return th_finish();
 }
