@@ -94,7 +94,10 @@ static R F(limit_knot)(const tmk_basis *m, R t, int j, R k)
     const long double big = tc_consts_of(R_PREC).big;
     const long double a = fabsl((long double)t), p[4] = {a * a * a, a * a, a, 1.0L};
     long double mx = 0.0L;
-    for (int r = 0; r < 4; r++) mx = fmaxl(mx, p[r] * fabsl((long double)m->m[r][j]));
+    for (int r = 0; r < 4; r++) {
+        const long double v = p[r] * fabsl((long double)m->m[r][j]);
+        mx = v > mx ? v : mx;
+    }
     while (fabsl((long double)k) * mx >= big) k *= (R)0.5;
     return k;
 }
@@ -185,7 +188,10 @@ static void F(gen_sample)(th_rng *r, const tmk_basis *m, F(case) *cs, size_t i, 
             case G_HUGE: {
                 const long double a = fabsl((long double)t), p[4] = {a * a * a, a * a, a, 1.0L};
                 long double mx = 0.0L;
-                for (int rr = 0; rr < 4; rr++) mx = fmaxl(mx, p[rr] * fabsl((long double)m->m[rr][j]));
+                for (int rr = 0; rr < 4; rr++) {
+                    const long double v = p[rr] * fabsl((long double)m->m[rr][j]);
+                    mx = v > mx ? v : mx;
+                }
                 long double lim = mx > 0.0L ? big / (2.0L * mx) : big;
                 if (lim > big) lim = big;
                 k[j] = (R)th_sign(r) * (R)(lim * (0.5L + 0.5L * (long double)R_UNIT(r)));
@@ -225,7 +231,7 @@ static void F(gen_sample)(th_rng *r, const tmk_basis *m, F(case) *cs, size_t i, 
             }
         }
         for (int j = 0; j < 4; j++) k[j] = F(limit_knot)(m, t, j, k[j]);
-        F(into_domain)(m, t, k);
+        if (g == G_HUGE) F(into_domain)(m, t, k); /* the only generator that aims past it */
         for (int j = 0; j < 4; j++) cs->k[c][j][i] = k[j];
     }
 }
@@ -236,11 +242,13 @@ F(case) *F(case_new)(const tmk_basis *m, th_rng *r, size_t per_gen)
     F(case) *cs = F(case_alloc)(per_gen);
     for (size_t i = 0; i < cs->n; i++) {
         F(gen_sample)(r, m, cs, i, F(gen_of)(cs, i));
-        for (int c = 0; c < MAXCH; c++) {
-            const long double k[4] = {cs->k[c][0][i], cs->k[c][1][i], cs->k[c][2][i], cs->k[c][3][i]};
-            cs->x[c][i] = tc_point(R_PREC, TC_DIRECT, m, cs->t[i], k, 0);
-            if (c == 0) cs->xr[i] = tc_point(R_PREC, TC_REFERENCE, m, cs->t[i], k, 0);
-        }
+        long double k[MAXCH][4];
+        tc_expect x[MAXCH];
+        for (int c = 0; c < MAXCH; c++)
+            for (int j = 0; j < 4; j++) k[c][j] = cs->k[c][j][i];
+        tc_points_ex(R_PREC, TC_DIRECT, m, cs->t[i], MAXCH, (const long double(*)[4])k, NULL, 0, x);
+        for (int c = 0; c < MAXCH; c++) cs->x[c][i] = x[c];
+        cs->xr[i] = tc_point(R_PREC, TC_REFERENCE, m, cs->t[i], k[0], 0);
     }
     return cs;
 }
@@ -248,16 +256,24 @@ F(case) *F(case_new)(const tmk_basis *m, th_rng *r, size_t per_gen)
 /* The table's verdicts, once its tables exist (they depend on each table's E). */
 static void F(case_tables)(F(case) *cs, const tmk_basis *m, tmk_lut *const luts[NENT])
 {
+    int e_of[NENT], ne = 0;
+    double E[NENT];
     for (int e = 0; e < NENT; e++) {
         free(cs->xl[e]);
         cs->xl[e] = NULL;
         if (!luts[e]) continue;
         cs->xl[e] = th_calloc(cs->n, sizeof(tc_expect));
-        const double E = tmk_lut_weight_error(luts[e]);
-        for (size_t i = 0; i < cs->n; i++) {
-            const long double k[4] = {cs->k[0][0][i], cs->k[0][1][i], cs->k[0][2][i], cs->k[0][3][i]};
-            cs->xl[e][i] = tc_point(R_PREC, TC_TABLE, m, cs->tc[i], k, E);
-        }
+        E[ne] = tmk_lut_weight_error(luts[e]);
+        e_of[ne++] = e;
+    }
+    /* Every table at once: the same knots (channel 0) and clamped t, each with its own E. */
+    for (size_t i = 0; i < cs->n; i++) {
+        long double k[NENT][4];
+        tc_expect x[NENT];
+        for (int q = 0; q < ne; q++)
+            for (int j = 0; j < 4; j++) k[q][j] = cs->k[0][j][i];
+        tc_points_ex(R_PREC, TC_TABLE, m, cs->tc[i], (size_t)ne, (const long double(*)[4])k, E, 0, x);
+        for (int q = 0; q < ne; q++) cs->xl[e_of[q]][i] = x[q];
     }
 }
 

@@ -105,6 +105,81 @@ TC_INLINE long double tc_ld_slack(void)
     return tc_ld_resolves(TC_F64) ? TC_LD_SLACK : 0x1p-45L;
 }
 
+/* One segment at one t for nk knot sets at once on any path: x[q] is the verdict for knots k[q]
+ * (and, on the table path, the table's tmk_lut_weight_error E[q]; E NULL: 0), exactly what
+ * tc_point_ex gives for each, with what depends only on m and t worked out once. m is the
+ * (double) basis, t and the knots the inputs as given (converted exactly to long double), drop
+ * the TC_COND_ bits not to require. For TC_SPLINE_SAMPLE, t is the real t = j/per_segment (see
+ * tc_sample_t) and the exact value is taken there. */
+TC_INLINE void tc_points_ex(tc_prec prec, tc_path path, const tmk_basis *m, long double t, size_t nk,
+                            const long double (*k)[4], const double *E, unsigned drop, tc_expect *x)
+{
+    const tc_consts c = tc_consts_of(prec);
+    const int table = path == TC_TABLE;
+    const long double pw[4] = {t * t * t, t * t, t, 1.0L};
+    const long double at = fabsl(t), mt = at > 1.0L ? at : 1.0L;
+    const long double pm[4] = {mt * mt * mt, mt * mt, mt, 1.0L};
+    /* Per column j: the weight w_j, sum_r |t|^(3-r) |M_rj|, sum_r |M_rj|, and the largest
+     * |t|^(3-r) |M_rj|, max(1,|t|)^(3-r) |M_rj| and |M_rj|, which the domain bounds times a knot
+     * (rounding is monotonic, so the largest term decides for every r). */
+    long double w[4], aw[4], am[4], tp[4], tm[4], mm[4];
+    int nz[4], finite = isfinite(t) != 0, applies = 1;
+    for (int j = 0; j < 4; j++) {
+        w[j] = aw[j] = am[j] = tp[j] = tm[j] = mm[j] = 0.0L;
+        nz[j] = 0;
+        for (int r = 0; r < 4; r++) {
+            const long double M = (long double)m->m[r][j], aM = fabsl(M);
+            if (M != 0.0L || M != M) nz[j] = 1; /* NaN counts as nonzero */
+            finite &= isfinite(M) != 0;
+            w[j] += pw[r] * M;
+            aw[j] += fabsl(pw[r]) * aM;
+            am[j] += aM;
+            const long double a = fabsl(pw[r]) * aM, b = pm[r] * aM;
+            tp[j] = a > tp[j] ? a : tp[j];
+            tm[j] = b > tm[j] ? b : tm[j];
+            mm[j] = aM > mm[j] ? aM : mm[j];
+            if (!table && aM != 0.0L && !(aM >= c.m_lo && aM <= c.m_hi)) applies = 0;
+            if (prec == TC_F64 && !(drop & TC_COND_M) && !(aM < c.big)) applies = 0;
+        }
+    }
+    if (table && !(t >= 0.0L && t <= 1.0L)) applies = 0;
+    if (path == TC_REFERENCE && !(drop & TC_COND_R) && !(fabsl(pw[0]) < c.big)) applies = 0;
+    const long double t1 = 1.0L + at, t3 = c.tiny * t1 * t1 * t1;
+    for (size_t q = 0; q < nk; q++) {
+        tc_expect *y = &x[q];
+        y->applies = applies, y->nan = isnan(t) != 0;
+        long double v = 0.0L, S = 0.0L, K = 0.0L, A = 0.0L;
+        int fin = finite;
+        for (int j = 0; j < 4; j++) {
+            const long double kj = k[q][j], ak = fabsl(kj), mk = ak > 1.0L ? ak : 1.0L;
+            fin &= isfinite(kj) != 0;
+            if (!(drop & TC_COND_C) && !(ak < c.big)) y->applies = 0;
+            if (!table) {
+                if (!(tp[j] * ak < c.big)) y->applies = 0;
+                if (!(drop & TC_COND_W) && !(tm[j] * mk < c.big)) y->applies = 0;
+                if (!(drop & TC_COND_C) && !(mm[j] * ak < c.big)) y->applies = 0;
+            }
+            if (isnan(kj) && nz[j]) y->nan = 1;
+            if (table && !(ak * am[j] < c.big)) y->applies = 0;
+            if (table && !(drop & TC_COND_W) && !(mk * am[j] < c.big)) y->applies = 0;
+            v += w[j] * kj;
+            S += aw[j] * ak;
+            K += ak;
+            A += am[j] * ak;
+        }
+        if (!fin) y->applies = 0;
+        const long double U = t3 * (1.0L + K + A);
+        y->exact = v;
+        if (table)
+            y->bound = (long double)(E ? E[q] : 0.0) * K + c.eps_table * A + U;
+        else if (path == TC_SPLINE_SAMPLE)
+            y->bound = c.eps * S + c.eps_sample * A + U;
+        else
+            y->bound = c.eps * S + U;
+        y->slack = tc_ld_slack() * (S + K + A);
+    }
+}
+
 /* One sample of a segment on any path: m the (double) basis, t and k[4] the inputs as given
  * (converted exactly to long double), E the table's tmk_lut_weight_error (table path only),
  * drop the TC_COND_ bits not to require. For TC_SPLINE_SAMPLE, t is the real t = j/per_segment
@@ -112,57 +187,8 @@ TC_INLINE long double tc_ld_slack(void)
 TC_INLINE tc_expect tc_point_ex(tc_prec prec, tc_path path, const tmk_basis *m, long double t,
                                 const long double k[4], double E, unsigned drop)
 {
-    const tc_consts c = tc_consts_of(prec);
-    const int table = path == TC_TABLE;
     tc_expect x;
-    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = isnan(t) != 0;
-    const long double pw[4] = {t * t * t, t * t, t, 1.0L};
-    const long double at = fabsl(t), mt = at > 1.0L ? at : 1.0L;
-    const long double pm[4] = {mt * mt * mt, mt * mt, mt, 1.0L};
-    long double v = 0.0L, S = 0.0L, K = 0.0L, A = 0.0L;
-    int finite = isfinite(t) != 0;
-    for (int j = 0; j < 4; j++) {
-        const long double ak = fabsl(k[j]), mk = ak > 1.0L ? ak : 1.0L;
-        int col_nonzero = 0;
-        finite &= isfinite(k[j]) != 0;
-        if (!(drop & TC_COND_C) && !(ak < c.big)) x.applies = 0;
-        long double w = 0.0L, aw = 0.0L, am = 0.0L;
-        for (int r = 0; r < 4; r++) {
-            const long double M = (long double)m->m[r][j], aM = fabsl(M);
-            if (M != 0.0L || M != M) col_nonzero = 1; /* NaN counts as nonzero */
-            finite &= isfinite(M) != 0;
-            w += pw[r] * M;
-            aw += fabsl(pw[r]) * aM;
-            am += aM;
-            if (!table) {
-                if (!(fabsl(pw[r]) * aM * ak < c.big)) x.applies = 0;
-                if (!(drop & TC_COND_W) && !(pm[r] * aM * mk < c.big)) x.applies = 0;
-                if (!(drop & TC_COND_C) && !(aM * ak < c.big)) x.applies = 0;
-                if (aM != 0.0L && !(aM >= c.m_lo && aM <= c.m_hi)) x.applies = 0;
-            }
-            if (prec == TC_F64 && !(drop & TC_COND_M) && !(aM < c.big)) x.applies = 0;
-        }
-        if (isnan(k[j]) && col_nonzero) x.nan = 1;
-        if (table && !(ak * am < c.big)) x.applies = 0;
-        if (table && !(drop & TC_COND_W) && !(mk * am < c.big)) x.applies = 0;
-        v += w * k[j];
-        S += aw * ak;
-        K += ak;
-        A += am * ak;
-    }
-    if (!finite) x.applies = 0;
-    if (table && !(t >= 0.0L && t <= 1.0L)) x.applies = 0;
-    if (path == TC_REFERENCE && !(drop & TC_COND_R) && !(fabsl(pw[0]) < c.big)) x.applies = 0;
-    const long double t1 = 1.0L + at;
-    const long double U = c.tiny * t1 * t1 * t1 * (1.0L + K + A);
-    x.exact = v;
-    if (table)
-        x.bound = (long double)E * K + c.eps_table * A + U;
-    else if (path == TC_SPLINE_SAMPLE)
-        x.bound = c.eps * S + c.eps_sample * A + U;
-    else
-        x.bound = c.eps * S + U;
-    x.slack = tc_ld_slack() * (S + K + A);
+    tc_points_ex(prec, path, m, t, 1, (const long double(*)[4])k, &E, drop, &x);
     return x;
 }
 

@@ -172,6 +172,14 @@ int th_status_at(tmk_status got, tmk_status want, const char *file, int line, co
                        tmk_status_string(got), (int)want, tmk_status_string(want));
 }
 
+/* tc_ld_resolves, asked once per precision (it adds in long double, slow under emulation). */
+static int resolves(tc_prec p)
+{
+    static int known[2] = {-1, -1};
+    if (known[p] < 0) known[p] = tc_ld_resolves(p);
+    return known[p];
+}
+
 int th_value_at(const char *file, int line, th_stat *st, tc_prec p, long double got, const tc_expect *x,
                 const char *fmt, ...)
 {
@@ -184,15 +192,16 @@ int th_value_at(const char *file, int line, th_stat *st, tc_prec p, long double 
     } else if (!x->applies) {
         if (st) st->outside++;
         return 1;
-    } else if (!tc_ld_resolves(p)) {
+    } else if (!resolves(p)) {
         if (st) st->unresolved++;
         return 1;
     } else {
         checks++;
         ok = tc_ok(got, x);
         if (ok) {
-            if (st) {
-                st->held++;
+            /* The ratio (a division, slow where long double is software) only when it can be a
+             * new worst. */
+            if (st && (st->held++, fabsl(got - x->exact) > (long double)st->worst * x->bound)) {
                 const double r = (double)tc_ratio(got, x);
                 if (r > st->worst) st->worst = r;
             }
