@@ -25,6 +25,31 @@ static void probe(tc_prec p, tc_path path, long double got, const tc_expect *x)
     checked[path][p]++;
 }
 
+static int same_ld(long double a, long double b) { return a == b || (a != a && b != b); }
+
+/* tc_points_ex for several knot sets gives each set exactly its tc_point_ex verdict: the work it
+ * shares per t is right, and nothing of one set (a NaN, a knot past the domain) leaks into the
+ * next. */
+static void points_as_point(tc_prec p, tc_path path, const tmk_basis *m, long double t, const long double k[4],
+                            double E)
+{
+    long double ks[3][4];
+    const double Es[3] = {E, 2 * E, 0.5 * E};
+    for (int j = 0; j < 4; j++) {
+        ks[0][j] = k[j];
+        ks[1][j] = j == 1 ? NAN : k[j] * 0x1p120L;
+        ks[2][j] = -k[j];
+    }
+    tc_expect many[3];
+    tc_points_ex(p, path, m, t, 3, (const long double(*)[4])ks, Es, 0, many);
+    for (int q = 0; q < 3; q++) {
+        const tc_expect one = tc_point_ex(p, path, m, t, ks[q], Es[q], 0);
+        expect(same_ld(one.exact, many[q].exact) && same_ld(one.bound, many[q].bound) &&
+                   same_ld(one.slack, many[q].slack) && one.applies == many[q].applies && one.nan == many[q].nan,
+               "tc_points_ex gives each knot set its tc_point_ex verdict", p, path);
+    }
+}
+
 static void rules(const tmk_basis *m)
 {
     const long double k[4] = {1, 2, 3, 4};
@@ -77,6 +102,7 @@ static void rules(const tmk_basis *m)
             const long double kk[4] = {k[0][i], k[1][i], k[2][i], k[3][i]};                             \
             tc_expect x = tc_point(PREC, TC_DIRECT, m, t[i], kk, 0);                                    \
             probe(PREC, TC_DIRECT, out[i], &x);                                                         \
+            points_as_point(PREC, (tc_path)(i % TC_NPATHS), m, i % 7 ? t[i] : tc_table_t(t[i]), kk, E);  \
             x = tc_point(PREC, TC_BATCHED, m, t[i], kk, 0);                                             \
             probe(PREC, TC_BATCHED, bat[1][i], &x);                                                     \
             x = tc_point(PREC, TC_REFERENCE, m, t[i], kk, 0);                                           \
