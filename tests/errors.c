@@ -374,7 +374,7 @@ int main(int argc, char **argv)
     test_select();
     test_isa_env(argv[0]);
     tmk_lut_destroy(lut);
-    /* --table and --check-table print nothing but the table or its differences. */
+    /* --table prints nothing but the table: it is redirected into docs/bad-inputs.md. */
     if (th_failures() || (!table && !check_path)) {
         if (!th_failures()) printf("errors: %d table rows\n", table_rows());
         return th_finish();
@@ -383,5 +383,6 @@ int main(int argc, char **argv)
         print_table(stdout);
         return 0;
     }
-    return check_table(check_path);
+    check_table(check_path);
+    return th_finish();
 }

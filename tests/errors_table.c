@@ -44,7 +44,8 @@ void print_table(FILE *f)
     }
 }
 
-/* Compares the generated table with the file; prints the first differences and how to fix. */
+/* Compares the generated table with the file (a check); prints the first differences and how to
+ * fix them. Returns 0 when they are the same. */
 int check_table(const char *path)
 {
     char *gen = NULL;
@@ -64,9 +65,8 @@ int check_table(const char *path)
         dlen = doc ? fread(doc, 1, (size_t)l, f) : 0;
         fclose(f);
     }
-    int ok = doc && dlen == glen && memcmp(doc, gen, glen) == 0;
-    if (!ok) {
-        fprintf(stderr, "FAIL: %s differs from the table the suite generates (%d rows).\n", path, nrows);
+    const int ok = doc && dlen == glen && memcmp(doc, gen, glen) == 0;
+    if (!TH_CHECK(ok, "%s differs from the table the suite generates (%d rows)", path, nrows)) {
         /* first differing lines */
         const char *a = doc ? doc : "", *b = gen;
         int line = 1, shown = 0;
