@@ -2,7 +2,8 @@
 embed_threads_dep = dependency('threads')
 embed_env = {'TMK_ISA': ''}
 
-# On the public API, with tests/'s harness and oracle (harness_dep, built over tmk_dep too).
+# On the public API, with tests/'s harness and oracle (harness_dep: tmk.h's headers only, so each
+# program here links the libtmk it tests).
 embed_threads = executable('embed_threads', 'threads.c',
   dependencies: [tmk_dep, harness_dep, embed_threads_dep])
 test('embed-threads', embed_threads, env: embed_env, suite: 'embed', timeout: 300)
