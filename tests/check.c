@@ -94,21 +94,16 @@ static void make_bases(th_rng *r)
 
 static double worst_honest[NENT], worst_tight[NENT];
 
-/* max_j |w_j(t) - lerp of the exact rows around t| in long double. */
-static long double interp_err(const tmk_basis *m, size_t e, long double t)
+/* Raises *meas to the largest interpolation error of the four weights at t, *slack to that of its
+ * long double (contract.h's tc_lut_interp_error). */
+static void measure(const tmk_basis *m, size_t e, long double t, long double *meas, long double *slack)
 {
-    size_t i = (size_t)(t * (long double)(e - 1));
-    if (i > e - 2) i = e - 2;
-    const long double t0 = (long double)i / (long double)(e - 1);
-    const long double t1 = (long double)(i + 1) / (long double)(e - 1);
-    long double w[4], w0[4], w1[4], s[4];
-    th_weights_ld(m, t, w, s);
-    th_weights_ld(m, t0, w0, s);
-    th_weights_ld(m, t1, w1, s);
-    const long double f = (t - t0) / (t1 - t0);
-    long double mx = 0.0L;
-    for (int j = 0; j < 4; j++) mx = fmaxl(mx, fabsl(w[j] - (w0[j] + f * (w1[j] - w0[j]))));
-    return mx;
+    for (int j = 0; j < 4; j++) {
+        long double sl;
+        const long double err = tc_lut_interp_error(m, e, j, t, &sl);
+        *meas = err > *meas ? err : *meas;
+        *slack = sl > *slack ? sl : *slack;
+    }
 }
 
 /* tmk_lut_weight_error against the interpolation error measured in long double (E must bound it)
@@ -117,10 +112,6 @@ static void test_lut_bound(const basis_case *bc, tmk_lut *const luts[NENT], th_r
 {
     th_set_case("%s, the table's weight error", bc->name);
     const tmk_basis *m = &bc->b;
-    long double cmax = 0.0L;
-    for (int j = 0; j < 4; j++) cmax = fmaxl(cmax, th_colabs(m, j));
-    /* The measurement's own rounding: 64 roundings of the long double this machine really has. */
-    const long double slack = 64.0L * th_ld_epsilon() * cmax;
     const int nrand = (int)(256 * scale) + 8;
     for (int e = 0; e < NENT; e++) {
         if (!luts[e]) continue;
@@ -131,15 +122,14 @@ static void test_lut_bound(const basis_case *bc, tmk_lut *const luts[NENT], th_r
         if (!TH_CHECK(E >= 0.0L && isfinite((double)E), "tmk_lut_weight_error(%zu entries) = %Lg", ent, E)) continue;
         /* Largest interpolation error: midpoints of the end intervals (where |w''| peaks), random
          * points and random midpoints. */
-        long double meas = 0.0L;
+        long double meas = 0.0L, slack = 0.0L;
         for (size_t q = 0; q < 3 && q < ent - 1; q++) {
-            meas = fmaxl(meas, interp_err(m, ent, ((long double)q + 0.5L) * h));
-            meas = fmaxl(meas, interp_err(m, ent, 1.0L - ((long double)q + 0.5L) * h));
+            measure(m, ent, ((long double)q + 0.5L) * h, &meas, &slack);
+            measure(m, ent, 1.0L - ((long double)q + 0.5L) * h, &meas, &slack);
         }
         for (int q = 0; q < nrand; q++) {
-            meas = fmaxl(meas, interp_err(m, ent, (long double)th_unit(r)));
-            const size_t iv = th_below(r, (uint32_t)(ent - 1));
-            meas = fmaxl(meas, interp_err(m, ent, ((long double)iv + 0.5L) * h));
+            measure(m, ent, (long double)th_unit(r), &meas, &slack);
+            measure(m, ent, ((long double)th_below(r, (uint32_t)(ent - 1)) + 0.5L) * h, &meas, &slack);
         }
         TH_CHECK(meas <= E + slack, "table %zu entries: measured interpolation error %Lg > tmk_lut_weight_error %Lg",
                  ent, meas, E);

@@ -18,8 +18,8 @@
  * max(1,|k_j|) below big = FLT_MAX/64 (DBL_MAX/64); f32 nonzero |M_rj| in [2^-100, 2^100], f64
  * |M_rj| below big; the reference also |t|^3 < big; the table t in [0,1] and max(1,|k_j|)
  * sum_r |M_rj| < big. NaN in t, or in a knot whose column of M is not all zero, gives NaN on every
- * path, in or out of that domain. The table's E itself: at most 1.5 h^2/8 max_j max_t |w_j''(t)|
- * (tc_lut_weight_error_max).
+ * path, in or out of that domain. The table's E itself bounds the interpolation error
+ * (tc_lut_interp_error) and is at most 1.5 h^2/8 max_j max_t |w_j''(t)| (tc_lut_weight_error_max).
  */
 #ifndef TMK_TESTS_CONTRACT_H
 #define TMK_TESTS_CONTRACT_H
@@ -46,6 +46,8 @@ typedef enum tc_path {
     TC_TABLE,
     TC_SPLINE_EVAL,
     TC_SPLINE_SAMPLE,
+    TC_CURVE,       /* tmk_curve_eval, built-in kinds: tc_curve */
+    TC_CURVE_BASIS, /* tmk_curve_eval, TMK_CURVE_BASIS: tc_curve_basis */
     TC_NPATHS
 } tc_path;
 
@@ -62,7 +64,7 @@ TC_INLINE tc_consts tc_consts_of(tc_prec p)
         c.big = (long double)FLT_MAX / 64.0L, c.m_lo = 0x1p-100L, c.m_hi = 0x1p100L;
     } else {
         c.eps = 0x1p-49L, c.eps_table = 0x1p-48L, c.eps_sample = 0x1p-50L, c.tiny = 0x1p-1060L;
-        c.big = (long double)DBL_MAX / 64.0L, c.m_lo = 0.0L, c.m_hi = (long double)DBL_MAX / 64.0L;
+        c.big = (long double)DBL_MAX / 64.0L, c.m_lo = 0.0L, c.m_hi = INFINITY; /* any finite entry; see M */
     }
     return c;
 }
@@ -74,7 +76,11 @@ TC_INLINE tc_consts tc_consts_of(tc_prec p)
  *   C  every |k_j| and |M_rj| |k_j| below big at any t (coefficient-form kinds and sampling
  *      combine the knots first);
  *   R  the reference's |t|^3 < big (it forms t^3 first);
- *   M  (f64) every |M_rj| below big (Horner's M_0j t + M_1j). */
+ *   M  (f64) every |M_rj| below big (Horner's M_0j t + M_1j).
+ * Together with the terms |t|^(3-r) |M_rj| |k_j| < big (and f32's [m_lo, m_hi]) they are tmk.h's
+ * max(1,|t|)^(3-r) |M_rj| max(1,|k_j|) < big; apart, each bit drops only its own condition, so W is
+ * checked as |t|^(3-r) |M_rj| max(1,|k_j|) (the max(1,|t|) part is C's and M's) and f64's m_hi is
+ * infinite (M is the bound on f64 entries). */
 enum { TC_COND_W = 1, TC_COND_C = 2, TC_COND_R = 4, TC_COND_M = 8 };
 
 /* What one sample must give. applies: the inputs are in the contract's domain, so
@@ -117,15 +123,14 @@ TC_INLINE void tc_points_ex(tc_prec prec, tc_path path, const tmk_basis *m, long
     const tc_consts c = tc_consts_of(prec);
     const int table = path == TC_TABLE;
     const long double pw[4] = {t * t * t, t * t, t, 1.0L};
-    const long double at = fabsl(t), mt = at > 1.0L ? at : 1.0L;
-    const long double pm[4] = {mt * mt * mt, mt * mt, mt, 1.0L};
+    const long double at = fabsl(t);
     /* Per column j: the weight w_j, sum_r |t|^(3-r) |M_rj|, sum_r |M_rj|, and the largest
-     * |t|^(3-r) |M_rj|, max(1,|t|)^(3-r) |M_rj| and |M_rj|, which the domain bounds times a knot
-     * (rounding is monotonic, so the largest term decides for every r). */
-    long double w[4], aw[4], am[4], tp[4], tm[4], mm[4];
+     * |t|^(3-r) |M_rj| and |M_rj|, which the domain bounds times a knot (rounding is monotonic,
+     * so the largest term decides for every r). */
+    long double w[4], aw[4], am[4], tp[4], mm[4];
     int nz[4], finite = isfinite(t) != 0, applies = 1;
     for (int j = 0; j < 4; j++) {
-        w[j] = aw[j] = am[j] = tp[j] = tm[j] = mm[j] = 0.0L;
+        w[j] = aw[j] = am[j] = tp[j] = mm[j] = 0.0L;
         nz[j] = 0;
         for (int r = 0; r < 4; r++) {
             const long double M = (long double)m->m[r][j], aM = fabsl(M);
@@ -134,9 +139,8 @@ TC_INLINE void tc_points_ex(tc_prec prec, tc_path path, const tmk_basis *m, long
             w[j] += pw[r] * M;
             aw[j] += fabsl(pw[r]) * aM;
             am[j] += aM;
-            const long double a = fabsl(pw[r]) * aM, b = pm[r] * aM;
+            const long double a = fabsl(pw[r]) * aM;
             tp[j] = a > tp[j] ? a : tp[j];
-            tm[j] = b > tm[j] ? b : tm[j];
             mm[j] = aM > mm[j] ? aM : mm[j];
             if (!table && aM != 0.0L && !(aM >= c.m_lo && aM <= c.m_hi)) applies = 0;
             if (prec == TC_F64 && !(drop & TC_COND_M) && !(aM < c.big)) applies = 0;
@@ -156,7 +160,7 @@ TC_INLINE void tc_points_ex(tc_prec prec, tc_path path, const tmk_basis *m, long
             if (!(drop & TC_COND_C) && !(ak < c.big)) y->applies = 0;
             if (!table) {
                 if (!(tp[j] * ak < c.big)) y->applies = 0;
-                if (!(drop & TC_COND_W) && !(tm[j] * mk < c.big)) y->applies = 0;
+                if (!(drop & TC_COND_W) && !(tp[j] * mk < c.big)) y->applies = 0;
                 if (!(drop & TC_COND_C) && !(mm[j] * ak < c.big)) y->applies = 0;
             }
             if (isnan(kj) && nz[j]) y->nan = 1;
@@ -217,8 +221,10 @@ TC_INLINE size_t tc_spline_segment(size_t nseg, long double u, long double *t)
     const long double uc = u < 0.0L ? 0.0L : u > (long double)nseg ? (long double)nseg : u;
     long double s = floorl(uc);
     if (s > (long double)(nseg - 1)) s = (long double)(nseg - 1);
-    *t = uc - s;
-    return (size_t)s;
+    /* s as an index, as tmk.h's t = u - s: u = -0 gives t = -0 (floorl(-0) is -0, and -0 - -0 is +0) */
+    const size_t si = (size_t)s;
+    *t = uc - (long double)si;
+    return si;
 }
 
 /* Sampling: output s*per_segment + j is segment s at the real t = j/per_segment. */
@@ -227,19 +233,42 @@ TC_INLINE long double tc_sample_t(size_t j, size_t per_segment)
     return (long double)j / (long double)per_segment;
 }
 
-/* tmk.h's limit on tmk_lut_weight_error for a table of m with entries rows, h = 1/(entries - 1):
- * E <= 1.5 h^2/8 max_j max_{t in [0,1]} |w_j''(t)|. w_j'' = 6 M_0j t + 2 M_1j is linear in t, so
- * its largest magnitude on [0,1] is at an end. */
+/* The table's E = tmk_lut_weight_error (tmk.h) bounds the interpolation error alone: for t in
+ * [0,1] and every j, |w_j(t) - w^_j(t)| <= E, w_j(t) = sum_r t^(3-r) M_rj the exact weight and w^_j
+ * its linear interpolation between the exact rows at i/(entries-1); and E <= 1.5 h^2/8 max_j max_t
+ * |w_j''(t)| with h = 1/(entries-1). tc_lut_interp_error returns weight j's error at t (entries >=
+ * 2), *slack that of computing it in long double: E must reach error - slack. */
+TC_INLINE long double tc_lut_interp_error(const tmk_basis *m, size_t entries, int j, long double t,
+                                          long double *slack)
+{
+    const long double last = (long double)(entries - 1), x = t * last;
+    long double i = floorl(x);
+    if (i > last - 1.0L) i = last - 1.0L;
+    const long double f = x - i, t0 = i / last, t1 = (i + 1.0L) / last;
+    long double w = 0.0L, w0 = 0.0L, w1 = 0.0L, mag = 0.0L;
+    for (int r = 0; r < 4; r++) {
+        const long double M = (long double)m->m[r][j];
+        w = w * t + M, w0 = w0 * t0 + M, w1 = w1 * t1 + M;
+        mag += fabsl(M);
+    }
+    *slack = tc_ld_slack() * 4.0L * mag;
+    return fabsl(w - (w0 + f * (w1 - w0)));
+}
+
+/* The largest E tmk.h allows for m and entries: 1.5 h^2/8 max_j max_t |w_j''(t)| (w_j'' = 6 M_0j t +
+ * 2 M_1j is linear, so largest at t = 0 or 1); INFINITY when that is past DBL_MAX (E, a double,
+ * cannot hold it). */
 TC_INLINE long double tc_lut_weight_error_max(const tmk_basis *m, size_t entries)
 {
+    const long double h = 1.0L / (long double)(entries - 1);
     long double w2 = 0.0L;
     for (int j = 0; j < 4; j++) {
-        const long double a = fabsl(2.0L * m->m[1][j]), b = fabsl(6.0L * m->m[0][j] + 2.0L * m->m[1][j]);
-        w2 = a > w2 ? a : w2;
-        w2 = b > w2 ? b : w2;
+        const long double a0 = fabsl(2.0L * m->m[1][j]);
+        const long double a1 = fabsl(6.0L * m->m[0][j] + 2.0L * m->m[1][j]);
+        w2 = fmaxl(w2, fmaxl(a0, a1));
     }
-    const long double h = 1.0L / (long double)(entries - 1);
-    return 1.5L * (h * h / 8.0L * w2);
+    const long double cap = 1.5L * h * h / 8.0L * w2;
+    return cap <= (long double)DBL_MAX ? cap : INFINITY;
 }
 
 /* The verdict for one output: 1 when got meets x (NaN where NaN is due; within the bound where the
@@ -257,6 +286,70 @@ TC_INLINE long double tc_ratio(long double got, const tc_expect *x)
 {
     const long double e = fabsl(got - x->exact);
     return x->bound > 0.0L ? e / x->bound : (e == 0.0L ? 0.0L : INFINITY);
+}
+
+
+/* ---- Curves (tmk_curve_eval) ---------------------------------------------------------------- */
+/* A segment of a built-in kind at tau in [0, 1], order o (0 value, 1 d/du, 2 d2/du2), from the
+ * exact power-basis coefficients a[r] of tau^r (r = 0..3, computed by the caller from the points
+ * in long double): |err| <= eps_c sum_r r!/(r-o)! |a_r|, eps_c 2^-19 (f32) or 2^-44 (f64). NaN tau
+ * demands NaN. */
+TC_INLINE tc_expect tc_curve(tc_prec prec, int order, const long double a[4], long double tau)
+{
+    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-44L;
+    tc_expect x;
+    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
+    long double S = 0.0L, v = 0.0L, p = 1.0L;
+    for (int r = order; r < 4; r++) {
+        long double f = 1.0L; /* r! / (r - order)! */
+        for (int q = 0; q < order; q++) f *= (long double)(r - q);
+        if (!isfinite(a[r])) x.applies = 0;
+        v += f * a[r] * p;
+        S += f * fabsl(a[r]);
+        p *= tau;
+    }
+    if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
+    x.exact = v;
+    x.bound = eps * S;
+    x.slack = tc_ld_slack() * S;
+    return x;
+}
+
+/* A segment of the basis kind (TMK_CURVE_BASIS) at tau in [0, 1], order o: tmk.h's segment form
+ * with the curve's constant, eps_b sum_j |k_j| sum_r |M^(o)_rj| where M^(o) is tmk_basis_derivative
+ * applied o times and k the segment's four points; eps_b 2^-19 (f32) or 2^-47 (f64). The exact
+ * value is the derivative basis's segment value at tau. */
+TC_INLINE tc_expect tc_curve_basis(tc_prec prec, int order, const tmk_basis *m, const long double k[4],
+                                   long double tau)
+{
+    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-47L;
+    long double M[4][4];
+    for (int r = 0; r < 4; r++)
+        for (int j = 0; j < 4; j++) M[r][j] = (long double)m->m[r][j];
+    for (int o = 0; o < order; o++) /* d/dt: row r of t^(3-r) moves down, times its power */
+        for (int j = 0; j < 4; j++) {
+            for (int r = 3; r >= 1; r--) M[r][j] = (long double)(4 - r) * M[r - 1][j];
+            M[0][j] = 0.0L;
+        }
+    tc_expect x;
+    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
+    const long double pw[4] = {tau * tau * tau, tau * tau, tau, 1.0L};
+    long double v = 0.0L, S = 0.0L;
+    for (int j = 0; j < 4; j++) {
+        long double w = 0.0L, am = 0.0L;
+        for (int r = 0; r < 4; r++) {
+            w += pw[r] * M[r][j];
+            am += fabsl(M[r][j]);
+        }
+        if (!isfinite(k[j])) x.applies = 0;
+        v += w * k[j];
+        S += fabsl(k[j]) * am;
+    }
+    if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
+    x.exact = v;
+    x.bound = eps * S;
+    x.slack = tc_ld_slack() * S;
+    return x;
 }
 
 #endif /* TMK_TESTS_CONTRACT_H */

@@ -70,6 +70,86 @@ static void rules(const tmk_basis *m)
            TC_SPLINE_EVAL);
     expect(tc_spline_segment(5, -3.0L, &t) == 0 && t == 0.0L, "u < 0 clamps to 0", TC_F32, TC_SPLINE_EVAL);
     expect(tc_spline_segment(5, NAN, &t) == 0 && t != t, "NaN u: segment 0, t NaN", TC_F32, TC_SPLINE_EVAL);
+    expect(tc_spline_segment(5, -0.0L, &t) == 0 && t == 0.0L && signbit(t), "u = -0 gives t = -0 - 0 = -0", TC_F32,
+           TC_SPLINE_EVAL);
+}
+
+/* Each TC_COND_ bit drops exactly its own condition (the fuzzer's TMK_FUZZ_LITERAL letters w c r m
+ * rely on it): every case below lies outside the domain for one reason only, so it is admitted
+ * with that bit dropped and with no other. */
+static void drops(void)
+{
+    const tmk_basis cr = tmk_basis_catmull_rom(), bz = tmk_basis_bezier();
+    const tmk_basis dcr = tmk_basis_derivative(&cr);
+    tmk_basis huge = tmk_basis_bspline();
+    huge.m[0][1] = 0.9 * DBL_MAX; /* Horner's M_0j t + M_1j overflows at t ~ 0.12 */
+    const long double kw[4] = {0x1p-50L, 0x1p-50L, 0x1p-50L, 0x1p-50L};
+    const long double kc[4] = {1, 0x1p121L, 1, 1}; /* |M_11| |k_1| = 6 2^121, at t = 0 every term small */
+    const long double km[4] = {0x1p-10L, 0x1p-10L, 0x1p-10L, 0x1p-10L};
+    const long double kr[4] = {1, 2, 3, 4};
+    const struct {
+        unsigned bit;
+        tc_prec p;
+        tc_path path;
+        const tmk_basis *m;
+        long double t;
+        const long double *k;
+    } cases[] = {
+        {TC_COND_W, TC_F32, TC_DIRECT, &cr, 0x1p43L, kw}, /* weights near 2^81 on knots near 2^-50 */
+        {TC_COND_C, TC_F32, TC_DIRECT, &bz, 0.0L, kc},
+        {TC_COND_R, TC_F32, TC_REFERENCE, &dcr, 1e13L, kr}, /* |t|^3 = 1e39, but row 0 is zero */
+        {TC_COND_M, TC_F64, TC_DIRECT, &huge, 0.125L, km},
+    };
+    for (size_t q = 0; q < sizeof cases / sizeof cases[0]; q++)
+        for (unsigned bit = 1; bit <= TC_COND_M; bit <<= 1) {
+            const tc_expect x = tc_point_ex(cases[q].p, cases[q].path, cases[q].m, cases[q].t, cases[q].k, 0, bit);
+            char what[96];
+            snprintf(what, sizeof what, "gap %u %s with drop bit %u", cases[q].bit,
+                     bit == cases[q].bit ? "admitted" : "still refused", bit);
+            expect(x.applies == (bit == cases[q].bit) && !x.nan, what, cases[q].p, cases[q].path);
+        }
+    /* The table's W: a small knot times a large column sum (t in [0,1]). */
+    tmk_basis big = tmk_basis_bspline();
+    for (int r = 0; r < 4; r++) big.m[r][0] = 0x1p123;
+    const long double kt[4] = {0x1p-10L, 1, 1, 1};
+    expect(!tc_point(TC_F32, TC_TABLE, &big, 0.5L, kt, 0).applies &&
+               tc_point_ex(TC_F32, TC_TABLE, &big, 0.5L, kt, 0, TC_COND_W).applies,
+           "the table's W dropped by its bit", TC_F32, TC_TABLE);
+}
+
+/* The table's weight error: t^2 (M_10 = 1) interpolated between rows h apart is off by h^2/4 at a
+ * midpoint, exactly, and tmk.h allows E up to 1.5 h^2/8 |w''| = 1.5 h^2/4; a linear weight is
+ * interpolated exactly; a real table's E reaches the error at midpoints and stays within the cap. */
+static void table_error(void)
+{
+    tmk_basis sq = {{{0}}};
+    sq.m[1][0] = 1.0, sq.m[2][1] = 1.0, sq.m[3][2] = 1.0;
+    const size_t ent = 33;
+    const long double h = 1.0L / 32.0L;
+    long double sl, e = tc_lut_interp_error(&sq, ent, 0, 5.5L * h, &sl);
+    expect(fabsl(e - h * h / 4.0L) <= sl && sl < h * h * 0x1p-40L, "t^2's midpoint error is h^2/4", TC_F64, TC_TABLE);
+    e = tc_lut_interp_error(&sq, ent, 1, 0.3L, &sl);
+    expect(e <= sl, "a linear weight interpolates exactly", TC_F64, TC_TABLE);
+    expect(tc_lut_weight_error_max(&sq, ent) == 1.5L * h * h / 4.0L, "the cap is 1.5 h^2/8 max|w''|", TC_F64, TC_TABLE);
+    tmk_basis inf = sq;
+    inf.m[0][3] = DBL_MAX;
+    expect(tc_lut_weight_error_max(&inf, 2) == INFINITY, "a cap past DBL_MAX is infinite", TC_F64, TC_TABLE);
+    const tmk_basis cr = tmk_basis_catmull_rom();
+    tmk_lut *lut = NULL;
+    if (tmk_lut_create(&cr, ent, &lut) != TMK_OK) {
+        expect(0, "tmk_lut_create", TC_F64, TC_TABLE);
+        return;
+    }
+    const long double E = tmk_lut_weight_error(lut), cap = tc_lut_weight_error_max(&cr, ent);
+    long double worst = 0.0L;
+    for (size_t i = 0; i + 1 < ent; i++)
+        for (int j = 0; j < 4; j++) {
+            e = tc_lut_interp_error(&cr, ent, j, ((long double)i + 0.5L) * h, &sl);
+            expect(e <= E + sl, "Catmull-Rom's E bounds its midpoint errors", TC_F64, TC_TABLE);
+            worst = fmaxl(worst, e);
+        }
+    expect(E <= cap && worst > E / 1.5L, "Catmull-Rom's E within the cap, and near the error it bounds", TC_F64, TC_TABLE);
+    tmk_lut_destroy(lut);
 }
 
 #define CT_BODY(S, SFX, PREC)                                                                           \
@@ -124,27 +204,46 @@ static void rules(const tmk_basis *m)
         tmk_lut_destroy(lut);                                                                           \
     }
 
+/* Curves: a Bezier curve (tc_curve, from its exact coefficients) and the same points as a basis
+ * curve (tc_curve_basis), every order at a few tau. */
+#define CT_CURVE(S, SFX, PREC)                                                                          \
+    static void curve_##SFX(th_rng *r)                                                                  \
+    {                                                                                                   \
+        S p[4];                                                                                         \
+        for (int j = 0; j < 4; j++) p[j] = (S)(th_unit(r) * 8 - 4);                                     \
+        const long double B[4] = {p[0], p[1], p[2], p[3]};                                              \
+        const long double a[4] = {B[0], 3 * (B[1] - B[0]), 3 * (B[0] - 2 * B[1] + B[2]),                \
+                                  B[3] - B[0] + 3 * (B[1] - B[2])};                                    \
+        const tmk_basis bz = tmk_basis_bezier();                                                       \
+        for (int kind = 0; kind < 2; kind++) {                                                          \
+            tmk_curve_spec sp = {kind ? TMK_CURVE_BASIS : TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, &bz, 1, 1, 0}; \
+            tmk_curve *c = NULL;                                                                        \
+            expect(tmk_curve_create_##SFX(&sp, p, 4, 1, &c) == TMK_OK, "curve created", PREC, TC_CURVE); \
+            if (!c) continue;                                                                           \
+            S u[5] = {0, (S)0.25, (S)0.5, (S)0.875, 1}, o0[5], o1[5], o2[5];                             \
+            S *outs[3] = {o0, o1, o2};                                                                  \
+            expect(tmk_curve_eval_##SFX(c, u, 5, 2, outs, 1) == TMK_OK, "curve evaluated", PREC, TC_CURVE); \
+            for (int i = 0; i < 5; i++)                                                                 \
+                for (int o = 0; o < 3; o++) {                                                           \
+                    const tc_expect x = kind ? tc_curve_basis(PREC, o, &bz, B, u[i]) : tc_curve(PREC, o, a, u[i]); \
+                    if (x.bound > 0) probe(PREC, kind ? TC_CURVE_BASIS : TC_CURVE, outs[o][i], &x);     \
+                }                                                                                       \
+            tmk_curve_destroy(c);                                                                       \
+        }                                                                                               \
+    }
+CT_CURVE(float, f32, TC_F32)
+CT_CURVE(double, f64, TC_F64)
+
 CT_BODY(float, f32, TC_F32)
 CT_BODY(double, f64, TC_F64)
 
-/* The pieces beside tc_point: the long double slack follows the long double really computed here
- * (so it can neither swallow a bound nor miss the exact values' own rounding), and the table's
- * limit on E accepts the library's E but nothing more than 1.5 times it. */
-static void slack_and_table_limit(const tmk_basis *m)
+/* The long double slack follows the long double really computed here (valgrind's has 53 bits):
+ * it can neither miss the exact values' own rounding nor swallow an f32 bound. */
+static void slack(void)
 {
     const long double eps = th_ld_epsilon(), sl = tc_ld_slack();
     expect(sl >= 64.0L * eps, "the slack covers 64 roundings of this long double", TC_F32, TC_DIRECT);
     expect(sl <= 0x1p-40L, "the slack is far below the f32 bound", TC_F32, TC_DIRECT);
-    static const size_t entries[] = {2, 3, 16, 1000, 4096};
-    for (size_t q = 0; q < sizeof entries / sizeof entries[0]; q++) {
-        tmk_lut *lut = NULL;
-        if (!TH_OK(tmk_lut_create(m, entries[q], &lut))) continue;
-        const long double E = tmk_lut_weight_error(lut), most = tc_lut_weight_error_max(m, entries[q]);
-        expect(E <= most, "the library's E within the limit", TC_F32, TC_TABLE);
-        expect(most <= 1.5L * E * (1.0L + 0x1p-40L), "the limit at most 1.5 E (an E past it is rejected)", TC_F32,
-               TC_TABLE);
-        tmk_lut_destroy(lut);
-    }
 }
 
 int main(int argc, char **argv)
@@ -158,12 +257,17 @@ int main(int argc, char **argv)
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) g.m[i][j] = th_unit(&r) * 4 - 2;
     rules(&cr);
-    slack_and_table_limit(&cr);
-    slack_and_table_limit(&g);
+    drops();
+    table_error();
+    slack();
     const tmk_basis bases[2] = {cr, g};
     for (int b = 0; b < 2; b++) {
         run_f32(&bases[b], &r);
         run_f64(&bases[b], &r);
+    }
+    for (int k = 0; k < 8; k++) {
+        curve_f32(&r);
+        curve_f64(&r);
     }
     for (int p = 0; p < TC_NPATHS; p++)
         for (int q = 0; q < 2; q++)
