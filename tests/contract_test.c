@@ -127,7 +127,9 @@ static void table_error(void)
     const size_t ent = 33;
     const long double h = 1.0L / 32.0L;
     long double sl, e = tc_lut_interp_error(&sq, ent, 0, 5.5L * h, &sl);
-    expect(fabsl(e - h * h / 4.0L) <= sl && sl < h * h * 0x1p-40L, "t^2's midpoint error is h^2/4", TC_F64, TC_TABLE);
+    /* The slack is tiny beside the error where long double has its 64 bits (valgrind's 53 get more). */
+    expect(fabsl(e - h * h / 4.0L) <= sl && (sl < h * h * 0x1p-40L || !tc_ld_resolves(TC_F64)),
+           "t^2's midpoint error is h^2/4", TC_F64, TC_TABLE);
     e = tc_lut_interp_error(&sq, ent, 1, 0.3L, &sl);
     expect(e <= sl, "a linear weight interpolates exactly", TC_F64, TC_TABLE);
     expect(tc_lut_weight_error_max(&sq, ent) == 1.5L * h * h / 4.0L, "the cap is 1.5 h^2/8 max|w''|", TC_F64, TC_TABLE);
