@@ -28,6 +28,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "harness.h"
 #include "tmk.h"
 
 /* ---- Interposers ---------------------------------------------------------------------------- */
@@ -183,7 +184,8 @@ static void arm(void)
     atomic_store(&armed, 1);
 }
 
-/* Disarms; returns how many calls of any category were seen, after reporting them. */
+/* Disarms; returns how many calls of any category were seen, after reporting them (a failure
+ * unless expect_some). */
 static long disarm(const char *what, int expect_some)
 {
     atomic_store(&armed, 0);
@@ -191,22 +193,10 @@ static long disarm(const char *what, int expect_some)
     for (int c = 0; c < C_COUNT; c++) {
         const long k = atomic_load(&counts[c]);
         total += k;
-        if (k && !expect_some)
-            fprintf(stderr, "FAIL %s: %ld %s call(s), the last %s\n", what, k, cat_names[c],
-                    last_name[c]);
+        TH_CHECK(!k || expect_some, "%s: %ld %s call(s), the last %s", what, k, cat_names[c], last_name[c]);
     }
     return total;
 }
-
-static int failures;
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            fprintf(stderr, "FAIL: " __VA_ARGS__);                                                 \
-            fprintf(stderr, "\n");                                                                 \
-            failures++;                                                                            \
-        }                                                                                          \
-    } while (0)
 
 /* ---- The interposers work --------------------------------------------------------------------- */
 
@@ -221,16 +211,16 @@ static void self_test(void)
     arm();
     fp(mp(24));
     atomic_store(&armed, 0);
-    CHECK(atomic_load(&counts[C_ALLOC]) >= 2, "the malloc/free interposers saw nothing");
+    TH_CHECK(atomic_load(&counts[C_ALLOC]) >= 2, "the malloc/free interposers saw nothing");
     arm();
     lp(&mu);
     pthread_mutex_unlock(&mu);
     atomic_store(&armed, 0);
-    CHECK(atomic_load(&counts[C_LOCK]) >= 1, "the lock interposer saw nothing");
+    TH_CHECK(atomic_load(&counts[C_LOCK]) >= 1, "the lock interposer saw nothing");
     arm();
     wp(1, "", 0);
     atomic_store(&armed, 0);
-    CHECK(atomic_load(&counts[C_PRINT]) >= 1, "the write interposer saw nothing");
+    TH_CHECK(atomic_load(&counts[C_PRINT]) >= 1, "the write interposer saw nothing");
 }
 
 /* tmk_lut_create allocates (that is allowed): seeing it proves the library's own calls reach the
@@ -244,8 +234,8 @@ static void library_self_test(void)
     const tmk_status s = tmk_lut_create(&b, 64, &lut);
     tmk_lut_destroy(lut);
     atomic_store(&armed, 0);
-    CHECK(s == TMK_OK, "tmk_lut_create");
-    CHECK(atomic_load(&counts[C_ALLOC]) >= 2,
+    TH_CHECK(s == TMK_OK, "tmk_lut_create");
+    TH_CHECK(atomic_load(&counts[C_ALLOC]) >= 2,
           "tmk_lut_create's allocations were not seen: the interposition does not reach libtmk");
 }
 
@@ -358,9 +348,11 @@ static void setup_curves(void)
             if (ends == TMK_ENDS_THROUGH && kind >= TMK_CURVE_BEZIER) continue;
             const size_t dim = dims[ncurves % 4], N = kind == TMK_CURVE_BEZIER && ends == TMK_ENDS_OPEN ? 46 : 48;
             tmk_curve_spec sp = {(tmk_curve_kind)kind, (tmk_curve_ends)ends, 0.5, &b, 1, dim, 0};
-            if (tmk_curve_create_f32(&sp, pf, N, dim, &curves[ncurves++]) != TMK_OK) exit(2);
+            if (tmk_curve_create_f32(&sp, pf, N, dim, &curves[ncurves++]) != TMK_OK)
+                TH_FATAL("tmk_curve_create_f32 kind %d ends %d dim %zu", kind, ends, dim);
             sp.dim = dims[(ncurves + 1) % 4];
-            if (tmk_curve_create_f64(&sp, pd, N, sp.dim, &curves[ncurves++]) != TMK_OK) exit(2);
+            if (tmk_curve_create_f64(&sp, pd, N, sp.dim, &curves[ncurves++]) != TMK_OK)
+                TH_FATAL("tmk_curve_create_f64 kind %d ends %d dim %zu", kind, ends, sp.dim);
         }
 }
 
@@ -405,11 +397,9 @@ static int first_call_child(const char *env)
         int want_ok = !env;
         for (int i = 0; env && i < TMK_ISA_COUNT; i++)
             if (!strcmp(env, tmk_isa_name((tmk_isa)i))) want_ok = tmk_isa_available((tmk_isa)i);
-        if (want_ok ? s != TMK_OK : s != TMK_ERR_UNSUPPORTED) {
-            fprintf(stderr, "FAIL: first call with TMK_ISA=%s returned %d\n", env ? env : "", s);
-            _exit(1);
-        }
-        _exit(seen_calls ? 1 : 0);
+        TH_CHECK(want_ok ? s == TMK_OK : s == TMK_ERR_UNSUPPORTED, "first call with TMK_ISA=%s returned %d",
+                 env ? env : "", s);
+        _exit(seen_calls || th_failures() ? 1 : 0);
     }
     int status = 0;
     waitpid(pid, &status, 0);
@@ -418,23 +408,24 @@ static int first_call_child(const char *env)
 
 int main(void)
 {
+    th_start("noalloc");
     resolve_reals();
     self_test();
     setup_inputs(); /* no tmk call yet but tmk_lut_create, which does not resolve the ISA */
 
     /* The process's first dispatched call, and the children's with TMK_ISA set. */
-    CHECK(first_call_child(NULL), "first call, TMK_ISA unset");
-    CHECK(first_call_child("sse2"), "first call, TMK_ISA=sse2");
-    CHECK(first_call_child("scalar"), "first call, TMK_ISA=scalar");
-    CHECK(first_call_child("bogus"), "first call, TMK_ISA=bogus (refusing must not print)");
+    TH_CHECK(first_call_child(NULL), "first call, TMK_ISA unset");
+    TH_CHECK(first_call_child("sse2"), "first call, TMK_ISA=sse2");
+    TH_CHECK(first_call_child("scalar"), "first call, TMK_ISA=scalar");
+    TH_CHECK(first_call_child("bogus"), "first call, TMK_ISA=bogus (refusing must not print)");
     unsetenv("TMK_ISA");
     {
         const tmk_basis b = tmk_basis_hermite();
         const tmk_knots_f32 k = {{kf[0], kf[1], kf[2], kf[3]}};
         arm();
         const tmk_status s = tmk_eval_f32(&b, tf, k, of, 1000);
-        CHECK(disarm("the first call in this process", 0) == 0, "the first call in this process");
-        CHECK(s == TMK_OK, "first call status %d", s);
+        disarm("the first call in this process", 0);
+        TH_CHECK(s == TMK_OK, "first call status %d", s);
     }
     library_self_test();
     setup_curves();
@@ -444,11 +435,10 @@ int main(void)
                                tmk_basis_hermite(), tmk_basis_cardinal(0.3),
                                {{{0.5, -1.25, 2, 0.1}, {1, 0.3, -0.7, 2}, {0, 1, 0.25, -1}, {1, 0, 0.5, 0}}}};
     const int nb = (int)(sizeof bases / sizeof bases[0]);
-    int isas = 0;
-    for (int i = 0; i < TMK_ISA_COUNT; i++) {
-        if (!tmk_isa_available((tmk_isa)i)) continue;
-        isas++;
-        if (tmk_isa_select((tmk_isa)i) != TMK_OK) failures++;
+    th_isas plan;
+    th_isa_plan(NULL, 0, &plan);
+    for (int q = 0; q < plan.n; q++) {
+        th_select(plan.isa[q]);
         for (int spec = 0; spec <= 1; spec++) {
             tmk_specialize(spec);
             for (int b = 0; b < nb; b++) {
@@ -457,22 +447,22 @@ int main(void)
                 evaluate_all(&bases[b], b == 0);
                 evaluate_all(&d, 0);
                 char what[96];
-                snprintf(what, sizeof what, "%s, basis %d, specialise %d", tmk_isa_name((tmk_isa)i), b,
+                snprintf(what, sizeof what, "%s, basis %d, specialise %d", tmk_isa_name(plan.isa[q]), b,
                          spec);
-                if (disarm(what, 0)) failures++;
+                disarm(what, 0);
             }
         }
         arm();
         evaluate_curves();
         char what[64];
-        snprintf(what, sizeof what, "%s, curve evaluation", tmk_isa_name((tmk_isa)i));
-        if (disarm(what, 0)) failures++;
+        snprintf(what, sizeof what, "%s, curve evaluation", tmk_isa_name(plan.isa[q]));
+        disarm(what, 0);
     }
     for (int c = 0; c < ncurves; c++) tmk_curve_destroy(curves[c]);
     tmk_specialize(1);
     tmk_lut_destroy(lut);
-    CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
-    printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry "
-           "point, and %d curves: %s\n", isas, nb, ncurves, failures ? "FAILED" : "no allocation, lock or output");
-    return failures ? 1 : 0;
+    TH_CHECK(bad_status == 0, "%d evaluation calls returned an unexpected status", bad_status);
+    printf("noalloc: %d ISAs x %d bases (and their derivatives) x 2 kind settings, every entry point, and %d curves%s\n",
+           plan.n, nb, ncurves, th_failures() ? "" : ": no allocation, lock or output");
+    return th_finish();
 }
