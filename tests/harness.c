@@ -408,17 +408,46 @@ void th_select(tmk_isa isa)
 typedef struct rec_t { char key[160]; int fused; void *data; size_t bytes; } rec_t;
 static rec_t *recs;
 static size_t nrecs, caprecs;
+/* An open-addressing index of recs by (fused, key): curve_obj records tens of thousands of keys
+ * per group, too many for a linear search. Slots hold record index + 1, 0 for empty. */
+static size_t *slots, nslots;
 static unsigned long long group_compared;
+
+static size_t key_hash(const char *key, int fused)
+{
+    uint64_t h = 0xcbf29ce484222325ull ^ (uint64_t)fused;
+    for (const unsigned char *c = (const unsigned char *)key; *c; c++) h = (h ^ *c) * 0x100000001b3ull;
+    return (size_t)(h ^ (h >> 29));
+}
+
+static size_t *slot_of(const char *key, int fused)
+{
+    for (size_t i = key_hash(key, fused) & (nslots - 1);; i = (i + 1) & (nslots - 1)) {
+        const size_t r = slots[i];
+        if (!r || (recs[r - 1].fused == fused && strcmp(recs[r - 1].key, key) == 0)) return &slots[i];
+    }
+}
+
+static void index_grow(void)
+{
+    free(slots);
+    nslots = nslots ? 2 * nslots : 1024;
+    slots = th_calloc(nslots, sizeof *slots);
+    for (size_t i = 0; i < nrecs; i++) *slot_of(recs[i].key, recs[i].fused) = i + 1;
+}
 
 void th_group_record(const char *key, const void *data, size_t bytes)
 {
-    for (size_t i = 0; i < nrecs; i++)
-        if (recs[i].fused == cur_fused && strcmp(recs[i].key, key) == 0) {
-            TH_CHECK(recs[i].bytes == bytes && memcmp(recs[i].data, data, bytes) == 0,
-                     "%s: differs from the other %s ISA's bits", key, cur_fused ? "fused" : "unfused");
-            group_compared += bytes;
-            return;
-        }
+    if (strlen(key) >= sizeof recs->key) TH_FATAL("group key too long (%zu bytes): %.60s...", strlen(key), key);
+    if (2 * (nrecs + 1) > nslots) index_grow();
+    size_t *slot = slot_of(key, cur_fused);
+    if (*slot) {
+        const rec_t *rec = &recs[*slot - 1];
+        TH_CHECK(rec->bytes == bytes && memcmp(rec->data, data, bytes) == 0, "%s: differs from the other %s ISA's bits",
+                 key, cur_fused ? "fused" : "unfused");
+        group_compared += bytes;
+        return;
+    }
     if (nrecs == caprecs) {
         caprecs = caprecs ? 2 * caprecs : 256;
         rec_t *grown = realloc(recs, caprecs * sizeof *recs);
@@ -431,6 +460,7 @@ void th_group_record(const char *key, const void *data, size_t bytes)
     r->bytes = bytes;
     r->data = th_calloc(bytes, 1);
     memcpy(r->data, data, bytes);
+    *slot = nrecs;
 }
 
 unsigned long long th_group_compared(void) { return group_compared; }
@@ -457,6 +487,17 @@ void th_guard_init(th_guard *g, size_t bytes)
 
 void th_guard_free(th_guard *g) { munmap(g->map, g->len); }
 
+void *th_guard_tail(th_guard *g, size_t bytes)
+{
+    const int on = th_guard_on();
+    const size_t need = bytes + (on ? 0 : 64);
+    if (!g->map || (size_t)(g->end - g->begin) < need) {
+        if (g->map) th_guard_free(g);
+        th_guard_init(g, need);
+    }
+    return on ? g->end - bytes : g->begin + 64;
+}
+
 int th_guard_on(void)
 {
     const char *e = getenv("TMK_TEST_GUARD");
@@ -477,31 +518,60 @@ void th_canary_fill(void *buf, size_t bytes)
     memcpy(p + i, &w, bytes - i);
 }
 
-int th_canary_at(const char *file, int line, const void *buf, size_t bytes, size_t lo, size_t hi, size_t elem,
-                 const char *fmt, ...)
+/* The first byte of buf[0, bytes) outside the outputs that lost its canary: outputs are [lo, hi),
+ * or with mask the elements whose mask byte is nonzero. bytes when there is none. */
+static size_t canary_lost(const unsigned char *p, size_t bytes, size_t lo, size_t hi, const unsigned char *mask,
+                          size_t elem)
 {
-    const unsigned char *p = buf;
-    checks++;
     for (size_t i = 0; i < bytes; i++) {
-        if (i >= lo && i < hi) {
+        if (!mask && i >= lo && i < hi) {
             i = hi - 1;
             continue;
         }
+        if (mask && mask[i / elem]) continue;
         const uint32_t w = TH_CANARY_WORD ^ (uint32_t)(i / 4);
         unsigned char c;
         memcpy(&c, (const unsigned char *)&w + i % 4, 1);
-        if (p[i] == c) continue;
-        char what[320];
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(what, sizeof what, fmt, ap);
-        va_end(ap);
-        const ptrdiff_t d = (ptrdiff_t)i - (ptrdiff_t)lo, e = (ptrdiff_t)elem;
-        th_fail_at(file, line, "%s: wrote outside out[0..%zu): element %td relative to out", what, (hi - lo) / elem,
-                   d >= 0 ? d / e : -((-d + e - 1) / e));
-        return 0;
+        if (p[i] != c) return i;
     }
-    return 1;
+    return bytes;
+}
+
+static int canary_report(const char *file, int line, size_t i, size_t bytes, size_t lo, size_t elem,
+                         const char *outputs, const char *fmt, va_list ap)
+{
+    checks++;
+    if (i == bytes) return 1;
+    char what[320];
+    vsnprintf(what, sizeof what, fmt, ap);
+    const ptrdiff_t d = (ptrdiff_t)i - (ptrdiff_t)lo, e = (ptrdiff_t)elem;
+    th_fail_at(file, line, "%s: wrote outside %s: element %td relative to out", what, outputs,
+               d >= 0 ? d / e : -((-d + e - 1) / e));
+    return 0;
+}
+
+int th_canary_at(const char *file, int line, const void *buf, size_t bytes, size_t lo, size_t hi, size_t elem,
+                 const char *fmt, ...)
+{
+    const size_t i = canary_lost(buf, bytes, lo, hi, NULL, elem);
+    char outputs[48];
+    snprintf(outputs, sizeof outputs, "out[0..%zu)", (hi - lo) / elem);
+    va_list ap;
+    va_start(ap, fmt);
+    const int ok = canary_report(file, line, i, bytes, lo, elem, outputs, fmt, ap);
+    va_end(ap);
+    return ok;
+}
+
+int th_canary_mask_at(const char *file, int line, const void *buf, size_t bytes, const unsigned char *mask,
+                      size_t elem, size_t origin, const char *fmt, ...)
+{
+    const size_t i = canary_lost(buf, bytes, 0, 0, mask, elem);
+    va_list ap;
+    va_start(ap, fmt);
+    const int ok = canary_report(file, line, i, bytes, origin * elem, elem, "the output elements", fmt, ap);
+    va_end(ap);
+    return ok;
 }
 
 /* ---- long double helpers ----------------------------------------------------------------------- */

@@ -220,6 +220,10 @@ void *th_calloc(size_t n, size_t size);
 typedef struct th_guard { char *map; size_t len; char *begin, *end; } th_guard;
 void th_guard_init(th_guard *g, size_t bytes);
 void th_guard_free(th_guard *g);
+/* bytes of a reusable guarded region g (zero-initialised before its first use), mapped again when
+ * it is too small: the bytes that end at the second guard page, or with TMK_TEST_GUARD=0 bytes
+ * away from both. */
+void *th_guard_tail(th_guard *g, size_t bytes);
 /* 0 when TMK_TEST_GUARD=0: then arrays keep away from the guard pages (qemu 7.2 faults on
  * masked-off lanes of vmaskmovps at a page end, where hardware does not). */
 int th_guard_on(void);
@@ -232,6 +236,13 @@ int th_canary_at(const char *file, int line, const void *buf, size_t bytes, size
                  const char *fmt, ...) TH_PRINTF(8, 9);
 #define TH_CANARY(buf, bytes, lo, hi, elem, ...) \
     th_canary_at(__FILE__, __LINE__, (buf), (bytes), (lo), (hi), (elem), __VA_ARGS__)
+/* The same for outputs that are not one interval (strided, interleaved): every element e of elem
+ * bytes with mask[e] == 0 still holds its canary; a stray write is reported relative to element
+ * origin (where out[0] starts). */
+int th_canary_mask_at(const char *file, int line, const void *buf, size_t bytes, const unsigned char *mask,
+                      size_t elem, size_t origin, const char *fmt, ...) TH_PRINTF(8, 9);
+#define TH_CANARY_MASK(buf, bytes, mask, elem, origin, ...) \
+    th_canary_mask_at(__FILE__, __LINE__, (buf), (bytes), (mask), (elem), (origin), __VA_ARGS__)
 
 /* ---- Long double helpers (for generating inputs; bounds come from contract.h) ----------------- */
 
