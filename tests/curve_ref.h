@@ -15,7 +15,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
-#include "tmk.h"
+#include "harness.h" /* th_calloc */
 
 #define CR_DIM TMK_CURVE_MAX_DIM
 
@@ -232,10 +232,9 @@ static inline tmk_status cr_build(cr_curve *c, const tmk_curve_spec *spec, const
     c->npoints = N;
     c->nseg = nseg;
     c->zero_d = 0;
-    c->p = malloc(N * c->dim * sizeof *c->p);
-    c->P = malloc(nseg * sizeof *c->P);
-    c->a = malloc(nseg * sizeof *c->a);
-    if (!c->p || !c->P || !c->a) abort();
+    c->p = th_calloc(N * c->dim, sizeof *c->p);
+    c->P = th_calloc(nseg, sizeof *c->P);
+    c->a = th_calloc(nseg, sizeof *c->a);
     for (size_t i = 0; i < N; i++)
         for (size_t d = 0; d < c->dim; d++) c->p[i * c->dim + d] = pts[i * stride + d];
     for (size_t s = 0; s < nseg; s++) cr_segment(c, s);

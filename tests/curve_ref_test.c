@@ -2,8 +2,8 @@
 /*
  * curve_obj.c holds the library to curve_ref.h, so a wrong model would pass a wrong library or
  * fail a right one. Here each part of the model meets something built another way, in long
- * double, at a tolerance of 2^-50 of the magnitudes (the model and the checks each round at
- * 2^-64): the segment table's literal rows; Catmull-Rom with alpha against the Barry-Goldman
+ * double, at a tolerance of 2^13 long double epsilons of the magnitudes (2^-50 on x86, where
+ * the model and the checks each round at 2^-64): the segment table's literal rows; Catmull-Rom with alpha against the Barry-Goldman
  * pyramid at five tau (a cubic is fixed by four), its interpolation, its tangent direction
  * continuity at joints (the per-unit-knot tangent m is shared, D1 m is not) and alpha = 0
  * against tmk_basis_catmull_rom (in long double, and through tmk_eval_reference_f64 within the
@@ -11,12 +11,11 @@
  * ends (p_0, p_{N-1}, d/du = 3(p_1 - p_0), 3(p_{N-1} - p_{N-2})), N = 4 = Bezier, interior
  * clamped segments = uniform = tmk.h's 1/6 matrix; Bezier against de Casteljau; Hermite's end
  * values and tangents; closed curves periodic; the basis kind with the built-in matrices equal to
- * the built-in kinds. Usage: curve_ref_test [--seed N]   (env: TMK_SEED)
+ * the built-in kinds. The library's own result (tmk_eval_reference_f64) is judged by contract.h.
+ * Usage: curve_ref_test [--seed N]   (env: TMK_SEED)
  */
 #define _POSIX_C_SOURCE 200809L
-#define TT_WANT_CHECK
-#include "testutil.h"
-#include "contract.h"
+#include "harness.h"
 #include "curve_ref.h"
 
 typedef long double ld;
@@ -27,16 +26,19 @@ static ld scale_of(const cr_curve *c)
     for (size_t i = 0; i < c->npoints * c->dim; i++) m = fmaxl(m, fabsl(c->p[i]));
     return m;
 }
-#define CLOSE(x, y, sc) (fabsl((x) - (y)) <= 0x1p-50L * (sc))
+/* The model and the constructions it meets each round in long double: 2^13 of its epsilons
+ * (2^-50 on x86) of the magnitudes, a tolerance of this test's arithmetic, not of the library. */
+static ld model_tol;
+#define CLOSE(x, y, sc) (fabsl((x) - (y)) <= model_tol * (sc))
 
 /* Points: a random walk with step lengths over 2^-5 .. 2^5 (uneven keys), rarely a repeat. */
-static void walk(tt_rng *r, ld *p, size_t N, size_t dim, int repeats)
+static void walk(th_rng *r, ld *p, size_t N, size_t dim, int repeats)
 {
-    for (size_t d = 0; d < dim; d++) p[d] = tt_mag(r, -2, 2);
+    for (size_t d = 0; d < dim; d++) p[d] = th_mag(r, -2, 2);
     for (size_t i = 1; i < N; i++) {
-        const ld len = ldexpl(1.0L + tt_unit(r), (int)tt_below(r, 11) - 5);
+        const ld len = ldexpl(1.0L + th_unit(r), (int)th_below(r, 11) - 5);
         for (size_t d = 0; d < dim; d++)
-            p[i * dim + d] = repeats && tt_below(r, 6) == 0 ? p[(i - 1) * dim + d] : p[(i - 1) * dim + d] + len * (tt_unit(r) - 0.5f);
+            p[i * dim + d] = repeats && th_below(r, 6) == 0 ? p[(i - 1) * dim + d] : p[(i - 1) * dim + d] + len * (th_unit(r) - 0.5f);
     }
 }
 
@@ -46,8 +48,7 @@ static cr_curve model(tmk_curve_kind kind, tmk_curve_ends ends, double alpha, co
     tmk_curve_spec sp = {kind, ends, alpha, b, step, dim, 0};
     cr_curve c;
     const tmk_status st = cr_build(&c, &sp, p, N, dim);
-    CHECK(st == TMK_OK, "model of kind %d ends %d N %zu: status %d", kind, ends, N, st);
-    if (st != TMK_OK) exit(1);
+    if (!TH_CHECK(st == TMK_OK, "model of kind %d ends %d N %zu: status %d", kind, ends, N, st)) exit(th_finish());
     return c;
 }
 
@@ -75,7 +76,7 @@ static void shapes(void)
     for (size_t q = 0; q < sizeof rows / sizeof rows[0]; q++) {
         size_t ns = 12345;
         const tmk_status st = cr_shape(rows[q].k, rows[q].e, rows[q].N, rows[q].step, &ns);
-        CHECK(st == rows[q].st && (st != TMK_OK || ns == rows[q].nseg), "shape row %zu: status %d nseg %zu", q, st, ns);
+        TH_CHECK(st == rows[q].st && (st != TMK_OK || ns == rows[q].nseg), "shape row %zu: status %d nseg %zu", q, st, ns);
     }
 }
 
@@ -96,7 +97,7 @@ static ld norm_pow(const ld *a, const ld *b, size_t dim, ld alpha)
     return alpha == 0.0L ? 1.0L : powl(sqrtl(s), alpha);
 }
 
-static void catmull_rom(tt_rng *r)
+static void catmull_rom(th_rng *r)
 {
     static const double alphas[] = {0.0, 0.3, 0.5, 1.0};
     const tmk_basis cm = tmk_basis_catmull_rom();
@@ -114,29 +115,30 @@ static void catmull_rom(tt_rng *r)
                         ld D[3];
                         for (int i = 0; i < 3; i++) D[i] = norm_pow(c.P[s][i], c.P[s][i + 1], dim, c.alpha);
                         for (size_t d = 0; d < dim; d++) {
-                            CHECK(CLOSE(cr_eval(&c, s, d, 0, 0.0L), p[i0 * dim + d], sc) &&
+                            TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, 0.0L), p[i0 * dim + d], sc) &&
                                       CLOSE(cr_eval(&c, s, d, 0, 1.0L), p[i1 * dim + d], sc),
                                   "catmull-rom ends %d alpha %g: segment %zu does not run from p%zu to p%zu", e, alphas[ai], s, i0, i1);
                             const ld P4[4] = {c.P[s][0][d], c.P[s][1][d], c.P[s][2][d], c.P[s][3][d]};
                             static const ld taus[5] = {0.0L, 0.25L, 0.5L, 0.8125L, 1.0L};
                             for (int q = 0; q < 5; q++)
-                                CHECK(CLOSE(cr_eval(&c, s, d, 0, taus[q]), pyramid(P4, D, taus[q]), sc),
+                                TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, taus[q]), pyramid(P4, D, taus[q]), sc),
                                       "catmull-rom alpha %g dim %zu N %zu seg %zu: coefficients != Barry-Goldman at tau %Lg",
                                       alphas[ai], dim, N, s, taus[q]);
                             if (alphas[ai] == 0.0) {
-                                const ld t = tt_unit(r);
+                                const ld t = th_unit(r);
                                 ld v = 0.0L;
                                 for (int j = 0; j < 4; j++)
                                     v += P4[j] * (cm.m[0][j] * t * t * t + cm.m[1][j] * t * t + cm.m[2][j] * t + cm.m[3][j]);
-                                CHECK(CLOSE(cr_eval(&c, s, d, 0, t), v, sc), "alpha 0 != tmk_basis_catmull_rom at %Lg", t);
+                                TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, t), v, sc), "alpha 0 != tmk_basis_catmull_rom at %Lg", t);
                                 const double td = (double)t, k0 = (double)P4[0], k1 = (double)P4[1], k2 = (double)P4[2], k3 = (double)P4[3];
                                 const tmk_knots_f64 kk = {{&k0, &k1, &k2, &k3}};
                                 double out = 0.0;
                                 const ld kl[4] = {k0, k1, k2, k3};
                                 const tc_expect x = tc_point(TC_F64, TC_REFERENCE, &cm, td, kl, 0.0);
-                                CHECK(tmk_eval_reference_f64(&cm, &td, kk, &out, 1) == TMK_OK &&
-                                          (!tc_ld_resolves(TC_F64) || tc_ok(out, &x)) && CLOSE(x.exact, cr_eval(&c, s, d, 0, td), sc),
-                                      "alpha 0 != tmk_eval_reference_f64(catmull_rom)");
+                                TH_OK(tmk_eval_reference_f64(&cm, &td, kk, &out, 1));
+                                TH_VALUE(NULL, TC_F64, out, &x, "alpha 0: tmk_eval_reference_f64(catmull_rom) at t %a", td);
+                                TH_CHECK(CLOSE(x.exact, cr_eval(&c, s, d, 0, td), sc),
+                                         "alpha 0: the model != tmk_basis_catmull_rom's exact value at t %a", td);
                             }
                         }
                         /* Joints: the per-unit-knot tangent m = (D1 m) / D1 is shared. */
@@ -144,7 +146,7 @@ static void catmull_rom(tt_rng *r)
                             const size_t s2 = (s + 1) % c.nseg;
                             const ld Da = norm_pow(c.P[s][1], c.P[s][2], dim, c.alpha), Db = norm_pow(c.P[s2][1], c.P[s2][2], dim, c.alpha);
                             for (size_t d = 0; d < dim; d++)
-                                CHECK(CLOSE(cr_eval(&c, s, d, 1, 1.0L) / Da, cr_eval(&c, s2, d, 1, 0.0L) / Db, sc * 64.0L) &&
+                                TH_CHECK(CLOSE(cr_eval(&c, s, d, 1, 1.0L) / Da, cr_eval(&c, s2, d, 1, 0.0L) / Db, sc * 64.0L) &&
                                           CLOSE(cr_eval(&c, s, d, 0, 1.0L), cr_eval(&c, s2, d, 0, 0.0L), sc),
                                       "catmull-rom ends %d alpha %g: joint %zu not G1", e, alphas[ai], s);
                         }
@@ -154,14 +156,14 @@ static void catmull_rom(tt_rng *r)
     /* Coincident consecutive points: refused for alpha > 0 only. */
     ld q[5] = {0, 1, 1, 2, 3};
     cr_curve c = model(TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, NULL, 0, 1, q, 5);
-    CHECK(c.zero_d, "coincident points with alpha 0.5 not flagged");
+    TH_CHECK(c.zero_d, "coincident points with alpha 0.5 not flagged");
     cr_free(&c);
     c = model(TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, NULL, 0, 1, q, 5);
-    CHECK(!c.zero_d, "coincident points with alpha 0 flagged");
+    TH_CHECK(!c.zero_d, "coincident points with alpha 0 flagged");
     cr_free(&c);
     ld w[4] = {0, 1, 2, 0}; /* closed: p_3 -> p_0 is a pair too */
     c = model(TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 1.0, NULL, 0, 1, w, 4);
-    CHECK(c.zero_d, "closed: the wrapping pair p_{N-1} = p_0 not flagged");
+    TH_CHECK(c.zero_d, "closed: the wrapping pair p_{N-1} = p_0 not flagged");
     cr_free(&c);
 }
 
@@ -184,7 +186,7 @@ static ld de_boor(const cr_curve *c, size_t s, size_t d, ld u)
     return dd[3];
 }
 
-static void bsplines(tt_rng *r)
+static void bsplines(th_rng *r)
 {
     const tmk_basis bs = tmk_basis_bspline();
     static const ld six[4][4] = {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 0, 3, 0}, {1, 4, 1, 0}}; /* tmk.h, times 6 */
@@ -199,13 +201,13 @@ static void bsplines(tt_rng *r)
                     ld B[4][4];
                     cr_bspline_basis(&c, s, B);
                     for (int rr = 0; rr < 4; rr++)
-                        CHECK(CLOSE(B[0][rr] + B[1][rr] + B[2][rr] + B[3][rr], rr == 0 ? 1.0L : 0.0L, 64.0L),
+                        TH_CHECK(CLOSE(B[0][rr] + B[1][rr] + B[2][rr] + B[3][rr], rr == 0 ? 1.0L : 0.0L, 64.0L),
                               "b-spline ends %d N %zu seg %zu: no partition of unity", e, N, s);
                     const int interior = e != 1 || (s >= 3 && s + 7 <= N);
                     for (size_t d = 0; d < dim; d++) {
                         for (int q = 0; q < 3; q++) {
-                            const ld tau = q == 0 ? 0.0L : q == 1 ? 1.0L : tt_unit(r);
-                            CHECK(CLOSE(cr_eval(&c, s, d, 0, tau), de_boor(&c, s, d, (ld)s + tau), sc),
+                            const ld tau = q == 0 ? 0.0L : q == 1 ? 1.0L : th_unit(r);
+                            TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, tau), de_boor(&c, s, d, (ld)s + tau), sc),
                                   "b-spline ends %d N %zu seg %zu: coefficients != de Boor at %Lg", e, N, s, tau);
                             if (!interior) continue;
                             ld v = 0.0L, vb = 0.0L;
@@ -214,28 +216,28 @@ static void bsplines(tt_rng *r)
                                 v += w / 6.0L * c.P[s][j][d];
                                 vb += (bs.m[0][j] * tau * tau * tau + bs.m[1][j] * tau * tau + bs.m[2][j] * tau + bs.m[3][j]) * c.P[s][j][d];
                             }
-                            CHECK(CLOSE(cr_eval(&c, s, d, 0, tau), v, sc) && CLOSE(v, vb, sc),
+                            TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, tau), v, sc) && CLOSE(v, vb, sc),
                                   "uniform b-spline segment != tmk.h's 1/6 matrix (ends %d seg %zu)", e, s);
                         }
                         if (s + 1 < c.nseg || e == 2) /* C2 joints, closed ones included */
                             for (int o = 0; o < 3; o++)
-                                CHECK(CLOSE(cr_eval(&c, s, d, o, 1.0L), cr_eval(&c, (s + 1) % c.nseg, d, o, 0.0L), sc),
+                                TH_CHECK(CLOSE(cr_eval(&c, s, d, o, 1.0L), cr_eval(&c, (s + 1) % c.nseg, d, o, 0.0L), sc),
                                       "b-spline ends %d N %zu: joint %zu not C2 (order %d)", e, N, s, o);
                     }
                 }
                 if (e == 1)
                     for (size_t d = 0; d < dim; d++) {
                         const size_t L = c.nseg - 1;
-                        CHECK(CLOSE(cr_eval(&c, 0, d, 0, 0.0L), p[d], sc) &&
+                        TH_CHECK(CLOSE(cr_eval(&c, 0, d, 0, 0.0L), p[d], sc) &&
                                   CLOSE(cr_eval(&c, L, d, 0, 1.0L), p[(N - 1) * dim + d], sc),
                               "clamped b-spline N %zu does not pass through its end points", N);
-                        CHECK(CLOSE(cr_eval(&c, 0, d, 1, 0.0L), 3.0L * (p[dim + d] - p[d]), sc) &&
+                        TH_CHECK(CLOSE(cr_eval(&c, 0, d, 1, 0.0L), 3.0L * (p[dim + d] - p[d]), sc) &&
                                   CLOSE(cr_eval(&c, L, d, 1, 1.0L), 3.0L * (p[(N - 1) * dim + d] - p[(N - 2) * dim + d]), sc),
                               "clamped b-spline N %zu: end derivatives are not 3(p1 - p0), 3(p_{N-1} - p_{N-2})", N);
                         if (N == 4) {
                             cr_curve z = model(TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0.0, NULL, 0, dim, p, 4);
                             for (int rr = 0; rr < 4; rr++)
-                                CHECK(CLOSE(c.a[0][d][rr], z.a[0][d][rr], sc), "clamped b-spline N = 4 is not the Bezier curve");
+                                TH_CHECK(CLOSE(c.a[0][d][rr], z.a[0][d][rr], sc), "clamped b-spline N = 4 is not the Bezier curve");
                             cr_free(&z);
                         }
                     }
@@ -243,7 +245,7 @@ static void bsplines(tt_rng *r)
             }
 }
 
-static void bezier_hermite_basis(tt_rng *r)
+static void bezier_hermite_basis(th_rng *r)
 {
     ld p[40 * CR_DIM];
     const tmk_basis bz = tmk_basis_bezier(), cm = tmk_basis_catmull_rom(), bs = tmk_basis_bspline();
@@ -256,16 +258,16 @@ static void bezier_hermite_basis(tt_rng *r)
             const ld sc = scale_of(&c) * 64.0L;
             for (size_t s = 0; s < c.nseg; s++)
                 for (size_t d = 0; d < dim; d++) {
-                    const ld tau = tt_unit(r);
+                    const ld tau = th_unit(r);
                     ld q[4];
                     for (int j = 0; j < 4; j++) q[j] = c.P[s][j][d];
                     for (int k = 1; k < 4; k++) /* de Casteljau */
                         for (int j = 0; j + k < 4; j++) q[j] = (1.0L - tau) * q[j] + tau * q[j + 1];
-                    CHECK(CLOSE(cr_eval(&c, s, d, 0, tau), q[0], sc), "bezier ends %d seg %zu != de Casteljau", e, s);
-                    CHECK(CLOSE(cr_eval(&c, s, d, 0, 1.0L), p[((3 * s + 3) % N) * dim + d], sc),
+                    TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, tau), q[0], sc), "bezier ends %d seg %zu != de Casteljau", e, s);
+                    TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, 1.0L), p[((3 * s + 3) % N) * dim + d], sc),
                           "bezier ends %d seg %zu does not end at p_{3s+3 mod N}", e, s);
                     for (int rr = 0; rr < 4; rr++)
-                        CHECK(CLOSE(c.a[s][d][rr], b.a[s][d][rr], sc), "basis kind with the Bezier matrix, step 3 != bezier kind");
+                        TH_CHECK(CLOSE(c.a[s][d][rr], b.a[s][d][rr], sc), "basis kind with the Bezier matrix, step 3 != bezier kind");
                 }
             cr_free(&c);
             cr_free(&b);
@@ -275,7 +277,7 @@ static void bezier_hermite_basis(tt_rng *r)
                 for (size_t d = 0; d < dim; d++) {
                     const ld v0 = p[2 * s * dim + d], m0 = p[(2 * s + 1) * dim + d], v1 = p[((2 * s + 2) % 12) * dim + d],
                              m1 = p[((2 * s + 3) % 12) * dim + d];
-                    CHECK(CLOSE(cr_eval(&c, s, d, 0, 0.0L), v0, sc) && CLOSE(cr_eval(&c, s, d, 0, 1.0L), v1, sc) &&
+                    TH_CHECK(CLOSE(cr_eval(&c, s, d, 0, 0.0L), v0, sc) && CLOSE(cr_eval(&c, s, d, 0, 1.0L), v1, sc) &&
                               CLOSE(cr_eval(&c, s, d, 1, 0.0L), m0, sc) && CLOSE(cr_eval(&c, s, d, 1, 1.0L), m1, sc),
                           "hermite ends %d seg %zu: end values or tangents wrong", e, s);
                 }
@@ -289,7 +291,7 @@ static void bezier_hermite_basis(tt_rng *r)
                     for (size_t s = 0; s < c.nseg; s++)
                         for (size_t d = 0; d < dim; d++)
                             for (int rr = 0; rr < 4; rr++)
-                                CHECK(CLOSE(c.a[s][d][rr], b.a[s][d][rr], sc), "basis kind, step 1, matrix %d != built-in kind", k);
+                                TH_CHECK(CLOSE(c.a[s][d][rr], b.a[s][d][rr], sc), "basis kind, step 1, matrix %d != built-in kind", k);
                     cr_free(&c);
                     cr_free(&b);
                 }
@@ -299,13 +301,14 @@ static void bezier_hermite_basis(tt_rng *r)
 
 int main(int argc, char **argv)
 {
-    const uint64_t seed = tt_seed(argc, argv);
-    tt_rng r;
-    tt_rng_seed(&r, seed);
+    th_start("curve_ref_test");
+    const uint64_t seed = th_seed(argc, argv);
+    model_tol = 0x1p13L * th_ld_epsilon();
+    th_rng r;
+    th_rng_seed(&r, seed);
     shapes();
     catmull_rom(&r);
     bsplines(&r);
     bezier_hermite_basis(&r);
-    printf("curve_ref_test: seed %llu, %d checks, %d failures\n", (unsigned long long)seed, checks, failures);
-    return failures ? 1 : 0;
+    return th_finish();
 }

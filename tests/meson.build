@@ -93,7 +93,7 @@ contract_test_exe = executable('contract_test', 'contract_test.c', dependencies:
 test('contract', contract_test_exe, env: test_env)
 
 # Curves (tmk_curve): the long double model tests/curve_ref.h against other constructions.
-curve_ref_exe = executable('curve_ref_test', 'curve_ref_test.c', dependencies: tmk_testing_dep)
+curve_ref_exe = executable('curve_ref_test', 'curve_ref_test.c', dependencies: [tmk_testing_dep, harness_dep])
 test('curve_ref', curve_ref_exe, env: test_env, suite: 'curve')
 # Curve objects against that model, per ISA like check.
 curve_obj_exe = executable('curve_obj', 'curve_obj.c', dependencies: tmk_testing_dep)
