@@ -415,8 +415,7 @@ static unsigned long long group_compared;
 
 static size_t key_hash(const char *key, int fused)
 {
-    uint64_t h = 0xcbf29ce484222325ull ^ (uint64_t)fused;
-    for (const unsigned char *c = (const unsigned char *)key; *c; c++) h = (h ^ *c) * 0x100000001b3ull;
+    const uint64_t h = th_hash(TH_HASH_INIT ^ (uint64_t)fused, key, strlen(key));
     return (size_t)(h ^ (h >> 29));
 }
 

@@ -96,6 +96,16 @@ static inline double th_subnormal64(th_rng *r)
     return d;
 }
 
+/* FNV-1a over n bytes, continuing h (TH_HASH_INIT to start): lookup keys, and fingerprints of
+ * outputs too large to keep for the bit-for-bit comparisons within a fusedness group. */
+#define TH_HASH_INIT 0xcbf29ce484222325ull
+static inline uint64_t th_hash(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *b = (const unsigned char *)p;
+    for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 0x100000001b3ull;
+    return h;
+}
+
 static inline uint32_t th_bits(float f)
 {
     uint32_t u;

@@ -96,7 +96,7 @@ test('contract', contract_test_exe, env: test_env)
 curve_ref_exe = executable('curve_ref_test', 'curve_ref_test.c', dependencies: [tmk_testing_dep, harness_dep])
 test('curve_ref', curve_ref_exe, env: test_env, suite: 'curve')
 # Curve objects against that model, per ISA like check.
-curve_obj_exe = executable('curve_obj', 'curve_obj.c', dependencies: tmk_testing_dep)
+curve_obj_exe = executable('curve_obj', 'curve_obj.c', dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('curve_obj-' + isa, curve_obj_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curve', priority: isa == 'scalar' ? 10 : 5)
