@@ -1,19 +1,44 @@
 /* errors.c -- every argument error of every entry point, in tmk.h's order, that refusals write nothing, and the bad-input table. */
-/* Usage: errors [--table | --check-table FILE]: --table prints docs/bad-inputs.md from the cases run.
- * The cases of the evaluation calls are in errors_calls.c (and errors_tmpl.h), the table in
- * errors_table.c; here the table's own queries, names, non-finite inputs and TMK_ISA. */
+/* Usage: errors [--seed N] [--table | --check-table FILE]: --table prints docs/bad-inputs.md from the
+ * cases run; errors --curve-unsupported is the curve run with TMK_ISA unavailable. The cases of
+ * the evaluation calls are in errors_calls.c (and errors_tmpl.h), those of tmk_curve in
+ * errors_curve.c (and errors_curve_eval.h), the table in errors_table.c; here the table's own
+ * queries, names, non-finite inputs, TMK_ISA and the out-of-memory child. */
 #define _POSIX_C_SOURCE 200809L
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include "errors.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define TT_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TT_ASAN 1
-#endif
+#if ERR_NOMEM_TESTABLE
+int under_small_rlimit(int (*fn)(void *), void *arg)
+{
+    fflush(NULL);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        struct rlimit rl;
+        long pages = 0;
+        FILE *f = fopen("/proc/self/statm", "r");
+        if (!f || fscanf(f, "%ld", &pages) != 1) _exit(3);
+        fclose(f);
+        rl.rlim_cur = rl.rlim_max = (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + ((rlim_t)8 << 20);
+        if (setrlimit(RLIMIT_AS, &rl) != 0) _exit(3);
+        void *probe = malloc((size_t)64 << 20);
+        if (probe) _exit(77);
+        _exit(fn(arg) ? 0 : 1);
+    }
+    int status = 0;
+    const int waited = pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status);
+    return waited ? WEXITSTATUS(status) : 1;
+}
+
+static int lut_nomem(void *junk)
+{
+    const tmk_basis m = tmk_basis_catmull_rom();
+    tmk_lut *l = junk;
+    const tmk_status st = tmk_lut_create(&m, (size_t)1 << 20, &l);
+    return st == TMK_ERR_NOMEM && l == NULL;
+}
 #endif
 
 static void test_lut_create(void)
@@ -78,54 +103,39 @@ static void test_lut_create(void)
     TH_CHECK(isnan(tmk_lut_weight_error(NULL)), "tmk_lut_weight_error(NULL) = %g", tmk_lut_weight_error(NULL));
     TH_CHECK(tmk_lut_entries(NULL) == 0, "tmk_lut_entries(NULL)");
 
-#if defined(__linux__) && !defined(TT_ASAN)
+#if ERR_NOMEM_TESTABLE
     /* Out of memory: in a child whose address space leaves no room for a 2^20-entry table (32
-     * MiB). (Not under ASan, which reserves terabytes of shadow.) */
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid == 0) {
-        struct rlimit rl;
-        long pages = 0;
-        FILE *f = fopen("/proc/self/statm", "r");
-        if (!f || fscanf(f, "%ld", &pages) != 1) _exit(3);
-        fclose(f);
-        rl.rlim_cur = rl.rlim_max = (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + ((rlim_t)8 << 20);
-        if (setrlimit(RLIMIT_AS, &rl) != 0) _exit(3);
-        /* Emulators (qemu-user) do not pass RLIMIT_AS on: then there is nothing to test. */
-        void *probe = malloc((size_t)64 << 20);
-        if (probe) _exit(77);
-        tmk_lut *l = junk;
-        const tmk_status st = tmk_lut_create(&m, (size_t)1 << 20, &l);
-        _exit(st == TMK_ERR_NOMEM && l == NULL ? 0 : 1);
-    }
-    int status = 0;
-    const int waited = pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status);
-    if (waited && WEXITSTATUS(status) == 77)
+     * MiB). */
+    const int st = under_small_rlimit(lut_nomem, junk);
+    if (st == 77)
         printf("errors: RLIMIT_AS has no effect here (emulator?): out-of-memory not tested\n");
     else
-        TH_CHECK(waited && WEXITSTATUS(status) == 0,
-              "tmk_lut_create under a small RLIMIT_AS did not return TMK_ERR_NOMEM with *lut NULL (child status %d)",
-              status);
+        TH_CHECK(st == 0, "tmk_lut_create under a small RLIMIT_AS did not return TMK_ERR_NOMEM with *lut NULL (child status %d)",
+                 st);
 #endif
 }
 
 static void test_names(void)
 {
     static const tmk_status known[] = {TMK_OK, TMK_ERR_NULL, TMK_ERR_SIZE, TMK_ERR_OVERLAP,
-                                       TMK_ERR_UNSUPPORTED, TMK_ERR_NOMEM, TMK_ERR_DOMAIN};
+                                       TMK_ERR_UNSUPPORTED, TMK_ERR_NOMEM, TMK_ERR_DOMAIN, TMK_ERR_INVALID};
     TH_CHECK(TMK_OK == 0 && TMK_ERR_NULL == 1 && TMK_ERR_SIZE == 2 && TMK_ERR_OVERLAP == 3 &&
-              TMK_ERR_UNSUPPORTED == 4 && TMK_ERR_NOMEM == 5 && TMK_ERR_DOMAIN == 6,
+              TMK_ERR_UNSUPPORTED == 4 && TMK_ERR_NOMEM == 5 && TMK_ERR_DOMAIN == 6 && TMK_ERR_INVALID == 7,
           "status values");
-    for (int i = 0; i < 7; i++) {
+    for (int i = 0; i < 8; i++) {
         const char *s = tmk_status_string(known[i]);
         TH_CHECK(s && *s, "tmk_status_string(%d)", i);
         for (int j = 0; j < i; j++)
             TH_CHECK(s && strcmp(s, tmk_status_string(known[j])) != 0, "statuses %d and %d share a string", i, j);
     }
-    static const int unknown[] = {7, 8, -1, 1000, INT_MAX, INT_MIN};
+    static const int unknown[] = {8, -1, 1000, INT_MAX, INT_MIN};
     for (size_t q = 0; q < sizeof unknown / sizeof unknown[0]; q++) {
         const char *s = tmk_status_string((tmk_status)unknown[q]);
         TH_CHECK(s && *s, "tmk_status_string(%d) is NULL or empty", unknown[q]);
+        /* every known status has a string of its own, not the unknown ones' */
+        for (int i = 0; i < 8; i++)
+            TH_CHECK(s && strcmp(s, tmk_status_string(known[i])) != 0, "tmk_status_string(%d) is %s's string",
+                     unknown[q], status_names[i]);
     }
     for (int i = 0; i < TMK_ISA_COUNT; i++) {
         const char *s = tmk_isa_name((tmk_isa)i);
@@ -145,7 +155,7 @@ static void test_names(void)
         const char *s = tmk_kind_name((tmk_kind)bad_kind[q]);
         TH_CHECK(s && strcmp(s, "unknown") == 0, "tmk_kind_name(%d) = %s", bad_kind[q], s ? s : "(null)");
     }
-    row_add("tmk_status_string(7, 8, -1, 1000, INT_MAX, INT_MIN)", "a non-empty string");
+    row_add("tmk_status_string(8, -1, 1000, INT_MAX, INT_MIN)", "a non-empty string, none of the known statuses'");
     row_add("tmk_isa_name(TMK_ISA_COUNT, 6, -1, 100, INT_MAX, INT_MIN)", "\"unknown\"");
     row_add("tmk_isa_available(TMK_ISA_COUNT, 6, -1, 100, INT_MAX, INT_MIN)", "0");
     row_add("tmk_kind_name(TMK_KIND_COUNT, -1, 1000, INT_MAX, INT_MIN)", "\"unknown\"");
@@ -346,12 +356,23 @@ int main(int argc, char **argv)
 {
     th_start("errors");
     if (argc == 3 && strcmp(argv[1], "--isa-child") == 0) return isa_child(atoi(argv[2]));
-    const int table = argc == 2 && strcmp(argv[1], "--table") == 0;
-    const char *check_path = argc == 3 && strcmp(argv[1], "--check-table") == 0 ? argv[2] : NULL;
-    if (argc > 1 && !table && !check_path) {
-        fprintf(stderr, "usage: errors [--table | --check-table docs/bad-inputs.md]\n");
+    if (argc == 2 && strcmp(argv[1], "--curve-unsupported") == 0) return errors_curve_unsupported();
+    int table = 0, bad = 0;
+    const char *check_path = NULL;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--table") == 0) table = 1;
+        else if (strcmp(argv[i], "--check-table") == 0 && i + 1 < argc) check_path = argv[++i];
+        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) i++;
+        else bad = 1;
+    }
+    if (bad || (table && check_path)) {
+        fprintf(stderr, "usage: errors [--seed N] [--table | --check-table docs/bad-inputs.md]\n"
+                        "       errors --curve-unsupported   (with TMK_ISA naming an unavailable ISA)\n");
         return 2;
     }
+    /* Only the curves' random layouts use the seed, and they add one row for all: --table prints
+     * nothing but the table (no seed line), whatever the seed. */
+    const uint64_t seed = table ? 1 : th_seed(argc, argv);
     layout();
     const tmk_basis m = tmk_basis_catmull_rom();
     tmk_lut *lut = NULL;
@@ -373,6 +394,7 @@ int main(int argc, char **argv)
     test_nonfinite();
     test_select();
     test_isa_env(argv[0]);
+    test_curves(seed);
     tmk_lut_destroy(lut);
     /* --table prints nothing but the table: it is redirected into docs/bad-inputs.md. */
     if (th_failures() || (!table && !check_path)) {

@@ -1,8 +1,8 @@
 /* errors_calls.c -- errors' cases of the evaluation and spline calls: every argument error in tmk.h's order, overlaps of every shape, in place and adjacent arrays accepted. */
 #include "errors.h"
 
-const char *const status_names[7] = {"TMK_OK", "TMK_ERR_NULL", "TMK_ERR_SIZE", "TMK_ERR_OVERLAP",
-                                     "TMK_ERR_UNSUPPORTED", "TMK_ERR_NOMEM", "TMK_ERR_DOMAIN"};
+const char *const status_names[8] = {"TMK_OK", "TMK_ERR_NULL", "TMK_ERR_SIZE", "TMK_ERR_OVERLAP",
+                                     "TMK_ERR_UNSUPPORTED", "TMK_ERR_NOMEM", "TMK_ERR_DOMAIN", "TMK_ERR_INVALID"};
 float arena[ARENA], snapshot[ARENA];
 double arena64[ARENA], snapshot64[ARENA];
 const tmk_basis *g_basis;
@@ -45,8 +45,6 @@ static tmk_knots_f32 knots(void)
     tmk_knots_f32 k = {{K[0], K[1], K[2], K[3]}};
     return k;
 }
-
-/* The three single-output entry points behind one signature: 0 reference, 1 direct, 2 table. */
 
 /* The three single-output entry points behind one signature: 0 reference, 1 direct, 2 table. */
 static const char *const single_name[3] = {"tmk_eval_reference_f32", "tmk_eval_f32", "tmk_eval_lut_f32"};

@@ -1,4 +1,4 @@
-# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check and curves (once per ISA), basis, errors (+ its bad-input table), isa_env, fused_model, contract.
+# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check, curves and curve_obj (once per ISA), basis, errors (+ its bad-input table, curve cases included), isa_env, fused_model, contract, curve_ref.
 # The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
 # this machine cannot run it.
 test_cpu = host_machine.cpu_family()
@@ -51,9 +51,11 @@ test('fused_model', fused_model_exe, env: test_env)
 basis_exe = executable('basis', 'basis.c', dependencies: [tmk_testing_dep, harness_dep])
 test('basis', basis_exe, env: test_env)
 
-errors_exe = executable('errors', 'errors.c', 'errors_calls.c', 'errors_table.c',
+errors_exe = executable('errors', 'errors.c', 'errors_calls.c', 'errors_curve.c', 'errors_table.c',
   dependencies: [tmk_testing_dep, harness_dep])
 test('errors', errors_exe, env: test_env)
+# The curve eval checks before and after the dispatch with TMK_ISA unavailable (errors_curve.c).
+test('errors-curve-unsupported', errors_exe, args: ['--curve-unsupported'], env: {'TMK_ISA': 'bogus'}, suite: 'curve')
 # docs/bad-inputs.md is errors' own case list (errors --table); this fails when they drift apart.
 test('bad-inputs-table', errors_exe, args: ['--check-table', meson.project_source_root() / 'docs' / 'bad-inputs.md'],
   env: test_env)
@@ -101,7 +103,4 @@ foreach isa : test_isas
   test('curve_obj-' + isa, curve_obj_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curve', priority: isa == 'scalar' ? 10 : 5)
 endforeach
-# Curve bad inputs in tmk.h's order, the overlap rule, and TMK_ERR_UNSUPPORTED with TMK_ISA unavailable.
-curve_bad_exe = executable('curve_bad', 'curve_bad.c', dependencies: tmk_testing_dep)
-test('curve_bad', curve_bad_exe, env: test_env, suite: 'curve')
-test('curve_bad-unsupported', curve_bad_exe, args: ['--unsupported'], env: {'TMK_ISA': 'bogus'}, suite: 'curve')
+# Curve bad inputs (tmk.h's order, the overlap rule) are errors' cases and rows (errors_curve.c).

@@ -1,4 +1,4 @@
-/* curve_bad_eval.h -- curve_bad's eval part: tmk_curve_eval's checks in order, the overlap rule on fixed and random layouts against a byte-interval model, TMK_ERR_UNSUPPORTED (included once by curve_bad.c). */
+/* errors_curve_eval.h -- errors' curve eval part: tmk_curve_eval's checks in order, the overlap rule on fixed and random layouts against a byte-interval model, TMK_ERR_UNSUPPORTED (included once by errors_curve.c). */
 
 #define NU 8
 static const double u_vals[NU] = {0.0, 0.4, 1.0, 1.7, 2.5, 3.0, -1.0, 2.2};
@@ -16,7 +16,7 @@ static void arm_u(int p, void *u, size_t n)
         const float f = (float)v;
         memcpy((unsigned char *)u + i * es_of(p), p ? (const void *)&v : (const void *)&f, es_of(p));
     }
-    memcpy(snap, arena, sizeof arena);
+    resnap();
 }
 
 static void make_curves(int p)
@@ -26,10 +26,7 @@ static void make_curves(int p)
                            : tmk_curve_create_f32(&s3, place(p, pts, 6, 3, 3), 6, 3, &cv[p][0]);
     const tmk_status b = p ? tmk_curve_create_f64(&s1, place(p, pts, 5, 1, 1), 5, 1, &cv[p][1])
                            : tmk_curve_create_f32(&s1, place(p, pts, 5, 1, 1), 5, 1, &cv[p][1]);
-    if (a != TMK_OK || b != TMK_OK) {
-        fprintf(stderr, "curve_bad: cannot create the eval curves (%d, %d)\n", a, b);
-        exit(1);
-    }
+    if (a != TMK_OK || b != TMK_OK) TH_FATAL("cannot create the eval curves (%d, %d)", a, b);
 }
 
 /* The separate-array results every legal layout must reproduce. */
@@ -42,16 +39,16 @@ static void make_baseline(int p)
             memcpy(u + i * es_of(p), p ? (const void *)&u_vals[i] : (const void *)&f, es_of(p));
         }
         void *o[3] = {base_out[p][k][0], base_out[p][k][1], base_out[p][k][2]};
-        CHECK(eval(p, cv[p][k], u, NU, 2, o, k ? 1 : 3) == TMK_OK, "%s baseline", ename[p]);
+        TH_CHECK(eval(p, cv[p][k], u, NU, 2, o, k ? 1 : 3) == TMK_OK, "%s baseline", ename[p]);
     }
 }
 
 /* A call that must be refused with want and write nothing (u and outputs point into the arena,
  * already armed by the caller). */
-#define REFUSED(p, call, want, ...)              \
-    do {                                         \
-        EXPECT((call), (want), __VA_ARGS__);     \
-        CHECK(untouched(), __VA_ARGS__);         \
+#define CREFUSED(call, want, ...)            \
+    do {                                     \
+        EXPECT((call), (want), __VA_ARGS__); \
+        TH_CHECK(untouched(), __VA_ARGS__);  \
     } while (0)
 
 /* A layout that must be accepted: same bits as the baseline in every output element, and no
@@ -70,10 +67,10 @@ static int legal(int p, int k, void *u, size_t n, int nd, unsigned char *const o
             for (size_t d = 0; d < dim; d++) {
                 unsigned char *e = out[q] + (i * stride + d) * es;
                 if (memcmp(e, base_out[p][k][q] + (i % NU * dim + d) * es, es) != 0) ok = 0;
-                memcpy(snap + (e - arena), e, es); /* an output: expected to change */
+                memcpy(snap_of(p, e), e, es); /* an output: expected to change */
             }
-    CHECK(ok, "%s %s: the outputs differ from separate arrays", ename[p], desc);
-    CHECK(untouched(), "%s %s: bytes outside the output elements changed", ename[p], desc);
+    TH_CHECK(ok, "%s %s: the outputs differ from separate arrays", ename[p], desc);
+    TH_CHECK(untouched(), "%s %s: bytes outside the output elements changed", ename[p], desc);
     return ok;
 }
 
@@ -90,34 +87,34 @@ static void test_eval(int p)
     void *nul[3] = {NULL, NULL, NULL};
     /* 1. n == 0 */
     arm_u(p, u, NU);
-    REFUSED(p, eval(p, NULL, NULL, 0, 0, NULL, 0), TMK_OK, "%s n=0, everything NULL", nm);
+    CREFUSED(eval(p, NULL, NULL, 0, 0, NULL, 0), TMK_OK, "%s n=0, everything NULL", nm);
     void *in_place[3] = {u, u, u};
-    REFUSED(p, eval(p, c, u, 0, 7, in_place, 0), TMK_OK, "%s n=0, nderiv 7, out_stride 0, out = u", nm);
+    CREFUSED(eval(p, c, u, 0, 7, in_place, 0), TMK_OK, "%s n=0, nderiv 7, out_stride 0, out = u", nm);
     /* 2. NULL curve, u, out */
-    REFUSED(p, eval(p, NULL, u, NU, 0, out, 3), TMK_ERR_NULL, "%s NULL curve", nm);
-    REFUSED(p, eval(p, c, NULL, NU, 0, out, 3), TMK_ERR_NULL, "%s NULL u", nm);
-    REFUSED(p, eval(p, c, u, NU, 0, NULL, 3), TMK_ERR_NULL, "%s NULL out", nm);
-    REFUSED(p, eval(p, c, NULL, NU, 3, out, 3), TMK_ERR_NULL, "%s NULL u and nderiv 3", nm);
-    REFUSED(p, eval(p, c, u, NU, 0, NULL, 0), TMK_ERR_NULL, "%s NULL out and out_stride 0", nm);
-    REFUSED(p, eval(p, NULL, u, SIZE_MAX, 0, out, 3), TMK_ERR_NULL, "%s NULL curve and n = SIZE_MAX", nm);
+    CREFUSED(eval(p, NULL, u, NU, 0, out, 3), TMK_ERR_NULL, "%s NULL curve", nm);
+    CREFUSED(eval(p, c, NULL, NU, 0, out, 3), TMK_ERR_NULL, "%s NULL u", nm);
+    CREFUSED(eval(p, c, u, NU, 0, NULL, 3), TMK_ERR_NULL, "%s NULL out", nm);
+    CREFUSED(eval(p, c, NULL, NU, 3, out, 3), TMK_ERR_NULL, "%s NULL u and nderiv 3", nm);
+    CREFUSED(eval(p, c, u, NU, 0, NULL, 0), TMK_ERR_NULL, "%s NULL out and out_stride 0", nm);
+    CREFUSED(eval(p, NULL, u, SIZE_MAX, 0, out, 3), TMK_ERR_NULL, "%s NULL curve and n = SIZE_MAX", nm);
     /* 3. nderiv, out_stride */
     static const int bad_nd[] = {-1, 3, INT_MAX, INT_MIN};
     for (int q = 0; q < 4; q++) {
-        REFUSED(p, eval(p, c, u, NU, bad_nd[q], out, 9), TMK_ERR_INVALID, "%s nderiv %d", nm, bad_nd[q]);
-        REFUSED(p, eval(p, c, u, NU, bad_nd[q], nul, 9), TMK_ERR_INVALID, "%s nderiv %d and out[0] NULL", nm, bad_nd[q]);
+        CREFUSED(eval(p, c, u, NU, bad_nd[q], out, 9), TMK_ERR_INVALID, "%s nderiv %d", nm, bad_nd[q]);
+        CREFUSED(eval(p, c, u, NU, bad_nd[q], nul, 9), TMK_ERR_INVALID, "%s nderiv %d and out[0] NULL", nm, bad_nd[q]);
     }
-    REFUSED(p, eval(p, c, u, NU, 0, out, 2), TMK_ERR_INVALID, "%s out_stride = dim - 1", nm);
-    REFUSED(p, eval(p, c, u, NU, 0, out, 0), TMK_ERR_INVALID, "%s out_stride 0", nm);
-    REFUSED(p, eval(p, c, u, NU, 0, nul, 0), TMK_ERR_INVALID, "%s out_stride 0 and out[0] NULL", nm);
-    REFUSED(p, eval(p, c, u, NU, 3, in_place, 3), TMK_ERR_INVALID, "%s nderiv 3 and out = u", nm);
+    CREFUSED(eval(p, c, u, NU, 0, out, 2), TMK_ERR_INVALID, "%s out_stride = dim - 1", nm);
+    CREFUSED(eval(p, c, u, NU, 0, out, 0), TMK_ERR_INVALID, "%s out_stride 0", nm);
+    CREFUSED(eval(p, c, u, NU, 0, nul, 0), TMK_ERR_INVALID, "%s out_stride 0 and out[0] NULL", nm);
+    CREFUSED(eval(p, c, u, NU, 3, in_place, 3), TMK_ERR_INVALID, "%s nderiv 3 and out = u", nm);
     /* 4. NULL out[o], o <= nderiv */
     for (int nd = 0; nd <= 2; nd++) {
         void *o[3] = {out[0], out[1], out[2]};
         o[nd] = NULL;
-        REFUSED(p, eval(p, c, u, NU, nd, o, 3), TMK_ERR_NULL, "%s nderiv %d, out[%d] NULL", nm, nd, nd);
-        REFUSED(p, eval(p, c, u, SIZE_MAX, nd, o, 3), TMK_ERR_NULL, "%s nderiv %d, out[%d] NULL and n = SIZE_MAX", nm, nd, nd);
+        CREFUSED(eval(p, c, u, NU, nd, o, 3), TMK_ERR_NULL, "%s nderiv %d, out[%d] NULL", nm, nd, nd);
+        CREFUSED(eval(p, c, u, SIZE_MAX, nd, o, 3), TMK_ERR_NULL, "%s nderiv %d, out[%d] NULL and n = SIZE_MAX", nm, nd, nd);
         o[0] = nd ? u : NULL;
-        REFUSED(p, eval(p, c, u, NU, nd, o, 3), TMK_ERR_NULL, "%s nderiv %d, out[%d] NULL, out[0] = u", nm, nd, nd);
+        CREFUSED(eval(p, c, u, NU, nd, o, 3), TMK_ERR_NULL, "%s nderiv %d, out[%d] NULL, out[0] = u", nm, nd, nd);
     }
     unsigned char *lo[3] = {O, NULL, NULL};
     legal(p, 0, u, NU, 0, lo, 3, "nderiv 0, out[1] and out[2] NULL (not read)");
@@ -125,10 +122,10 @@ static void test_eval(int p)
     legal(p, 0, u, NU, 1, lo, 3, "nderiv 1, out[2] NULL (not read)");
     /* 5. SIZE: (n-1)*out_stride + dim overflowing */
     arm_u(p, u, NU);
-    REFUSED(p, eval(p, c, u, SIZE_MAX, 0, out, 3), TMK_ERR_SIZE, "%s n = SIZE_MAX", nm);
-    REFUSED(p, eval(p, c, u, SIZE_MAX / 3 + 1, 0, out, 3), TMK_ERR_SIZE, "%s n = SIZE_MAX/3 + 1, out_stride 3", nm);
-    REFUSED(p, eval(p, c, u, 2, 0, out, SIZE_MAX - 1), TMK_ERR_SIZE, "%s n = 2, out_stride SIZE_MAX - 1", nm);
-    REFUSED(p, eval(p, c, u, SIZE_MAX, 1, in_place, 3), TMK_ERR_SIZE, "%s n = SIZE_MAX and out = u", nm);
+    CREFUSED(eval(p, c, u, SIZE_MAX, 0, out, 3), TMK_ERR_SIZE, "%s n = SIZE_MAX", nm);
+    CREFUSED(eval(p, c, u, SIZE_MAX / 3 + 1, 0, out, 3), TMK_ERR_SIZE, "%s n = SIZE_MAX/3 + 1, out_stride 3", nm);
+    CREFUSED(eval(p, c, u, 2, 0, out, SIZE_MAX - 1), TMK_ERR_SIZE, "%s n = 2, out_stride SIZE_MAX - 1", nm);
+    CREFUSED(eval(p, c, u, SIZE_MAX, 1, in_place, 3), TMK_ERR_SIZE, "%s n = SIZE_MAX and out = u", nm);
     /* 6. OVERLAP, element by element */
     const struct { const char *desc; ptrdiff_t u_el, u_byte; int nd; ptrdiff_t o1, o2; size_t stride, n; int k; tmk_status want; } ov[] = {
         {"out[0] = u", 0, 0, 0, 0, 0, 3, NU, 0, TMK_ERR_OVERLAP},
@@ -167,38 +164,38 @@ static void test_eval(int p)
         }
         arm_u(p, el(p, 16, 0), NU); /* u's values do not matter to a refusal; its bytes must stay */
         void *vo[3] = {o[0], o[1], o[2]};
-        REFUSED(p, eval(p, cv[p][ov[q].k], uu, ov[q].n, ov[q].nd, vo, ov[q].stride), ov[q].want, "%s %s", nm, ov[q].desc);
+        CREFUSED(eval(p, cv[p][ov[q].k], uu, ov[q].n, ov[q].nd, vo, ov[q].stride), ov[q].want, "%s %s", nm, ov[q].desc);
     }
     /* The partial overlaps between outputs: a byte offset into the neighbour's element. */
     arm_u(p, u, NU);
     void *pb[3] = {O, O + 3 * es - 1, NULL};
-    REFUSED(p, eval(p, c, u, NU, 1, pb, 6), TMK_ERR_OVERLAP, "%s out[1] = out[0] + 3 elements - 1 byte, out_stride 6", nm);
+    CREFUSED(eval(p, c, u, NU, 1, pb, 6), TMK_ERR_OVERLAP, "%s out[1] = out[0] + 3 elements - 1 byte, out_stride 6", nm);
     pb[1] = O + NU * 3 * es - 1;
-    REFUSED(p, eval(p, c, u, NU, 1, pb, 3), TMK_ERR_OVERLAP, "%s out[1] one byte before the end of out[0]'s last element", nm);
+    CREFUSED(eval(p, c, u, NU, 1, pb, 3), TMK_ERR_OVERLAP, "%s out[1] one byte before the end of out[0]'s last element", nm);
     pb[1] = O + 2 * es + 1;
-    REFUSED(p, eval(p, c, u, 1, 1, pb, 6), TMK_ERR_OVERLAP, "%s n 1: out[1] = out[0] + 2 elements + 1 byte", nm);
+    CREFUSED(eval(p, c, u, 1, 1, pb, 6), TMK_ERR_OVERLAP, "%s n 1: out[1] = out[0] + 2 elements + 1 byte", nm);
 }
 
 /* Random layouts: u and up to three outputs at random elements (sometimes a byte off) of one
  * region, random nderiv, n and out_stride. The model: each output element and u are byte
  * intervals; any output element meeting u or another is an overlap. */
 static int meets(const unsigned char *a, size_t la, const unsigned char *b, size_t lb) { return a < b + lb && b < a + la; }
-static void test_overlap_random(int p, tt_rng *r)
+static void test_overlap_random(int p, th_rng *r)
 {
     const size_t es = es_of(p);
     int seen[2] = {0, 0};
-    rows_on = 0;
+    record_on = 0;
     for (int t = 0; t < 6000; t++) {
-        const int k = (int)tt_below(r, 2), nd = (int)tt_below(r, 3);
-        const size_t dim = k ? 1 : 3, n = 1 + tt_below(r, 5), stride = dim + tt_below(r, 4);
+        const int k = (int)th_below(r, 2), nd = (int)th_below(r, 3);
+        const size_t dim = k ? 1 : 3, n = 1 + th_below(r, 5), stride = dim + th_below(r, 4);
         unsigned char *base = el(p, 700, 0);
         const size_t span = 3 * (n * stride + 2);
-        unsigned char *uu = base + tt_below(r, (uint32_t)span) * es, *o[3];
-        for (int q = 0; q < 3; q++) o[q] = base + tt_below(r, (uint32_t)span) * es;
-        const int shift = tt_below(r, 4) == 0;
+        unsigned char *uu = base + th_below(r, (uint32_t)span) * es, *o[3];
+        for (int q = 0; q < 3; q++) o[q] = base + th_below(r, (uint32_t)span) * es;
+        const int shift = th_below(r, 4) == 0;
         if (shift) {
-            const int who = (int)tt_below(r, (uint32_t)nd + 2);
-            *(who ? &o[who - 1] : &uu) += 1 + tt_below(r, (uint32_t)es - 1);
+            const int who = (int)th_below(r, (uint32_t)nd + 2);
+            *(who ? &o[who - 1] : &uu) += 1 + th_below(r, (uint32_t)es - 1);
         }
         int overlap = 0;
         for (int q = 0; q <= nd && !overlap; q++)
@@ -222,18 +219,21 @@ static void test_overlap_random(int p, tt_rng *r)
         }
         arm_u(p, el(p, 16, 0), NU);
         void *vo[3] = {o[0], o[1], o[2]};
-        REFUSED(p, eval(p, cv[p][k], uu, n, nd, vo, stride), TMK_ERR_OVERLAP, "%s %s", ename[p], desc);
+        CREFUSED(eval(p, cv[p][k], uu, n, nd, vo, stride), TMK_ERR_OVERLAP, "%s %s", ename[p], desc);
     }
-    rows_on = 1;
-    CHECK(seen[0] > 500 && seen[1] > 500, "random layouts: %d legal, %d overlapping (want both)", seen[0], seen[1]);
-    row_add("tmk_curve_eval_* random layouts (u and out[0..2] at random elements or bytes): as a byte-interval model says", TMK_ERR_OVERLAP);
+    record_on = 1;
+    TH_CHECK(seen[0] > 500 && seen[1] > 500, "random layouts: %d legal, %d overlapping (want both)", seen[0], seen[1]);
+    row_add("tmk_curve_eval_* random layouts (u and out[0..2] at random elements or bytes): as a byte-interval model says",
+            status_names[TMK_ERR_OVERLAP]);
 }
 
 /* Run with TMK_ISA naming an ISA that cannot run: create is not dispatched; eval's earlier checks
  * keep their statuses, a valid call is TMK_ERR_UNSUPPORTED and writes nothing, until
  * tmk_isa_select succeeds. */
-static int test_unsupported(void)
+int errors_curve_unsupported(void)
 {
+    guard_init();
+    make_points();
     for (int p = 0; p < 2; p++) {
         const char *nm = ename[p];
         make_curves(p);
@@ -242,16 +242,16 @@ static int test_unsupported(void)
         unsigned char *O = el(p, 512, 0);
         void *out[3] = {O, O + 64 * es_of(p), O + 128 * es_of(p)}, *in_place[3] = {u, u, u}, *nul[3] = {O, NULL, NULL};
         arm_u(p, u, NU);
-        REFUSED(p, eval(p, c, u, 0, 0, out, 3), TMK_OK, "%s TMK_ISA unavailable: n = 0", nm);
-        REFUSED(p, eval(p, c, NULL, NU, 0, out, 3), TMK_ERR_NULL, "%s TMK_ISA unavailable: NULL u", nm);
-        REFUSED(p, eval(p, c, u, NU, 3, out, 3), TMK_ERR_INVALID, "%s TMK_ISA unavailable: nderiv 3", nm);
-        REFUSED(p, eval(p, c, u, NU, 1, nul, 3), TMK_ERR_NULL, "%s TMK_ISA unavailable: out[1] NULL", nm);
-        REFUSED(p, eval(p, c, u, SIZE_MAX, 0, out, 3), TMK_ERR_SIZE, "%s TMK_ISA unavailable: n = SIZE_MAX", nm);
-        REFUSED(p, eval(p, c, u, NU, 0, in_place, 3), TMK_ERR_OVERLAP, "%s TMK_ISA unavailable: out = u", nm);
-        REFUSED(p, eval(p, c, u, NU, 2, out, 3), TMK_ERR_UNSUPPORTED, "%s TMK_ISA unavailable: valid call", nm);
+        CREFUSED(eval(p, c, u, 0, 0, out, 3), TMK_OK, "%s TMK_ISA unavailable: n = 0", nm);
+        CREFUSED(eval(p, c, NULL, NU, 0, out, 3), TMK_ERR_NULL, "%s TMK_ISA unavailable: NULL u", nm);
+        CREFUSED(eval(p, c, u, NU, 3, out, 3), TMK_ERR_INVALID, "%s TMK_ISA unavailable: nderiv 3", nm);
+        CREFUSED(eval(p, c, u, NU, 1, nul, 3), TMK_ERR_NULL, "%s TMK_ISA unavailable: out[1] NULL", nm);
+        CREFUSED(eval(p, c, u, SIZE_MAX, 0, out, 3), TMK_ERR_SIZE, "%s TMK_ISA unavailable: n = SIZE_MAX", nm);
+        CREFUSED(eval(p, c, u, NU, 0, in_place, 3), TMK_ERR_OVERLAP, "%s TMK_ISA unavailable: out = u", nm);
+        CREFUSED(eval(p, c, u, NU, 2, out, 3), TMK_ERR_UNSUPPORTED, "%s TMK_ISA unavailable: valid call", nm);
     }
-    CHECK(tmk_isa_active() == TMK_ISA_COUNT, "tmk_isa_active() with an unavailable TMK_ISA");
-    CHECK(tmk_isa_select(TMK_ISA_SCALAR) == TMK_OK, "tmk_isa_select(scalar)");
+    TH_CHECK(tmk_isa_active() == TMK_ISA_COUNT, "tmk_isa_active() with an unavailable TMK_ISA");
+    TH_CHECK(tmk_isa_select(TMK_ISA_SCALAR) == TMK_OK, "tmk_isa_select(scalar)");
     for (int p = 0; p < 2; p++) {
         make_baseline(p);
         unsigned char *o[3] = {el(p, 512, 0), el(p, 600, 0), el(p, 700, 0)};
@@ -259,6 +259,6 @@ static int test_unsupported(void)
         tmk_curve_destroy(cv[p][0]);
         tmk_curve_destroy(cv[p][1]);
     }
-    printf("curve_bad --unsupported: %d checks, %d failures\n", checks, failures);
-    return failures ? 1 : 0;
+    th_guard_free(&pts_guard);
+    return th_finish();
 }

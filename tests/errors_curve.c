@@ -1,10 +1,9 @@
-/* curve_bad.c -- every bad input of tmk_curve_create and tmk_curve_eval in tmk.h's order of checks, that refusals write nothing, the overlap rule element by element, TMK_ERR_UNSUPPORTED. */
+/* errors_curve.c -- errors' curve cases: every bad input of tmk_curve_create and tmk_curve_eval in tmk.h's order of checks, that refusals write nothing, the overlap rule element by element, TMK_ERR_UNSUPPORTED. */
 /*
- * Usage: curve_bad [--seed N] [--rows] [--unsupported]
- *   --rows         prints the cases as rows of docs/bad-inputs.md's table (| entry | input | result |)
- *   --unsupported  run with TMK_ISA naming an ISA that cannot run (meson sets TMK_ISA=bogus):
- *                  create works, eval's earlier checks keep their statuses, a valid eval is
- *                  TMK_ERR_UNSUPPORTED and writes nothing, until tmk_isa_select succeeds.
+ * Run by errors (its rows join docs/bad-inputs.md) and by `errors --curve-unsupported` with
+ * TMK_ISA naming an ISA that cannot run (meson sets TMK_ISA=bogus): create works, eval's earlier
+ * checks keep their statuses, a valid eval is TMK_ERR_UNSUPPORTED and writes nothing, until
+ * tmk_isa_select succeeds.
  * Each rule has a case of its own and, where two rules meet, a case with both broken, which
  * must get the earlier rule's status. Every create and eval runs in f32 and f64. The points
  * end at a guard page, so a create that reads them before refusing a size faults; a refused
@@ -15,79 +14,40 @@
  * the same bits as separate arrays and touch nothing else.
  */
 #define _POSIX_C_SOURCE 200809L
-#define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
-#include <limits.h>
 #include <stdint.h>
-#include <sys/mman.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#define TT_WANT_CHECK
-#include "testutil.h"
-#include "curve_ref.h"
+#include <unistd.h>
+#include "curve_ref.h" /* before errors.h: its N is errors' sample count */
+#include "errors.h"
+#undef N /* here N is a curve's point count */
 
-#if defined(__SANITIZE_ADDRESS__)
-#define CB_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define CB_ASAN 1
-#endif
-#endif
-
-/* ---- rows: every EXPECT is a row "entry point, input, status" (docs/bad-inputs.md's form) --- */
-static const char *const st_names[] = {"TMK_OK", "TMK_ERR_NULL", "TMK_ERR_SIZE", "TMK_ERR_OVERLAP",
-                                       "TMK_ERR_UNSUPPORTED", "TMK_ERR_NOMEM", "TMK_ERR_DOMAIN", "TMK_ERR_INVALID"};
-#define MAXROWS 2048
-static struct { char desc[200]; int st; } rows[MAXROWS];
-static int nrows, rows_on = 1;
-static void row_add(const char *desc, tmk_status st)
-{
-    if (!rows_on) return;
-    for (int i = 0; i < nrows; i++)
-        if (rows[i].st == (int)st && strcmp(rows[i].desc, desc) == 0) return;
-    if (nrows == MAXROWS) return;
-    snprintf(rows[nrows].desc, sizeof rows[nrows].desc, "%s", desc);
-    rows[nrows++].st = (int)st;
-}
-static const char *st_name(tmk_status s) { return (unsigned)s < 8 ? st_names[s] : "?"; }
-#define EXPECT(got, want, ...)                                                                          \
-    do {                                                                                                \
-        const tmk_status g_ = (got), w_ = (want);                                                       \
-        char d_[200];                                                                                   \
-        snprintf(d_, sizeof d_, __VA_ARGS__);                                                           \
-        row_add(d_, w_);                                                                                \
-        checks++;                                                                                       \
-        if (g_ != w_) {                                                                                 \
-            failures++;                                                                                 \
-            fprintf(stderr, "FAIL %s:%d: %s, want %s: %s\n", __FILE__, __LINE__, st_name(g_), st_name(w_), d_); \
-        }                                                                                               \
-    } while (0)
-
-/* ---- points at the end of a guard page; the eval arena with canaries -------------------------- */
-static char *guard_map;
+/* ---- points at the end of a guard page; errors' arena, element i in precision p ------------- */
+static th_guard pts_guard;
 static size_t guard_body;
 static void *at_guard(size_t bytes) /* bytes <= guard_body */
 {
-    return guard_map + (size_t)sysconf(_SC_PAGESIZE) + guard_body - bytes;
+    return pts_guard.end - bytes;
 }
 static void guard_init(void)
 {
-    const size_t page = (size_t)sysconf(_SC_PAGESIZE);
-    guard_body = 16 * page;
-    guard_map = mmap(NULL, guard_body + 2 * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (guard_map == MAP_FAILED || mprotect(guard_map, page, PROT_NONE) || mprotect(guard_map + page + guard_body, page, PROT_NONE))
-        exit(2);
+    guard_body = 16 * (size_t)sysconf(_SC_PAGESIZE);
+    th_guard_init(&pts_guard, guard_body);
 }
 
-#define ARENA 2048 /* elements */
-static unsigned char arena[ARENA * 8] __attribute__((aligned(64))), snap[ARENA * 8];
-static void arm(void)
+/* Element i of the arena in precision p (0 f32, 1 f64), plus bytes; and where its snapshot is. */
+static void *el(int p, size_t i, size_t bytes)
 {
-    for (size_t i = 0; i < sizeof arena; i++) arena[i] = (unsigned char)(0xa5 ^ (i * 7));
-    memcpy(snap, arena, sizeof arena);
+    return (p ? (unsigned char *)arena64 : (unsigned char *)arena) + (p ? 8 : 4) * i + bytes;
 }
-static int untouched(void) { return memcmp(arena, snap, sizeof arena) == 0; }
-/* Element i of the arena in precision p (0 f32, 1 f64), plus bytes. */
-static void *el(int p, size_t i, size_t bytes) { return arena + (p ? 8 : 4) * i + bytes; }
+static unsigned char *snap_of(int p, const unsigned char *e)
+{
+    return (p ? (unsigned char *)snapshot64 : (unsigned char *)snapshot) + (e - (p ? (unsigned char *)arena64 : (unsigned char *)arena));
+}
+/* The arena as it is now is what must stay (after writing a call's parameters into it). */
+static void resnap(void)
+{
+    memcpy(snapshot, arena, sizeof arena);
+    memcpy(snapshot64, arena64, sizeof arena64);
+}
 
 /* ---- one entry point per precision ------------------------------------------------------------ */
 static tmk_curve *const JUNK = (tmk_curve *)(uintptr_t)0x10;
@@ -123,8 +83,8 @@ static tmk_status create(int p, const tmk_curve_spec *sp, const void *pts, size_
     const tmk_status st = p ? tmk_curve_create_f64(sp, pts, N, stride, null_curve ? NULL : &c)
                             : tmk_curve_create_f32(sp, pts, N, stride, null_curve ? NULL : &c);
     if (null_curve) return st;
-    if (st != TMK_OK) CHECK(c == NULL, "%s refused (%s) but *curve = %p", cname[p], st_name(st), (void *)c);
-    else CHECK(c != NULL && c != JUNK, "%s succeeded without a curve", cname[p]);
+    if (st != TMK_OK) TH_CHECK(c == NULL, "%s refused (%s) but *curve = %p", cname[p], status_names[st], (void *)c);
+    else TH_CHECK(c != NULL && c != JUNK, "%s succeeded without a curve", cname[p]);
     if (st == TMK_OK) tmk_curve_destroy(c);
     return st;
 }
@@ -260,16 +220,17 @@ static void test_create(int p)
                 tmk_curve_spec r = spec((tmk_curve_kind)k, (tmk_curve_ends)e, 0.5, 2);
                 r.basis = &bz;
                 r.step = step;
-                rows_on = 0; /* one row for the table below */
+                record_on = 0; /* one row for the table below */
                 for (size_t N = 0; N <= 14; N++) {
                     size_t ns;
                     const tmk_status want = cr_shape(r.kind, r.ends, N, step, &ns);
                     EXPECT(create(p, &r, place(p, pts, N, 2, 2), N, 2, 0), want, "%s %s %s step %zu, %zu points", nm, kname[k], endname[e], step, N);
                 }
-                rows_on = 1;
+                record_on = 1;
             }
     row_add(p ? "tmk_curve_create_f64 every kind and ends, step 0..4, 0..14 points: a count that does not fit its row"
-              : "tmk_curve_create_f32 every kind and ends, step 0..4, 0..14 points: a count that does not fit its row", TMK_ERR_SIZE);
+              : "tmk_curve_create_f32 every kind and ends, step 0..4, 0..14 points: a count that does not fit its row",
+            status_names[TMK_ERR_SIZE]);
     const size_t two31 = (size_t)1 << 31;
     static const struct { int k, e; size_t step, add, mul; } huge[] = {
         {TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 0, 0, 1}, {TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0, 3, 1},
@@ -348,79 +309,48 @@ static void test_create(int p)
 }
 
 /* Out of memory: a child whose address space leaves no room for the curve's coefficients. */
+#if ERR_NOMEM_TESTABLE
+enum { NOMEM_NP = 200000 };
+static int create_nomem(void *points)
+{
+    tmk_curve_spec s = spec(TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0.0, 16);
+    tmk_curve *c = JUNK;
+    const tmk_status st = tmk_curve_create_f64(&s, points, NOMEM_NP, 16, &c);
+    return st == TMK_ERR_NOMEM && c == NULL;
+}
+#endif
 static void test_nomem(void)
 {
-#if defined(__linux__) && !defined(CB_ASAN)
-    enum { NP = 200000 };
-    double *big = malloc((size_t)NP * 16 * sizeof *big);
-    if (!big) return;
-    for (size_t i = 0; i < (size_t)NP * 16; i++) big[i] = (double)(i % 977) + (double)(i / 16) * 1e-3;
-    fflush(NULL);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        long pages = 0;
-        FILE *f = fopen("/proc/self/statm", "r");
-        if (!f || fscanf(f, "%ld", &pages) != 1) _exit(3);
-        fclose(f);
-        struct rlimit rl;
-        rl.rlim_cur = rl.rlim_max = (rlim_t)pages * (rlim_t)sysconf(_SC_PAGESIZE) + ((rlim_t)8 << 20);
-        if (setrlimit(RLIMIT_AS, &rl) != 0) _exit(3);
-        void *probe = malloc((size_t)64 << 20);
-        if (probe) _exit(77); /* qemu-user does not pass RLIMIT_AS on */
-        tmk_curve_spec s = spec(TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0.0, 16);
-        tmk_curve *c = JUNK;
-        const tmk_status st = tmk_curve_create_f64(&s, big, NP, 16, &c);
-        _exit(st == TMK_ERR_NOMEM && c == NULL ? 0 : 1);
-    }
-    int status = 0;
-    const int waited = pid > 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status);
-    row_add("tmk_curve_create_f64 200000 points at dim 16 under a small RLIMIT_AS", TMK_ERR_NOMEM);
-    if (waited && WEXITSTATUS(status) == 77) printf("curve_bad: RLIMIT_AS has no effect here: out of memory not tested\n");
-    else CHECK(waited && WEXITSTATUS(status) == 0, "create under a small RLIMIT_AS: not TMK_ERR_NOMEM with *curve NULL (%d)", status);
+    row_add("tmk_curve_create_f64 200000 points at dim 16 under a small RLIMIT_AS (Linux, not under ASan or qemu)",
+            "TMK_ERR_NOMEM, *curve = NULL");
+#if ERR_NOMEM_TESTABLE
+    double *big = th_calloc((size_t)NOMEM_NP * 16, sizeof *big);
+    for (size_t i = 0; i < (size_t)NOMEM_NP * 16; i++) big[i] = (double)(i % 977) + (double)(i / 16) * 1e-3;
+    const int st = under_small_rlimit(create_nomem, big);
+    if (st == 77) printf("errors: RLIMIT_AS has no effect here: curve out of memory not tested\n");
+    else TH_CHECK(st == 0, "create under a small RLIMIT_AS: not TMK_ERR_NOMEM with *curve NULL (child status %d)", st);
     free(big);
 #endif
 }
 
-#include "curve_bad_eval.h"
+#include "errors_curve_eval.h"
 
-int main(int argc, char **argv)
+void test_curves(uint64_t seed)
 {
-    int print_rows = 0, unsupported = 0;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--rows") == 0) print_rows = 1;
-        else if (strcmp(argv[i], "--unsupported") == 0) unsupported = 1;
-        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc) i++;
-        else {
-            fprintf(stderr, "usage: curve_bad [--seed N] [--rows] [--unsupported]\n");
-            return 2;
-        }
-    }
-    const uint64_t seed = tt_seed(argc, argv);
     guard_init();
     make_points();
-    if (unsupported) return test_unsupported();
-    CHECK(strcmp(tmk_status_string(TMK_ERR_INVALID), tmk_status_string(TMK_ERR_DOMAIN)) != 0 &&
-              strcmp(tmk_status_string(TMK_ERR_INVALID), tmk_status_string((tmk_status)8)) != 0,
-          "TMK_ERR_INVALID has no string of its own");
-    CHECK(tmk_curve_segments(NULL) == 0 && tmk_curve_dim(NULL) == 0, "segments/dim of NULL");
+    TH_CHECK(tmk_curve_segments(NULL) == 0 && tmk_curve_dim(NULL) == 0, "segments/dim of NULL");
     tmk_curve_destroy(NULL);
-    row_add("tmk_curve_segments(NULL), tmk_curve_dim(NULL): 0; tmk_curve_destroy(NULL): no effect", TMK_OK);
+    row_add("tmk_curve_segments(NULL), tmk_curve_dim(NULL), tmk_curve_destroy(NULL)", "0, 0, no effect");
     for (int p = 0; p < 2; p++) test_create(p);
     test_nomem();
-    tt_rng r;
-    tt_rng_seed(&r, seed);
+    th_rng r;
+    th_rng_seed(&r, seed);
     for (int p = 0; p < 2; p++) {
         test_eval(p);
         test_overlap_random(p, &r);
     }
-    if (print_rows) {
-        for (int i = 0; i < nrows; i++) {
-            const char *sp = strchr(rows[i].desc, ' ');
-            const int ep = sp ? (int)(sp - rows[i].desc) : (int)strlen(rows[i].desc);
-            printf("| %.*s | %s | %s |\n", ep, rows[i].desc, sp ? sp + 1 : "valid arguments", st_names[rows[i].st]);
-        }
-        return failures ? 1 : 0;
-    }
-    printf("curve_bad: seed %llu, %d checks (%d rows), %d failures\n", (unsigned long long)seed, checks, nrows, failures);
-    return failures ? 1 : 0;
+    row_add("tmk_curve_eval_* with TMK_ISA naming an unavailable ISA (the meson test errors-curve-unsupported)",
+            "earlier checks keep their statuses; a valid call TMK_ERR_UNSUPPORTED, writing nothing, until tmk_isa_select succeeds");
+    th_guard_free(&pts_guard);
 }
