@@ -90,7 +90,7 @@ static void make_confs(th_rng *r)
     static const double alphas[] = {0.0, 0.5, 1.0, 0.3};
     tmk_basis rm;
     for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) rm.m[i][j] = th_below(r, 5) ? ldexp((double)(th_next(r) >> 11) * 0x1p-53 - 0.5, 3) : 0.0;
+        for (int j = 0; j < 4; j++) rm.m[i][j] = th_below(r, 5) ? ldexp(th_unit64(r) - 0.5, 3) : 0.0;
     const tmk_basis bz = tmk_basis_bezier(), bs = tmk_basis_bspline();
     const struct { const tmk_basis *m; size_t step; const char *name; } bases[] = {{&bz, 3, "bezier"}, {&rm, 2, "random"}, {&bs, 1, "bspline"}};
     for (int kind = 0; kind <= TMK_CURVE_BASIS; kind++)
@@ -134,12 +134,12 @@ static double *make_points(th_rng *r, const config *c)
     double *p = th_calloc(N * dim, sizeof *p);
     const int repeats = !(c->spec.kind == TMK_CURVE_CATMULL_ROM && c->spec.alpha > 0.0);
     const double sc = ldexp(1.0, c->scale);
-    for (size_t d = 0; d < dim; d++) p[d] = sc * ((double)(th_next(r) >> 11) * 0x1p-52 - 1.0);
+    for (size_t d = 0; d < dim; d++) p[d] = sc * (2.0 * th_unit64(r) - 1.0);
     for (size_t i = 1; i < N; i++) {
         const int rep = repeats && th_below(r, 7) == 0;
         const double len = ldexp(1.0 + th_unit(r), (int)th_below(r, 11) - 5 + c->scale);
         for (size_t d = 0; d < dim; d++)
-            p[i * dim + d] = rep ? p[(i - 1) * dim + d] : p[(i - 1) * dim + d] + len * ((double)(th_next(r) >> 11) * 0x1p-53 - 0.5);
+            p[i * dim + d] = rep ? p[(i - 1) * dim + d] : p[(i - 1) * dim + d] + len * (th_unit64(r) - 0.5);
     }
     return p;
 }
@@ -152,7 +152,7 @@ static size_t make_params(th_rng *r, size_t nseg, size_t n, double *u, double *l
 {
     size_t k = 0;
     const double ns = (double)nseg;
-    for (size_t i = 0; i < n / 4; i++) u[k++] = (double)(th_next(r) >> 11) * 0x1p-53 * (ns + 0.5) - 0.25;
+    for (size_t i = 0; i < n / 4; i++) u[k++] = th_unit64(r) * (ns + 0.5) - 0.25;
     for (size_t i = 1; i < k; i++) /* insertion sort: a sorted run */
         for (size_t j = i; j > 0 && u[j - 1] > u[j]; j--) {
             const double t = u[j];
@@ -168,7 +168,7 @@ static size_t make_params(th_rng *r, size_t nseg, size_t n, double *u, double *l
     const double specials[] = {0.0, -0.0, ns, -0x1p-130, -0.5, -1.0, -3e30, ns + 0.5, 2.0 * ns + 3.0, 1e30, FLT_MAX, -FLT_MAX,
                                NAN, -NAN, INFINITY, -INFINITY, 0.5, ns - 0.5};
     for (size_t i = 0; i < sizeof specials / sizeof specials[0] && k < n; i++) u[k++] = specials[i];
-    while (k < n) u[k++] = (double)(th_next(r) >> 11) * 0x1p-53 * (ns + 1.0) - 0.5;
+    while (k < n) u[k++] = th_unit64(r) * (ns + 1.0) - 0.5;
     for (size_t i = 0; i < n; i++) lens[i] = u[i];
     for (size_t i = n; i > 1; i--) {
         const size_t j = th_below(r, (uint32_t)i);
