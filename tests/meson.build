@@ -1,4 +1,4 @@
-# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check, curves and curve_obj (once per ISA), basis, errors (+ its bad-input table, curve cases included), isa_env, fused_model, contract, curve_ref.
+# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check, curves and curve_obj (once per ISA), basis, errors (+ its bad-input table, curve cases included), isa_env, fused_model, contract, curve_ref, stream (once per ISA), reach.
 # The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
 # this machine cannot run it.
 test_cpu = host_machine.cpu_family()
@@ -104,3 +104,23 @@ foreach isa : test_isas
     suite: 'curve', priority: isa == 'scalar' ? 10 : 5)
 endforeach
 # Curve bad inputs (tmk.h's order, the overlap rule) are errors' cases and rows (errors_curve.c).
+
+# Every kernel kind and element type past TMK_STREAM_MIN_N, direct and single-channel batched
+# (the streaming branches exist once per kind and type), per ISA like check.
+stream_exe = executable('stream', 'stream.c', dependencies: [tmk_testing_dep, harness_dep])
+foreach isa : test_isas
+  test('stream-' + isa, stream_exe, args: ['--isa', isa], env: test_env, timeout: 300, suite: 'stream')
+endforeach
+
+# What ordinary calls cannot steer into: an allocation failing in tmk_lut_create or
+# tmk_curve_create, a curve's coefficients as bench/ reads them, a tmk_isa_select landing while
+# first use resolves, refusal on every entry point, a float spline's last segment.
+# libtmk.a's calls to the allocator and getenv go through reach.c's wrappers (GNU ld --wrap).
+reach_wrap = ['-Wl,--wrap=malloc', '-Wl,--wrap=aligned_alloc', '-Wl,--wrap=free', '-Wl,--wrap=getenv']
+if cc.has_multi_link_arguments(reach_wrap)
+  reach_exe = executable('reach', 'reach.c', dependencies: [tmk_testing_dep, harness_dep], link_args: reach_wrap)
+  foreach c : [['nomem', test_env], ['coefficients', test_env], ['select-first', test_env],
+               ['unsupported', {'TMK_ISA': 'bogus'}], ['spline-end', test_env]]
+    test('reach-' + c[0], reach_exe, args: [c[0]], env: c[1], suite: 'reach')
+  endforeach
+endif
