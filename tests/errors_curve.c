@@ -324,12 +324,16 @@ static void test_nomem(void)
     row_add("tmk_curve_create_f64 200000 points at dim 16 under a small RLIMIT_AS (Linux, not under ASan or qemu)",
             "TMK_ERR_NOMEM, *curve = NULL");
 #if ERR_NOMEM_TESTABLE
-    double *big = th_calloc((size_t)NOMEM_NP * 16, sizeof *big);
+    /* Mapped, not malloc'ed: the child exits without freeing it, and memcheck counts a heap block
+     * the child no longer points to as a leak (exit status 99 instead of the child's verdict). */
+    th_guard g;
+    th_guard_init(&g, (size_t)NOMEM_NP * 16 * sizeof(double));
+    double *big = (double *)(void *)g.begin;
     for (size_t i = 0; i < (size_t)NOMEM_NP * 16; i++) big[i] = (double)(i % 977) + (double)(i / 16) * 1e-3;
     const int st = under_small_rlimit(create_nomem, big);
     if (st == 77) printf("errors: RLIMIT_AS has no effect here: curve out of memory not tested\n");
     else TH_CHECK(st == 0, "create under a small RLIMIT_AS: not TMK_ERR_NOMEM with *curve NULL (child status %d)", st);
-    free(big);
+    th_guard_free(&g);
 #endif
 }
 
