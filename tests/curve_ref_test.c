@@ -2,7 +2,7 @@
 /*
  * curve_obj.c holds the library to curve_ref.h, so a wrong model would pass a wrong library or
  * fail a right one. Here each part of the model meets something built another way, in long
- * double, at a tolerance of 2^13 long double epsilons of the magnitudes (2^-50 on x86, where
+ * double, at a tolerance of 2^13 long double epsilons, at least 2^-50, of the magnitudes (2^-50 on x86, where
  * the model and the checks each round at 2^-64): the segment table's literal rows; Catmull-Rom with alpha against the Barry-Goldman
  * pyramid at five tau (a cubic is fixed by four), its interpolation, its tangent direction
  * continuity at joints (the per-unit-knot tangent m is shared, D1 m is not) and alpha = 0
@@ -27,7 +27,7 @@ static ld scale_of(const cr_curve *c)
     return m;
 }
 /* The model and the constructions it meets each round in long double: 2^13 of its epsilons
- * (2^-50 on x86) of the magnitudes, a tolerance of this test's arithmetic, not of the library. */
+ * (2^-50 on x86), at least 2^-50, of the magnitudes, a tolerance of this test's arithmetic, not of the library. */
 static ld model_tol;
 #define CLOSE(x, y, sc) (fabsl((x) - (y)) <= model_tol * (sc))
 
@@ -137,7 +137,10 @@ static void catmull_rom(th_rng *r)
                                 const tc_expect x = tc_point(TC_F64, TC_REFERENCE, &cm, td, kl, 0.0);
                                 TH_OK(tmk_eval_reference_f64(&cm, &td, kk, &out, 1));
                                 TH_VALUE(NULL, TC_F64, out, &x, "alpha 0: tmk_eval_reference_f64(catmull_rom) at t %a", td);
-                                TH_CHECK(CLOSE(x.exact, cr_eval(&c, s, d, 0, td), sc),
+                                /* On the model's own points: k0..k3 are them rounded to double (the
+                                 * end segments' extrapolated points have more bits). */
+                                const tc_expect xm = tc_point(TC_F64, TC_REFERENCE, &cm, td, P4, 0.0);
+                                TH_CHECK(CLOSE(xm.exact, cr_eval(&c, s, d, 0, td), sc),
                                          "alpha 0: the model != tmk_basis_catmull_rom's exact value at t %a", td);
                             }
                         }
@@ -303,7 +306,9 @@ int main(int argc, char **argv)
 {
     th_start("curve_ref_test");
     const uint64_t seed = th_seed(argc, argv);
-    model_tol = 0x1p13L * th_ld_epsilon();
+    /* Never below 2^-50: the constructions meet matrices given in double (tmk.h's 1/6, 1/2), so
+     * a wider long double (AArch64's 113 bits) does not make them agree more closely. */
+    model_tol = 0x1p13L * fmaxl(th_ld_epsilon(), 0x1p-63L);
     th_rng r;
     th_rng_seed(&r, seed);
     shapes();
