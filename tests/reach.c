@@ -6,11 +6,8 @@
  * TMK_ISA is the moment another thread selects an ISA. One case per process (the dispatcher
  * resolves once per process).
  */
-#define _POSIX_C_SOURCE 200809L
-#define TT_WANT_CHECK
-#include "contract.h"
+#include "harness.h"
 #include "testing.h"
-#include "testutil.h"
 
 /* ---- allocation: the fail_at-th call fails; what succeeds while armed is tracked until freed -- */
 
@@ -85,18 +82,18 @@ static void nomem_of(const maker *mk)
         const tmk_status s = mk->make(&obj);
         armed = 0;
         if (calls < fail_at) { /* every allocation was granted */
-            CHECK(s == TMK_OK && obj && mk->works(obj), "%s, no failure injected: status %d", mk->what, (int)s);
+            TH_CHECK(s == TMK_OK && obj && mk->works(obj), "%s, no failure injected: status %d", mk->what, (int)s);
             if (s == TMK_OK) mk->destroy(obj);
-            CHECK(nlive == 0, "%s: destroy left %d blocks allocated", mk->what, nlive);
+            TH_CHECK(nlive == 0, "%s: destroy left %d blocks allocated", mk->what, nlive);
             break;
         }
         failed_calls++;
-        CHECK(s == TMK_ERR_NOMEM, "%s with allocation %d failing: status %d, want TMK_ERR_NOMEM", mk->what, fail_at, (int)s);
-        CHECK(obj == NULL, "%s with allocation %d failing: the object not set to NULL", mk->what, fail_at);
-        CHECK(nlive == 0, "%s with allocation %d failing: %d blocks left allocated", mk->what, fail_at, nlive);
+        TH_CHECK(s == TMK_ERR_NOMEM, "%s with allocation %d failing: status %d, want TMK_ERR_NOMEM", mk->what, fail_at, (int)s);
+        TH_CHECK(obj == NULL, "%s with allocation %d failing: the object not set to NULL", mk->what, fail_at);
+        TH_CHECK(nlive == 0, "%s with allocation %d failing: %d blocks left allocated", mk->what, fail_at, nlive);
         for (int i = 0; i < nlive; i++) __real_free(live[i]);
     }
-    CHECK(failed_calls >= mk->min_allocs, "%s: only %d allocations seen", mk->what, failed_calls);
+    TH_CHECK(failed_calls >= mk->min_allocs, "%s: only %d allocations seen", mk->what, failed_calls);
 }
 
 static void nomem(void)
@@ -115,11 +112,11 @@ static void nomem(void)
 static void coefficients(void)
 {
     tmk_curve *c = NULL;
-    CHECK(tmk_curve_create_f64(&bz_spec, &bz_points[0][0], 7, 2, &c) == TMK_OK, "create");
+    TH_OK(tmk_curve_create_f64(&bz_spec, &bz_points[0][0], 7, 2, &c));
     size_t pad = 99, pad32 = 99;
     const double *cd = tmk_curve_coefficients_f64(c, &pad);
     const float *cf = tmk_curve_coefficients_f32(c, &pad32);
-    CHECK(cd && cf && pad == 4 && pad32 == 4, "pads %zu and %zu, want 4", pad, pad32);
+    TH_CHECK(cd && cf && pad == 4 && pad32 == 4, "pads %zu and %zu, want 4", pad, pad32);
     for (size_t s = 0; cd && cf && pad == 4 && s < 2; s++)
         for (size_t d = 0; d < 4; d++) {
             const double *p[4];
@@ -129,16 +126,16 @@ static void coefficients(void)
                                     d < 2 ? 3 * (p[1][d] - p[0][d]) : 0.0, d < 2 ? p[0][d] : 0.0};
             for (int r = 0; r < 4; r++) {
                 const size_t at = (4 * s + (size_t)r) * pad + d;
-                CHECK(cd[at] == want[r] && cf[at] == (float)want[r], "segment %zu row a%d coordinate %zu: %g and %g, want %g",
+                TH_CHECK(cd[at] == want[r] && cf[at] == (float)want[r], "segment %zu row a%d coordinate %zu: %g and %g, want %g",
                       s, 3 - r, d, cd[at], (double)cf[at], want[r]);
             }
         }
     tmk_curve_destroy(c);
     pad = 99;
-    CHECK(tmk_curve_coefficients_f64(NULL, &pad) == NULL && pad == 0, "NULL curve: f64 coefficients");
+    TH_CHECK(tmk_curve_coefficients_f64(NULL, &pad) == NULL && pad == 0, "NULL curve: f64 coefficients");
     pad = 99;
-    CHECK(tmk_curve_coefficients_f32(NULL, &pad) == NULL && pad == 0, "NULL curve: f32 coefficients");
-    CHECK(tmk_curve_coefficients_f64(NULL, NULL) == NULL, "NULL curve and pad");
+    TH_CHECK(tmk_curve_coefficients_f32(NULL, &pad) == NULL && pad == 0, "NULL curve: f32 coefficients");
+    TH_CHECK(tmk_curve_coefficients_f64(NULL, NULL) == NULL, "NULL curve and pad");
 }
 
 /* ---- dispatch: another thread's tmk_isa_select lands while first use resolves --------------- */
@@ -149,7 +146,7 @@ char *__wrap_getenv(const char *name)
 {
     if (select_in_getenv && strcmp(name, "TMK_ISA") == 0) {
         select_in_getenv = 0;
-        CHECK(tmk_isa_select(TMK_ISA_SCALAR) == TMK_OK, "tmk_isa_select(scalar) during resolution");
+        TH_OK(tmk_isa_select(TMK_ISA_SCALAR)); /* during resolution */
     }
     return __real_getenv(name);
 }
@@ -160,27 +157,19 @@ static void select_first(void)
 {
     select_in_getenv = 1;
     const tmk_isa first = tmk_isa_active();
-    CHECK(first == TMK_ISA_SCALAR, "first use with a racing select returned %s, want scalar", tmk_isa_name(first));
-    CHECK(tmk_isa_active() == TMK_ISA_SCALAR, "then active: %s, want scalar", tmk_isa_name(tmk_isa_active()));
-    CHECK(select_in_getenv == 0, "first use did not read TMK_ISA");
+    TH_CHECK(first == TMK_ISA_SCALAR, "first use with a racing select returned %s, want scalar", tmk_isa_name(first));
+    TH_CHECK(tmk_isa_active() == TMK_ISA_SCALAR, "then active: %s, want scalar", tmk_isa_name(tmk_isa_active()));
+    TH_CHECK(select_in_getenv == 0, "first use did not read TMK_ISA");
 }
 
 /* ---- refusal: TMK_ISA names no ISA, so every dispatched entry point refuses and writes nothing - */
 
 enum { NU = 40 };
 
-static int untouched(const void *p, size_t bytes)
-{
-    const unsigned char *b = p;
-    for (size_t i = 0; i < bytes; i++)
-        if (b[i] != 0xA5) return 0;
-    return 1;
-}
-
 static void unsupported(void)
 {
-    CHECK(tmk_isa_active() == TMK_ISA_COUNT, "TMK_ISA=%s: active %s, want none", getenv("TMK_ISA"),
-          tmk_isa_name(tmk_isa_active()));
+    TH_CHECK(tmk_isa_active() == TMK_ISA_COUNT, "TMK_ISA=%s: active %s, want none", getenv("TMK_ISA"),
+             tmk_isa_name(tmk_isa_active()));
     const tmk_basis m = tmk_basis_catmull_rom();
     static float tf[NU], of[NU], of2[NU];
     static double td[NU], od[NU], od2[NU];
@@ -192,16 +181,18 @@ static void unsupported(void)
     const float *const pf[2] = {tf, tf};
     const double *const pd[2] = {td, td};
     tmk_lut *lut = NULL;
-    CHECK(tmk_lut_create(&m, 16, &lut) == TMK_OK, "tmk_lut_create is not dispatched");
-    /* Each call refuses, and the outputs keep their canary. */
+    TH_OK(tmk_lut_create(&m, 16, &lut)); /* not dispatched */
+    /* Each call refuses, and every output keeps its canary (an empty [lo, hi): nothing written). */
 #define REFUSES(call)                                                                              \
     do {                                                                                           \
-        memset(of, 0xA5, sizeof of), memset(of2, 0xA5, sizeof of2);                                \
-        memset(od, 0xA5, sizeof od), memset(od2, 0xA5, sizeof od2);                                \
-        const tmk_status s_ = (call);                                                              \
-        CHECK(s_ == TMK_ERR_UNSUPPORTED, "%s = %d, want TMK_ERR_UNSUPPORTED", #call, (int)s_);     \
-        CHECK(untouched(of, sizeof of) && untouched(of2, sizeof of2) && untouched(od, sizeof od) && \
-                  untouched(od2, sizeof od2), "%s wrote", #call);                                  \
+        th_canary_fill(of, sizeof of), th_canary_fill(of2, sizeof of2);                            \
+        th_canary_fill(od, sizeof od), th_canary_fill(od2, sizeof od2);                            \
+        th_set_case("%s", #call);                                                                  \
+        TH_STATUS(call, TMK_ERR_UNSUPPORTED);                                                      \
+        TH_CANARY(of, sizeof of, 0, 0, sizeof *of, "f32 output");                                  \
+        TH_CANARY(of2, sizeof of2, 0, 0, sizeof *of2, "second f32 output");                        \
+        TH_CANARY(od, sizeof od, 0, 0, sizeof *od, "f64 output");                                  \
+        TH_CANARY(od2, sizeof od2, 0, 0, sizeof *od2, "second f64 output");                        \
     } while (0)
     REFUSES(tmk_eval_f32(&m, tf, kf, of, NU));
     REFUSES(tmk_eval_f64(&m, td, kd, od, NU));
@@ -216,8 +207,9 @@ static void unsupported(void)
     REFUSES(tmk_spline_sample_f32(&m, 1, tf, NU, 1, of, NU - 3 + 1));
     REFUSES(tmk_spline_sample_f64(&m, 1, td, NU, 1, od, NU - 3 + 1));
 #undef REFUSES
+    th_set_case("-");
     /* The literal reference is never dispatched. */
-    CHECK(tmk_eval_reference_f32(&m, tf, kf, of, NU) == TMK_OK, "tmk_eval_reference_f32 refused");
+    TH_OK(tmk_eval_reference_f32(&m, tf, kf, of, NU));
     tmk_lut_destroy(lut);
 }
 
@@ -231,11 +223,7 @@ static void unsupported(void)
 static void spline_end(void)
 {
     const size_t nseg = ((size_t)1 << 24) + 3, npoints = nseg + 3;
-    float *p = calloc(npoints, sizeof *p);
-    if (!p) {
-        fprintf(stderr, "reach: out of memory\n");
-        exit(1);
-    }
+    float *p = th_calloc(npoints, sizeof *p);
     for (int j = 0; j < 4; j++) p[npoints - 4 + (size_t)j] = (float)(4 + j);
     const tmk_basis m = tmk_basis_catmull_rom();
     const float u[] = {(float)nseg, INFINITY, FLT_MAX, 0x1p25f, (float)(nseg - 1), NAN};
@@ -243,12 +231,12 @@ static void spline_end(void)
     float out[sizeof u / sizeof u[0]];
     for (size_t n = 1; n <= nu; n++) { /* every u as the first lane of a vector and in a tail */
         for (size_t i = 0; i + n <= nu; i++) {
-            CHECK(tmk_spline_eval_f32(&m, 1, p, npoints, u + i, out, n) == TMK_OK, "spline eval");
+            TH_OK(tmk_spline_eval_f32(&m, 1, p, npoints, u + i, out, n));
             for (size_t j = 0; j < n; j++) {
                 if (u[i + j] != u[i + j])
-                    CHECK(out[j] != out[j], "u = NaN gave %a", (double)out[j]);
+                    TH_CHECK(out[j] != out[j], "u = NaN gave %a", (double)out[j]);
                 else
-                    CHECK(out[j] >= 5.0f && out[j] <= 6.0f, "u = %a (of %zu in a call) gave %a, not on the last segment [5, 6]",
+                    TH_CHECK(out[j] >= 5.0f && out[j] <= 6.0f, "u = %a (of %zu in a call) gave %a, not on the last segment [5, 6]",
                           (double)u[i + j], n, (double)out[j]);
             }
         }
@@ -258,6 +246,7 @@ static void spline_end(void)
 
 int main(int argc, char **argv)
 {
+    th_start("reach");
     const char *mode = argc == 2 ? argv[1] : "";
     if (strcmp(mode, "nomem") == 0) nomem();
     else if (strcmp(mode, "coefficients") == 0) coefficients();
@@ -268,6 +257,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: reach nomem|coefficients|select-first|unsupported|spline-end\n");
         return 2;
     }
-    printf("reach %s: %d checks, %d failures\n", mode, checks, failures);
-    return failures ? 1 : 0;
+    printf("reach: %s\n", mode);
+    return th_finish();
 }
