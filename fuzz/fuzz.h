@@ -6,6 +6,8 @@
  *   guard.c         guard-page-like arrays: poisoned, canary-filled prefixes, exact-size blocks
  *   drive_eval.c    the driver of reference, direct, batched and table entries
  *   drive_spline.c  the driver of spline eval, batched spline eval and spline sampling
+ *   drive_curve.c   the driver of curve objects (create, eval); curve_model.c its model of
+ *                   tmk.h, curve_layout.c an evaluation's memory (curve.h between them)
  *   fuzz_eval.c     the libFuzzer entry and the dispatcher (the list of drivers)
  * A driver owns its entries (the functions it calls) and everything specific to them: the rest of
  * their decoding, the arrays they are called on, and the checks. The checks work on long double and
@@ -152,6 +154,7 @@ typedef struct fz_case {
     tmk_status want;         /* the status the call must return */
     void *pts[FZ_MAX_CH];
     unsigned off_pts[FZ_MAX_CH];
+    void *ext;               /* a driver's own fields (one malloc block, freed with the case) */
 } fz_case;
 
 /* input.c: the common head, then the driver's decode. */
@@ -209,7 +212,8 @@ typedef struct fz_target {
 
 /* ---- The oracle (oracle.c) ------------------------------------------------------------------ */
 
-/* The TC_COND_ bits TMK_FUZZ_LITERAL drops (see oracle.c). */
+/* The TC_COND_ bits TMK_FUZZ_LITERAL drops (see oracle.c), and the curve driver's own. */
+enum { FZ_COND_H = 1u << 8 }; /* curve coefficients below big (tmk.h's curve conditions lack it) */
 extern unsigned fz_drop;
 void fz_literal_parse(const char *lit);
 

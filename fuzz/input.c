@@ -354,6 +354,7 @@ void fz_free_case(fz_case *c)
     for (size_t ch = 0; ch < c->nch; ch++) free(c->pts[ch]);
     for (size_t ch = 0; ch < c->nch; ch++)
         for (int j = 0; j < 4; j++) free(c->k[ch][j]);
+    free(c->ext);
 }
 
 void fz_print_case(const fz_case *c)

@@ -24,7 +24,13 @@
  *      it needs |t|^3 < big;
  *   m  (TC_COND_M; f64, where tmk.h allows any finite basis) Horner's first step M_0j t + M_1j
  *      overflows for entries near DBL_MAX though every term is small (t ~ 0.12, M ~ 0.9 DBL_MAX,
- *      k ~ 2^-10), so the entries must stay below big. */
+ *      k ~ 2^-10), so the entries must stay below big;
+ *   h  (FZ_COND_H; curves, drive_curve.c) a coefficient a_r near the type's maximum is "normal
+ *      and finite" as tmk.h's curve conditions ask, yet Horner's sums and the derivatives' factors
+ *      (up to 6 a_3) overflow: a clamped B-spline with points DBL_MAX, DBL_MAX, DBL_MAX, 0 has
+ *      a_3 = -DBL_MAX and a finite d2/du2 near -2^1021 that evaluates to -Inf. The curve driver
+ *      requires every |a_r| below contract.h's big (MAX/64) as the segment contract does; tmk.h
+ *      does not state that yet. */
 unsigned fz_drop;
 
 void fz_literal_parse(const char *lit)
@@ -32,7 +38,8 @@ void fz_literal_parse(const char *lit)
     static const struct {
         char letter;
         unsigned bit;
-    } map[] = {{'w', TC_COND_W}, {'c', TC_COND_C}, {'r', TC_COND_R}, {'m', TC_COND_M}};
+    } map[] = {{'w', TC_COND_W}, {'c', TC_COND_C}, {'r', TC_COND_R}, {'m', TC_COND_M},
+               {'h', FZ_COND_H}};
     fz_drop = 0;
     if (!lit) return;
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)

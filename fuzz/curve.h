@@ -1,0 +1,98 @@
+/* curve.h -- what the curve driver's files share: the model of tmk_curve_create (curve_model.c) and the memory of an evaluation (curve_layout.c). */
+#ifndef TMK_FUZZ_CURVE_H
+#define TMK_FUZZ_CURVE_H
+
+#include "fuzz.h"
+
+/* A create call as the driver makes it: the spec and points as passed (spec or points may be
+ * NULL), and avail, the elements that really exist at points (a call whose checks must refuse
+ * it before reading the points may claim more). */
+typedef struct cm_call {
+    const tmk_curve_spec *spec;
+    const fz_prec *prec; /* the points' element type: create_f32 or create_f64 */
+    const void *points;
+    size_t npoints, stride, avail;
+    int curve_null; /* the curve argument is NULL */
+} cm_call;
+
+/* What tmk.h says the call returns, in its order of checks. alt: another status that is also
+ * right (-1: none) -- TMK_ERR_INVALID where a Catmull-Rom gap with alpha > 0 is not 0 but its
+ * square underflows double, the precision create computes it in. readable: the status needs no
+ * point beyond avail, so the call may be made. nseg: the segment count when the shape fits. */
+typedef struct cm_verdict {
+    tmk_status want;
+    int alt, readable;
+    size_t nseg;
+} cm_verdict;
+
+cm_verdict cm_create_status(const cm_call *k);
+
+#define CM_DIM TMK_CURVE_MAX_DIM
+
+/* One segment of a curve the model accepts: a[d][r] the exact coefficient of tau^r of coordinate
+ * d (from the points in real arithmetic, rounded once to long double; Catmull-Rom within err[d][r],
+ * the model's own rounding, which the checks add to their slack), k[d][j] its four points (the
+ * basis kind's k_j), applies[o]: the conditions of tmk.h's bound hold for order o when the curve
+ * is evaluated in ep (gaps and D_i normal and finite for alpha > 0, the nonzero exact
+ * coefficients normal and finite in ep; the basis kind also the segment contract's domain). */
+typedef struct cm_segment {
+    long double a[CM_DIM][4], err[CM_DIM][4], k[CM_DIM][4];
+    int applies[3];
+} cm_segment;
+
+void cm_segment_of(const cm_call *k, size_t nseg, size_t s, const fz_prec *ep, cm_segment *out);
+
+/* ---- An evaluation's memory (curve_layout.c) ------------------------------------------------ */
+
+/* The regions of one evaluation: out[0..2] (one per order) and u, each in one of up to four
+ * guarded blocks. */
+enum { CL_U = 3, CL_NREG = 4 };
+/* Where the regions lie: each in a block of its own; the orders interleaved in one block (in the
+ * order perm names, gaps[k] elements after the k-th); u beside an output (after it, before it, or
+ * in the padding after its first point); one region (mv_from) moved onto another (mv_to) by
+ * mv_shift elements (an overlap or a near miss; LONG_MIN: just past the target's end, or just
+ * before its start, as perm says), in the separate or (perm odd) interleaved layout. */
+enum { LAY_SEPARATE, LAY_INTERLEAVED, LAY_U_BESIDE, LAY_MOVED };
+#define CL_MAX_ELEMS ((size_t)1 << 20) /* the most elements a case allocates for points or outputs */
+
+typedef struct cl_shape {
+    size_t n, dim, out_stride; /* u's elements; outputs of n points of dim coordinates */
+    int nout;                  /* output regions: nderiv + 1, in 1..3 */
+    int lay, perm, gaps[3], mv_from, mv_to;
+    long mv_shift;
+    unsigned off_u, off_out;   /* guard elements before u's block and the others */
+} cl_shape;
+
+/* Each region's block (-1: none) and first element, footprint, and each block's length. */
+typedef struct cl_lay {
+    int blk[CL_NREG];
+    long pos[CL_NREG];
+    size_t fp[CL_NREG], blen[CL_NREG];
+    int used[CL_NREG]; /* the block holds a region (perhaps of no elements) */
+} cl_lay;
+
+/* Lays the regions out. full: the call gets past its size checks, so every output gets its whole
+ * footprint, (n-1)*out_stride + dim elements (else dim: the call must touch none). 0 when that is
+ * more than a case holds. */
+int cl_lay_out(const cl_shape *sh, int full, cl_lay *L);
+/* Marks, per element of each block (own[b], calloc'd), the region that owns it, 1 + region:
+ * u's n elements, out[o]'s i*out_stride + d for d < dim. Returns 1 when some element would be
+ * owned twice: the overlap tmk.h refuses (found element by element, not by the library's
+ * arithmetic). */
+int cl_mark(const cl_shape *sh, const cl_lay *L, uint8_t *own[CL_NREG]);
+
+/* One call's memory: the blocks (canaries, then u's values), their snapshots, region pointers. */
+typedef struct cl_mem {
+    gbuf g[CL_NREG];
+    unsigned char *snap[CL_NREG];
+    void *ptr[CL_NREG];
+} cl_mem;
+
+void cl_mem_make(const fz_prec *p, const cl_shape *sh, const cl_lay *L, const void *u, cl_mem *M);
+/* Aborts when an element that no output owns changed (own NULL: when any element changed). */
+void cl_mem_check(const fz_prec *p, const cl_lay *L, const cl_mem *M, uint8_t *const own[CL_NREG],
+                  const char *what);
+/* Frees the blocks, checking their guards. */
+void cl_mem_free(const cl_lay *L, cl_mem *M);
+
+#endif /* TMK_FUZZ_CURVE_H */
