@@ -1,4 +1,4 @@
-/* curve_model.c -- the curve driver's model of tmk_curve_create, written from tmk.h's text (not from src/curve.c): statuses in tmk.h's order of checks, segment counts, exact coefficients per segment. */
+/* curve_model.c -- the curve driver's model of tmk_curve_create, written from tmk.h's text (not from src/curve.c): statuses in tmk.h's order of checks (segment counts by tests/curve_ref.h's table), exact coefficients per segment. */
 /*
  * The coefficients are formed as tmk.h defines each kind, in the widest type at hand (binary128
  * where the compiler has it, else long double) and rounded once to long double for
@@ -13,6 +13,7 @@
 #include <math.h>
 
 #include "curve.h"
+#include "curve_ref.h" /* cr_shape: the tests' model of tmk.h's segment table */
 
 #if defined(__SIZEOF_FLOAT128__) && LDBL_MANT_DIG < 113
 typedef __float128 cm_real;
@@ -21,40 +22,6 @@ typedef long double cm_real;
 #endif
 
 /* ---- Statuses ------------------------------------------------------------------------------- */
-
-/* tmk.h's segment table: 1 and *nseg when npoints fits the kind and ends (nseg < 2^31), else 0
- * (step == 0 included). kind and ends are in their enums here. */
-static int shape(unsigned kind, unsigned ends, size_t N, size_t step, size_t *nseg)
-{
-    size_t ns = 0;
-    int fits = 0;
-    switch (kind) {
-    case TMK_CURVE_CATMULL_ROM:
-        if (ends == TMK_ENDS_OPEN) fits = N >= 4, ns = N - 3;
-        else if (ends == TMK_ENDS_THROUGH) fits = N >= 2, ns = N - 1;
-        else fits = N >= 3, ns = N;
-        break;
-    case TMK_CURVE_BSPLINE:
-        if (ends == TMK_ENDS_CLOSED) fits = N >= 3, ns = N;
-        else fits = N >= 4, ns = N - 3;
-        break;
-    case TMK_CURVE_BEZIER:
-        if (ends == TMK_ENDS_OPEN) fits = N >= 4 && N % 3 == 1, ns = (N - 1) / 3;
-        else fits = N >= 3 && N % 3 == 0, ns = N / 3;
-        break;
-    case TMK_CURVE_HERMITE:
-        fits = N >= 4 && N % 2 == 0, ns = ends == TMK_ENDS_OPEN ? N / 2 - 1 : N / 2;
-        break;
-    default: /* TMK_CURVE_BASIS */
-        if (step == 0 || N < 4) return 0;
-        if (ends == TMK_ENDS_OPEN) fits = (N - 4) % step == 0, ns = (N - 4) / step + 1;
-        else fits = N % step == 0, ns = N / step;
-        break;
-    }
-    if (!fits || ns >= ((size_t)1 << 31)) return 0;
-    *nseg = ns;
-    return 1;
-}
 
 static long double coord(const cm_call *k, size_t i, size_t d)
 {
@@ -89,7 +56,7 @@ cm_verdict cm_create_status(const cm_call *k)
         (ends == TMK_ENDS_THROUGH && kind != TMK_CURVE_CATMULL_ROM && kind != TMK_CURVE_BSPLINE))
         return v.want = TMK_ERR_INVALID, v;
     const size_t N = k->npoints;
-    if (!shape(kind, ends, N, sp->step, &v.nseg)) return v.want = TMK_ERR_SIZE, v;
+    if (cr_shape(sp->kind, sp->ends, N, sp->step, &v.nseg) != TMK_OK) return v.want = TMK_ERR_SIZE, v;
     /* The elements the points span, (N-1)*stride + dim, must be addressable. */
     const unsigned __int128 span = (unsigned __int128)(N - 1) * k->stride + sp->dim;
     if (span > (unsigned __int128)(PTRDIFF_MAX / k->prec->esz)) return v.want = TMK_ERR_SIZE, v;
