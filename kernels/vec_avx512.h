@@ -7,6 +7,7 @@
 #include <immintrin.h>
 #include <stddef.h>
 #include <stdint.h>
+#include "vec_x86.h"
 
 typedef __m512 vf;
 #define VF_LANES 16
@@ -39,6 +40,22 @@ static inline __mmask16 vf_mask_(size_t n) { return (__mmask16)((1u << n) - 1u);
 static inline vf vf_load_partial(const float *p, size_t n) { return _mm512_maskz_loadu_ps(vf_mask_(n), p); }
 static inline void vf_store_partial(float *p, vf v, size_t n) { _mm512_mask_storeu_ps(p, vf_mask_(n), v); }
 static inline vf vf_set1(float x) { return _mm512_set1_ps(x); }
+/* Horner's first step takes its basis factor as a fresh load (body_tmpl.h, "Register copies"):
+ * on Intel the copy it replaces issues on ports 0 and 5, the 512-bit FMA ports, and the load does
+ * not; the loop also computes all four vectors' weights first (32 registers hold them). The asm
+ * keeps the load an instruction of its own: GCC would fold it into the FMA and copy t instead. */
+#define VF_FRESH TMK_FRESH_FACTOR
+#define VF_PREP_AHEAD 1
+static inline vf vf_fresh(const float *p)
+{
+#if defined(__GNUC__)
+    vf v;
+    __asm__("vmovups {%1, %0|%0, %1}" : "=v"(v) : "m"(*(const vf *)(const void *)p));
+    return v;
+#else
+    return _mm512_loadu_ps(p);
+#endif
+}
 static inline vf vf_add(vf a, vf b) { return _mm512_add_ps(a, b); }
 static inline vf vf_sub(vf a, vf b) { return _mm512_sub_ps(a, b); }
 static inline vf vf_mul(vf a, vf b) { return _mm512_mul_ps(a, b); }
@@ -59,21 +76,23 @@ static inline void vf_transpose4_(__m512 *a, __m512 *b, __m512 *c, __m512 *d)
 /* One 32-byte load brings a sample's whole row (weights, differences); two rows share a register
  * (samples s and s+4 in group g = 0..1 cover 8g..8g+7). After a 4x4 transpose inside each 128-bit
  * lane, lane 0/2 hold weights and 1/3 differences, and one lane shuffle puts them in sample order. */
-static inline __m512 vf_row_pair_(const float *rows, int32_t lo, int32_t hi)
+static inline __m512 vf_row_pair_(const char *base, uint32_t lo, uint32_t hi)
 {
-    __m256 a = _mm256_load_ps(rows + (size_t)lo * 8), b = _mm256_load_ps(rows + (size_t)hi * 8);
+    __m256 a = _mm256_load_ps((const float *)(base + lo)), b = _mm256_load_ps((const float *)(base + hi));
     return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(a)),
                                                _mm256_castps_pd(b), 1));
 }
 static inline vf vf_lut_fetch(const float *rows, vf xf, vf r[8])
 {
-    const __m512i iv = _mm512_cvttps_epi32(xf);
-    int32_t idx[16];
-    _mm512_storeu_si512((void *)idx, iv);
+    const __m512i iv = _mm512_cvttps_epi32(xf), ov = _mm512_slli_epi32(iv, 5); /* 32-byte rows */
+    uint32_t off[16];
+    vec_offsets8_(_mm512_castsi512_si256(ov), off);
+    vec_offsets8_(_mm512_extracti64x4_epi64(ov, 1), off + 8);
+    const char *base = (const char *)rows;
     __m512 z[8];
     for (int k = 0; k < 4; k++) {
-        z[k] = vf_row_pair_(rows, idx[k], idx[k + 4]);
-        z[k + 4] = vf_row_pair_(rows, idx[k + 8], idx[k + 12]);
+        z[k] = vf_row_pair_(base, off[k], off[k + 4]);
+        z[k + 4] = vf_row_pair_(base, off[k + 8], off[k + 12]);
     }
     vf_transpose4_(&z[0], &z[1], &z[2], &z[3]);
     vf_transpose4_(&z[4], &z[5], &z[6], &z[7]);
@@ -105,6 +124,16 @@ static inline __mmask8 vd_mask_(size_t n) { return (__mmask8)((1u << n) - 1u); }
 static inline vd vd_load_partial(const double *p, size_t n) { return _mm512_maskz_loadu_pd(vd_mask_(n), p); }
 static inline void vd_store_partial(double *p, vd v, size_t n) { _mm512_mask_storeu_pd(p, vd_mask_(n), v); }
 static inline vd vd_set1(double x) { return _mm512_set1_pd(x); }
+static inline vd vd_fresh(const double *p)
+{
+#if defined(__GNUC__)
+    vd v;
+    __asm__("vmovupd {%1, %0|%0, %1}" : "=v"(v) : "m"(*(const vd *)(const void *)p));
+    return v;
+#else
+    return _mm512_loadu_pd(p);
+#endif
+}
 static inline vd vd_add(vd a, vd b) { return _mm512_add_pd(a, b); }
 static inline vd vd_sub(vd a, vd b) { return _mm512_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm512_mul_pd(a, b); }
@@ -119,6 +148,8 @@ static inline __m512d vd_half_pair_(const double *rows, int32_t lo, int32_t hi, 
     return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(rows + (size_t)lo * 8 + 4 * h)),
                               _mm256_load_pd(rows + (size_t)hi * 8 + 4 * h), 1);
 }
+/* (The f32 kernel's byte offsets would trade skylake-avx512's 6.51 -> 5.83 cycles a sample in
+ * LLVM's models for znver4's 3.77 -> 4.14, where the shuffle pipe binds: kept as it was.) */
 static inline vd vd_lut_fetch(const double *rows, vd xf, vd r[8])
 {
     const __m256i iv = _mm512_cvttpd_epi32(xf);
