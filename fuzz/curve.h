@@ -41,6 +41,40 @@ typedef struct cm_segment {
 } cm_segment;
 
 void cm_segment_of(const cm_call *k, size_t nseg, size_t s, const fz_prec *ep, cm_segment *out);
+/* What order o of coordinate d must be at tau when evaluated in ep: tc_curve (built-in kinds) or
+ * tc_curve_basis on the segment, with the model's own error in the slack. */
+tc_expect cm_expect(const cm_segment *g, const tmk_curve_spec *sp, const fz_prec *ep, int o, size_t d,
+                    long double tau);
+
+/* ---- A case's create call (curve_create.c) -------------------------------------------------- */
+
+typedef tmk_status (*cc_create_fn)(const tmk_curve_spec *spec, const void *points, size_t npoints,
+                                   size_t stride, tmk_curve **curve);
+
+/* The create call a case makes (the points are the case's pts[0]). */
+typedef struct cc_create {
+    tmk_curve_spec spec;    /* basis resolved: &c->m, NULL, or a NaN basis (kinds that ignore it) */
+    int null_create;        /* 0, or 1 spec / 2 points / 3 curve passed as NULL */
+    size_t npoints, stride; /* as passed */
+    size_t avail;           /* point elements allocated: all (N-1)*stride + dim, or a few */
+    int pmode, inject;
+    int held;               /* every point element exists (avail = (N-1)*stride + dim) */
+    cm_verdict verdict;     /* the model's create status and nseg (set by the driver) */
+} cc_create;
+
+/* dim for sizes and layouts when the spec's is out of range (the call refuses it first). */
+size_t cc_dim(const cc_create *x);
+/* The spec, the point count and the stride of a curve of precision cp; then (after whatever the
+ * driver reads between them) its points. */
+void cc_decode_spec(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x);
+void cc_decode_points(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x);
+/* c->n parameters u into c->t in mode umode (0..5) over nseg segments. */
+void cc_decode_u(fz_src *r, fz_case *c, int umode, size_t nseg);
+/* The model's view of the create call (on the pristine points). */
+cm_call cc_model_call(const fz_case *c, const fz_prec *cp, const cc_create *x);
+/* The create call on guarded points, checked (status, *curve, points untouched and copied,
+ * shape); the curve or NULL. */
+tmk_curve *cc_run_create(const fz_case *c, const fz_prec *cp, cc_create_fn create, const cc_create *x);
 
 /* ---- An evaluation's memory (curve_layout.c) ------------------------------------------------ */
 

@@ -301,3 +301,14 @@ void cm_segment_of(const cm_call *k, size_t nseg, size_t s, const fz_prec *ep, c
             if (!tc_point_ex(ep->tc, TC_DIRECT, &mo, 1.0L, out->k[d], 0.0, 0u).applies) out->applies[o] = 0;
     }
 }
+
+tc_expect cm_expect(const cm_segment *g, const tmk_curve_spec *sp, const fz_prec *ep, int o, size_t d,
+                    long double tau)
+{
+    tc_expect e = sp->kind == TMK_CURVE_BASIS ? tc_curve_basis(ep->tc, o, sp->basis, g->k[d], tau)
+                                              : tc_curve(ep->tc, o, g->a[d], tau);
+    if (!g->applies[o]) e.applies = 0;
+    for (int r = o; r < 4; r++) /* the model's own error, times d^o tau^r / dtau^o */
+        e.slack += (long double)(o == 0 ? 1 : o == 1 ? r : r * (r - 1)) * g->err[d][r];
+    return e;
+}

@@ -6,8 +6,9 @@
  *   guard.c         guard-page-like arrays: poisoned, canary-filled prefixes, exact-size blocks
  *   drive_eval.c    the driver of reference, direct, batched and table entries
  *   drive_spline.c  the driver of spline eval, batched spline eval and spline sampling
- *   drive_curve.c   the driver of curve objects (create, eval); curve_model.c its model of
- *                   tmk.h, curve_layout.c an evaluation's memory (curve.h between them)
+ *   drive_curve.c   the driver of curve objects (create, eval); curve_create.c its create
+ *                   calls, curve_model.c its model of tmk.h, curve_layout.c an evaluation's
+ *                   memory (curve.h between them)
  *   fuzz_eval.c     the libFuzzer entry and the dispatcher (the list of drivers)
  * A driver owns its entries (the functions it calls) and everything specific to them: the rest of
  * their decoding, the arrays they are called on, and the checks. The checks work on long double and
