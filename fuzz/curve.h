@@ -50,6 +50,11 @@ tc_expect cm_expect(const cm_segment *g, const tmk_curve_spec *sp, const fz_prec
 
 typedef tmk_status (*cc_create_fn)(const tmk_curve_spec *spec, const void *points, size_t npoints,
                                    size_t stride, tmk_curve **curve);
+/* tmk_curve_create_f32 / _f64 through that signature. */
+tmk_status cc_create_f32(const tmk_curve_spec *spec, const void *points, size_t npoints, size_t stride,
+                         tmk_curve **curve);
+tmk_status cc_create_f64(const tmk_curve_spec *spec, const void *points, size_t npoints, size_t stride,
+                         tmk_curve **curve);
 
 /* The create call a case makes (the points are the case's pts[0]). */
 typedef struct cc_create {
@@ -72,6 +77,10 @@ void cc_decode_points(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x);
 void cc_decode_u(fz_src *r, fz_case *c, int umode, size_t nseg);
 /* The model's view of the create call (on the pristine points). */
 cm_call cc_model_call(const fz_case *c, const fz_prec *cp, const cc_create *x);
+/* After the driver's own fields: the points, the model's verdict, u (c->n of them, in umode). */
+void cc_decode_rest(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x, int umode);
+/* Prints the create call (TMK_FUZZ_VERBOSE and failure reports). */
+void cc_describe(const fz_case *c, const fz_prec *cp, const cc_create *x);
 /* The create call on guarded points, checked (status, *curve, points untouched and copied,
  * shape); the curve or NULL. */
 tmk_curve *cc_run_create(const fz_case *c, const fz_prec *cp, cc_create_fn create, const cc_create *x);
@@ -128,5 +137,10 @@ void cl_mem_check(const fz_prec *p, const cl_lay *L, const cl_mem *M, uint8_t *c
                   const char *what);
 /* Frees the blocks, checking their guards. */
 void cl_mem_free(const cl_lay *L, cl_mem *M);
+/* The shift of a moved region (byte shb): exact, within a point, whole points, whole points plus
+ * dim (interleaving, valid), the common decoding's ov_shift, or LONG_MIN (just past the target). */
+long cl_shift(uint8_t shb, long ov_shift, size_t out_stride, size_t dim);
+/* The orders' outputs gathered into g: point i's order o at (i * nout + o) * dim. */
+void cl_gather(const fz_prec *p, const cl_shape *sh, const cl_mem *M, void *g);
 
 #endif /* TMK_FUZZ_CURVE_H */

@@ -11,6 +11,18 @@ static const tmk_basis nan_basis = {{{NAN, NAN, NAN, NAN}, {NAN, NAN, NAN, NAN},
                                      {NAN, NAN, NAN, NAN}, {NAN, NAN, NAN, NAN}}};
 
 
+tmk_status cc_create_f32(const tmk_curve_spec *spec, const void *points, size_t npoints,
+                               size_t stride, tmk_curve **curve)
+{
+    return tmk_curve_create_f32(spec, points, npoints, stride, curve);
+}
+
+tmk_status cc_create_f64(const tmk_curve_spec *spec, const void *points, size_t npoints,
+                               size_t stride, tmk_curve **curve)
+{
+    return tmk_curve_create_f64(spec, points, npoints, stride, curve);
+}
+
 /* dim for sizes and layouts when the spec's is out of range (the call refuses it first). */
 size_t cc_dim(const cc_create *x) { return x->spec.dim >= 1 && x->spec.dim <= TMK_CURVE_MAX_DIM ? x->spec.dim : 1; }
 
@@ -215,4 +227,25 @@ tmk_curve *cc_run_create(const fz_case *c, const fz_prec *cp, cc_create_fn creat
         fz_fail("the curve reports %zu segments of dim %zu, want %zu of dim %zu",
                 tmk_curve_segments(curve), tmk_curve_dim(curve), v->nseg, x->spec.dim);
     return curve;
+}
+
+void cc_decode_rest(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x, int umode)
+{
+    cc_decode_points(r, c, cp, x);
+    const cm_call k = cc_model_call(c, cp, x);
+    x->verdict = cm_create_status(&k);
+    fz_decode_t(r, c);
+    cc_decode_u(r, c, umode, x->verdict.nseg ? x->verdict.nseg : 1);
+    c->period = c->n;
+}
+
+void cc_describe(const fz_case *c, const fz_prec *cp, const cc_create *x)
+{
+    const tmk_curve_spec *sp = &x->spec;
+    fprintf(stderr, "  curve (%s): kind %u ends %u alpha %a dim %zu flags %#x step %zu basis %s; npoints "
+            "%zu stride %zu (%zu held) null %d, points mode %d inject %d, want %d (or %d), nseg %zu\n",
+            cp->name, (unsigned)sp->kind, (unsigned)sp->ends, sp->alpha, sp->dim, sp->flags, sp->step,
+            sp->basis == NULL ? "NULL" : sp->basis != &c->m ? "NaN" : "case", x->npoints, x->stride,
+            x->avail, x->null_create, x->pmode, x->inject, (int)x->verdict.want, x->verdict.alt,
+            x->verdict.nseg);
 }

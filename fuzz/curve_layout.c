@@ -114,3 +114,26 @@ void cl_mem_free(const cl_lay *L, cl_mem *M)
         free(M->snap[b]);
     }
 }
+
+long cl_shift(uint8_t shb, long ov_shift, size_t out_stride, size_t dim)
+{
+    const long k = 1 + (long)(ov_shift < 0 ? -ov_shift : ov_shift) % 4, sg = shb & 8 ? -1 : 1;
+    const long os = out_stride <= 64 ? (long)out_stride : 64;
+    switch (shb % 6) {
+    case 0: return 0;
+    case 1: return sg * (1 + (long)((shb >> 4) % (dim > 1 ? dim - 1 : 1)));
+    case 2: return sg * k * os;
+    case 3: return sg * k * os + (long)dim;
+    case 4: return ov_shift;
+    default: return LONG_MIN; /* resolved against the footprints */
+    }
+}
+
+void cl_gather(const fz_prec *p, const cl_shape *sh, const cl_mem *M, void *g)
+{
+    const size_t no = (size_t)sh->nout, esz = p->esz;
+    for (size_t i = 0; i < sh->n; i++)
+        for (size_t o = 0; o < no; o++)
+            memcpy((unsigned char *)g + (i * no + o) * sh->dim * esz,
+                   (unsigned char *)M->ptr[o] + i * sh->out_stride * esz, sh->dim * esz);
+}

@@ -32,18 +32,6 @@ typedef struct cv_fns {
 
 /* ---- Entries -------------------------------------------------------------------------------- */
 
-static tmk_status ad_create_f32(const tmk_curve_spec *spec, const void *points, size_t npoints,
-                                size_t stride, tmk_curve **curve)
-{
-    return tmk_curve_create_f32(spec, points, npoints, stride, curve);
-}
-
-static tmk_status ad_create_f64(const tmk_curve_spec *spec, const void *points, size_t npoints,
-                                size_t stride, tmk_curve **curve)
-{
-    return tmk_curve_create_f64(spec, points, npoints, stride, curve);
-}
-
 static tmk_status ad_eval_f32(const tmk_curve *curve, const void *u, size_t n, int nderiv,
                               void *const *out, size_t out_stride)
 {
@@ -56,10 +44,10 @@ static tmk_status ad_eval_f64(const tmk_curve *curve, const void *u, size_t n, i
     return tmk_curve_eval_f64(curve, u, n, nderiv, (double *const *)out, out_stride);
 }
 
-static const cv_fns f32_f32 = {&fz_f32, ad_create_f32, ad_eval_f32},
-                    f64_f64 = {&fz_f64, ad_create_f64, ad_eval_f64},
-                    f32_f64 = {&fz_f64, ad_create_f64, ad_eval_f32},
-                    f64_f32 = {&fz_f32, ad_create_f32, ad_eval_f64};
+static const cv_fns f32_f32 = {&fz_f32, cc_create_f32, ad_eval_f32},
+                    f64_f64 = {&fz_f64, cc_create_f64, ad_eval_f64},
+                    f32_f64 = {&fz_f64, cc_create_f64, ad_eval_f32},
+                    f64_f32 = {&fz_f32, cc_create_f32, ad_eval_f64};
 
 /* The order is the seeds' (fuzz_eval.c): append, never reorder. */
 static const fz_entry cv_entries[] = {
@@ -132,18 +120,7 @@ static void decode_eval(fz_src *r, fz_case *c, cv_case *x)
     x->mv_to = (mb / 8) % (x->nout + 1);
     if (x->mv_to == x->nout) x->mv_to = CL_U;
     if (x->mv_to == x->mv_from) x->mv_to = x->mv_from == CL_U ? 0 : CL_U;
-    /* The shift of a moved region: exact, within a point, whole points, whole points plus dim
-     * (interleaving, valid), the common decoding's, or just past the target (valid). */
-    const long k = 1 + (long)(c->ov_shift < 0 ? -c->ov_shift : c->ov_shift) % 4, sg = shb & 8 ? -1 : 1;
-    const long os = x->out_stride <= 64 ? (long)x->out_stride : 64;
-    switch (shb % 6) {
-    case 0: x->mv_shift = 0; break;
-    case 1: x->mv_shift = sg * (1 + (long)((shb >> 4) % (dim > 1 ? dim - 1 : 1))); break;
-    case 2: x->mv_shift = sg * k * os; break;
-    case 3: x->mv_shift = sg * k * os + (long)dim; break;
-    case 4: x->mv_shift = c->ov_shift; break;
-    default: x->mv_shift = LONG_MIN; break; /* resolved against the footprints */
-    }
+    x->mv_shift = cl_shift(shb, c->ov_shift, x->out_stride, dim);
     x->umode = src_u8(r) % 6;
 }
 
@@ -156,24 +133,13 @@ static void cv_decode(fz_src *r, fz_case *c)
     c->ext = x;
     cc_decode_spec(r, c, fns(c)->cp, &x->cr);
     decode_eval(r, c, x);
-    cc_decode_points(r, c, fns(c)->cp, &x->cr);
-    const cm_call k = cc_model_call(c, fns(c)->cp, &x->cr);
-    x->cr.verdict = cm_create_status(&k);
-    fz_decode_t(r, c);
-    cc_decode_u(r, c, x->umode, x->cr.verdict.nseg ? x->cr.verdict.nseg : 1);
-    c->period = c->n;
+    cc_decode_rest(r, c, fns(c)->cp, &x->cr, x->umode);
 }
 
 static void cv_describe(const fz_case *c)
 {
     const cv_case *x = ext(c);
-    const tmk_curve_spec *sp = &x->cr.spec;
-    fprintf(stderr, "  curve: kind %u ends %u alpha %a dim %zu flags %#x step %zu basis %s; npoints %zu "
-            "stride %zu (%zu held) null %d, points mode %d inject %d, want %d (or %d), nseg %zu\n",
-            (unsigned)sp->kind, (unsigned)sp->ends, sp->alpha, sp->dim, sp->flags, sp->step,
-            sp->basis == NULL ? "NULL" : sp->basis != &c->m ? "NaN" : "case", x->cr.npoints,
-            x->cr.stride, x->cr.avail, x->cr.null_create, x->cr.pmode, x->cr.inject, (int)x->cr.verdict.want,
-            x->cr.verdict.alt, x->cr.verdict.nseg);
+    cc_describe(c, fns(c)->cp, &x->cr);
     fprintf(stderr, "  eval: n %zu (%zu held) nderiv %d out_stride %zu null %d (order %d) pointers %d, "
             "layout %d perm %d gaps %d %d %d, moved %d onto %d by %ld, u mode %d\n", x->n_claim, c->n,
             x->nderiv, x->out_stride, x->nul, x->nul_o, x->nptrs, x->lay, x->perm, x->gaps[0],
@@ -310,10 +276,7 @@ static void run_eval(const fz_case *c, const cv_case *x, const tmk_curve *curve)
         }
         cl_mem_check(ep, &L, &M, own, "curve eval");
         unsigned char *g = res[isa][0] = malloc(total * ep->esz);
-        for (size_t i = 0; i < c->n; i++)
-            for (size_t o = 0; o < no; o++)
-                memcpy(g + (i * no + o) * dim * ep->esz,
-                       (unsigned char *)M.ptr[o] + i * x->out_stride * ep->esz, dim * ep->esz);
+        cl_gather(ep, &sh, &M, g);
         cl_mem_free(&L, &M);
         fz_check_results(&flat, 0, ex, g, canary_possible);
         fz_groups_check(&groups, &flat, isa, res);
