@@ -20,6 +20,7 @@ const char *tmkpy_status_name(tmk_status s)
     case TMK_ERR_UNSUPPORTED: return "TMK_ERR_UNSUPPORTED";
     case TMK_ERR_NOMEM: return "TMK_ERR_NOMEM";
     case TMK_ERR_DOMAIN: return "TMK_ERR_DOMAIN";
+    case TMK_ERR_INVALID: return "TMK_ERR_INVALID";
     }
     return "unknown tmk_status";
 }
@@ -31,6 +32,7 @@ PyObject *tmkpy_status_error(tmk_status s, const char *fname, const char *what)
     case TMK_ERR_SIZE:
     case TMK_ERR_OVERLAP:
     case TMK_ERR_DOMAIN:
+    case TMK_ERR_INVALID:
         PyErr_Format(PyExc_ValueError, "%s: %s: %s (%s)", fname, what, text, name);
         break;
     case TMK_ERR_UNSUPPORTED: {
