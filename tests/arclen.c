@@ -14,72 +14,19 @@
  * Every bound is contract.h's; the exact values are arclen_ref.h's, which never calls tmk. Bad
  * inputs give their status in tmk.h's order and write nothing.
  */
-#define _POSIX_C_SOURCE 200809L
-#define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
-#include <signal.h>
-#include <sys/mman.h>
-#define TT_WANT_FAIL
-#include "testutil.h"
-#include "contract.h"
+#include "harness.h"
 #include "arclen_ref.h"
 
-static tmk_isa run[TMK_ISA_COUNT];
-static int nrun, guard_on = 1;
-static double worst[2][TC_NPATHS];
-static long checked[2][TC_NPATHS];
-
-static void check_ok(const char *what, tmk_status st)
+static th_isas plan; /* the ISAs to run: the first, then the rest of its fusedness group */
+static th_stat stats[2][TC_NPATHS];
+/* Where the bound is all slack (length 0) the ratio says nothing: those values count apart. */
+static th_stat slack_only[2][TC_NPATHS];
+static th_stat *stat_for(tc_prec p, tc_path path, const tc_expect *e)
 {
-    if (st != TMK_OK) fail("%s: a call returned %s", what, tmk_status_string(st));
+    return e->bound > e->slack ? &stats[p][path] : &slack_only[p][path];
 }
-
-static int same_bits(const void *a, const void *b, size_t n) { return n == 0 || memcmp(a, b, n) == 0; }
-
-static void select_isa(tmk_isa isa)
-{
-    if (tmk_isa_select(isa) != TMK_OK) fail("tmk_isa_select(%s) failed", tmk_isa_name(isa));
-    cur_isa = tmk_isa_name(isa);
-}
-
-/* One result against the contract: NaN rules always, values where long double resolves them. */
-static void note(tc_prec p, tc_path path, const char *what, size_t i, long double in, long double got,
-                 const tc_expect *e)
-{
-    static const char *const names[TC_NPATHS] = {[TC_ARCLEN_LENGTH] = "length", [TC_ARCLEN_AT] = "length_at",
-                                                 [TC_ARCLEN_U] = "u_at_length", [TC_ARCLEN_SAMPLE] = "sample_by_length"};
-    if (!e->nan && !tc_ld_resolves(p)) return;
-    checked[p][path]++;
-    if (!tc_ok(got, e)) {
-        fail("%s %s %s [%zu] in %La: got %La, exact %La, |err| %Lg, bound %Lg", what, p == TC_F32 ? "f32" : "f64",
-             names[path], i, in, got, e->exact, fabsl(got - e->exact), e->bound);
-        return;
-    }
-    if (e->applies && !e->nan && e->bound > e->slack) { /* (length 0: the slack is all there is) */
-        const double r = (double)tc_ratio(got, e);
-        if (r > worst[p][path]) worst[p][path] = r;
-    }
-}
-
-/* Memory whose end touches an inaccessible page (or plain memory with TMK_TEST_GUARD=0). */
-static size_t page_size(void) { return (size_t)sysconf(_SC_PAGESIZE); }
-static void *guard_alloc(size_t bytes)
-{
-    if (!guard_on) return calloc(1, bytes);
-    const size_t pg = page_size(), np = (bytes + pg - 1) / pg + 1;
-    char *m = mmap(NULL, np * pg, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (m == MAP_FAILED || mprotect(m + (np - 1) * pg, pg, PROT_NONE)) abort();
-    return m + (np - 1) * pg - bytes;
-}
-static void guard_free(void *p, size_t bytes)
-{
-    if (!guard_on) {
-        free(p);
-        return;
-    }
-    const size_t pg = page_size(), np = (bytes + pg - 1) / pg + 1;
-    char *end = (char *)p + bytes;
-    munmap(end - (np - 1) * pg, np * pg);
-}
+/* Reusable guarded regions: the parameter and output arrays end at a guard page. */
+static th_guard g_u, g_s;
 
 #define R float
 #define SFX f32
@@ -141,12 +88,12 @@ static const acase cases[] = {
     {"bspline all points equal", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 2, 5, 1, G_EQUAL, NULL},
 };
 
-static void make_points(const acase *k, size_t n, double *p, size_t stride, tt_rng *r)
+static void make_points(const acase *k, size_t n, double *p, size_t stride, th_rng *r)
 {
     double x[TMK_CURVE_MAX_DIM] = {0};
     for (size_t i = 0; i < n; i++)
         for (size_t d = 0; d < k->dim; d++) {
-            const double u = 2.0 * tt_unit(r) - 1.0;
+            const double u = 2.0 * th_unit(r) - 1.0;
             double v;
             switch (k->g) {
             case G_IID: v = u; break;
@@ -162,23 +109,24 @@ static void make_points(const acase *k, size_t n, double *p, size_t stride, tt_r
 
 /* One case: the curve from float points and from double points (stride dim + 1 for the latter),
  * each checked in both precisions against the reference from the same points. */
-static void run_case(const acase *k, size_t n, int big, tt_rng *r)
+static void run_case(const acase *k, size_t n, int big, th_rng *r)
 {
     tmk_curve_spec sp = {k->kind, k->ends, k->alpha, &rand_basis, k->step, k->dim, TMK_CURVE_ARC_LENGTH};
     const size_t stride = k->dim + 1;
-    double *pd = calloc(n * stride, sizeof *pd);
-    float *pf = calloc(n * k->dim, sizeof *pf);
+    double *pd = th_calloc(n * stride, sizeof *pd);
+    float *pf = th_calloc(n * k->dim, sizeof *pf);
     make_points(k, n, pd, stride, r);
     for (size_t i = 0; i < n; i++)
         for (size_t d = 0; d < k->dim; d++) pf[i * k->dim + d] = (float)pd[i * stride + d];
     for (int from = 0; from < 2; from++) {
         char what[160];
         snprintf(what, sizeof what, "%s (n %zu, %s points)", k->name, n, from ? "double" : "float");
+        th_set_case("%s", what);
         tmk_curve *c = NULL, *plain = NULL;
         const tmk_status st = from ? tmk_curve_create_f64(&sp, pd, n, stride, &c) : tmk_curve_create_f32(&sp, pf, n, k->dim, &c);
         ar_curve ref;
         if (st != TMK_OK || !ar_build(&ref, &sp, from ? NULL : pf, from ? pd : NULL, n, from ? stride : k->dim)) {
-            fail("%s: create returned %s", what, tmk_status_string(st));
+            TH_FAIL("%s: create returned %s", what, tmk_status_string(st));
             tmk_curve_destroy(c);
             continue;
         }
@@ -186,9 +134,9 @@ static void run_case(const acase *k, size_t n, int big, tt_rng *r)
         curve_f64(what, c, &ref, r, big);
         if (!big && from == 0) {
             sp.flags = 0;
-            if (tmk_curve_create_f32(&sp, pf, n, k->dim, &plain) != TMK_OK) fail("%s: plain create", what);
+            TH_OK(tmk_curve_create_f32(&sp, pf, n, k->dim, &plain));
             sp.flags = TMK_CURVE_ARC_LENGTH;
-            if (!isnan(tmk_curve_length(plain)) || !isnan(tmk_curve_length(NULL))) fail("tmk_curve_length: NaN expected");
+            TH_CHECK(isnan(tmk_curve_length(plain)) && isnan(tmk_curve_length(NULL)), "tmk_curve_length: NaN expected");
             bad_f32(c, plain);
             bad_f64(c, plain);
             tmk_curve_destroy(plain);
@@ -202,37 +150,35 @@ static void run_case(const acase *k, size_t n, int big, tt_rng *r)
 
 int main(int argc, char **argv)
 {
+    th_start("arclen");
     const char *want;
-    if (tt_isa_args(argc, argv, "arclen", &want, &guard_on)) return 2;
-    const uint64_t seed = tt_seed(argc, argv);
-    const double scale = tt_scale();
-    printf("arclen: seed %llu (repeat with TMK_SEED=%llu), scale %g\n", (unsigned long long)seed,
-           (unsigned long long)seed, scale);
-    const int st = tt_isa_group("arclen", want, run, &nrun);
-    if (st >= 0) return st;
-    select_isa(run[0]);
-    tt_rng rng;
-    tt_rng_seed(&rng, seed);
+    if (th_args(argc, argv, &want)) return 2;
+    const uint64_t seed = th_seed(argc, argv);
+    fflush(stdout); /* the seed survives a timeout's kill */
+    const double scale = th_scale();
+    printf("arclen: scale %g\n", scale);
+    const int rc = th_isa_plan(want, 1, &plan);
+    if (rc) return rc;
+    th_select(plan.isa[0]);
+    th_rng rng;
+    th_rng_seed(&rng, seed);
     for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) rand_basis.m[i][j] = 2.0 * tt_unit(&rng) - 1.0;
+        for (int j = 0; j < 4; j++) rand_basis.m[i][j] = 2.0 * th_unit(&rng) - 1.0;
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) run_case(&cases[k], cases[k].n, 0, &rng);
     /* One long curve: the compensated sums and the search over many pieces. Long double is
      * emulated (and slow) where it has 113 bits. */
     const size_t nbig = (size_t)((LDBL_MANT_DIG > 64 ? 2000 : 20000) * scale);
     run_case(&cases[0], nbig < 500 ? 500 : nbig, 1, &rng);
+    th_set_case("-");
     printf("arclen: %zu curves on", sizeof cases / sizeof cases[0] + 1);
-    for (int q = 0; q < nrun; q++) printf(" %s", tmk_isa_name(run[q]));
+    for (int q = 0; q < plan.n; q++) printf(" %s", tmk_isa_name(plan.isa[q]));
     printf("; worst |err|/bound f32/f64: length -/%.3g, length_at %.3g/%.3g, u_at_length %.3g/%.3g, "
            "sample_by_length %.3g/%.3g\n",
-           worst[1][TC_ARCLEN_LENGTH], worst[0][TC_ARCLEN_AT], worst[1][TC_ARCLEN_AT], worst[0][TC_ARCLEN_U],
-           worst[1][TC_ARCLEN_U], worst[0][TC_ARCLEN_SAMPLE], worst[1][TC_ARCLEN_SAMPLE]);
+           stats[1][TC_ARCLEN_LENGTH].worst, stats[0][TC_ARCLEN_AT].worst, stats[1][TC_ARCLEN_AT].worst,
+           stats[0][TC_ARCLEN_U].worst, stats[1][TC_ARCLEN_U].worst, stats[0][TC_ARCLEN_SAMPLE].worst,
+           stats[1][TC_ARCLEN_SAMPLE].worst);
     for (int p = TC_ARCLEN_LENGTH; p <= TC_ARCLEN_SAMPLE; p++)
         for (int q = p == TC_ARCLEN_LENGTH; q < 2; q++)
-            if (tc_ld_resolves((tc_prec)q) && checked[q][p] == 0) fail("path %d (%s) never checked", p, q ? "f64" : "f32");
-    if (failures) {
-        printf("arclen: %ld failures (seed %llu)\n", failures, (unsigned long long)seed);
-        return 1;
-    }
-    printf("arclen: ok\n");
-    return 0;
+            if (tc_ld_resolves((tc_prec)q)) TH_CHECK(stats[q][p].held + slack_only[q][p].held > 0, "path %d (%s) checked", p, q ? "f64" : "f32");
+    return th_finish();
 }

@@ -1,7 +1,7 @@
 /* arclen_tmpl.h -- arclen.c's checks of one curve in one precision, written once and included for float and for double. */
 /* Parameters (defined by arclen.c before each inclusion): R (float or double), SFX (f32 or f64),
- * PREC (TC_F32 or TC_F64). In arclen.c's scope: fail, check_ok, same_bits, on_group (runs a call
- * on the other ISAs of the fusedness group), the guard helpers, worst[][]. */
+ * PREC (TC_F32 or TC_F64). In arclen.c's scope: plan (the ISAs of the fusedness group, the first
+ * active), the guarded regions g_u and g_s, stats[][] (the oracle's counts per precision and path). */
 #define C_CAT_(a, b) a##_##b
 #define C_CAT(a, b) C_CAT_(a, b)
 #define F(name) C_CAT(name, SFX)
@@ -12,14 +12,14 @@
 static long double F(clamp)(long double x, long double hi) { return x != x ? x : x < 0 ? 0 : x > hi ? hi : x; }
 
 /* Parameters that probe the ends, the joints, outside, infinities, NaN and the inside at random. */
-static size_t F(params)(R *u, size_t cap, R hi, size_t nseg, tt_rng *r, int sorted)
+static size_t F(params)(R *u, size_t cap, R hi, size_t nseg, th_rng *r, int sorted)
 {
     size_t n = 0;
     const R sp[] = {0, (R)-0.0, hi, (R)(hi * (R)0.5), (R)-1, (R)(hi + 1), (R)INFINITY, (R)-INFINITY, (R)NAN,
                     (R)1e30, nextafter((R)hi, 0), (R)(hi * (1 + 1e-6))};
     for (size_t i = 0; i < sizeof sp / sizeof sp[0] && n < cap; i++) u[n++] = sp[i];
     for (size_t k = 1; k < nseg && k <= 6 && n < cap; k++) u[n++] = (R)k;
-    while (n < cap) u[n++] = (R)((long double)hi * tt_unit(r));
+    while (n < cap) u[n++] = (R)((long double)hi * th_unit64(r));
     if (sorted)
         for (size_t i = 1; i < n; i++) /* insertion sort of the finite tail (the specials stay first) */
             for (size_t j = i; j > 12 && u[j - 1] > u[j]; j--) {
@@ -37,33 +37,32 @@ static void F(array_call)(const char *what, const char *name,
 {
     enum { N = 96 };
     R w[N];
-    check_ok(what, fn(c, in, out, n));
+    TH_CHECK(fn(c, in, out, n) == TMK_OK, "%s: %s", what, name);
     memcpy(w, in, n * sizeof(R));
-    check_ok(what, fn(c, w, w, n));
-    if (!same_bits(out, w, n * sizeof(R))) fail("%s: %s in place differs", what, name);
-    for (int q = 1; q < nrun; q++) {
-        select_isa(run[q]);
-        check_ok(what, fn(c, in, w, n));
-        select_isa(run[0]);
-        if (!same_bits(out, w, n * sizeof(R)))
-            fail("%s: %s on %s differs from %s", what, name, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
+    TH_CHECK(fn(c, w, w, n) == TMK_OK, "%s: %s in place", what, name);
+    TH_SAME(w, out, n, "%s: %s in place", what, name);
+    for (int q = 1; q < plan.n; q++) {
+        th_select(plan.isa[q]);
+        TH_CHECK(fn(c, in, w, n) == TMK_OK, "%s: %s", what, name);
+        th_select(plan.isa[0]);
+        TH_SAME(w, out, n, "%s: %s on %s against %s", what, name, tmk_isa_name(plan.isa[q]), tmk_isa_name(plan.isa[0]));
     }
 }
 
 /* length_at and u_at_length on n parameters, on every ISA of the group, in place too. */
-static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref, tt_rng *r)
+static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref, th_rng *r)
 {
     enum { N = 96 };
     const size_t nseg = tmk_curve_segments(c);
     const long double length = ref->prefix[nseg];
-    R *u = guard_alloc(N * sizeof(R)), *s = guard_alloc(N * sizeof(R));
+    R *u = th_guard_tail(&g_u, N * sizeof(R)), *s = th_guard_tail(&g_s, N * sizeof(R));
     for (int sorted = 0; sorted < 2; sorted++) {
         const size_t n = F(params)(u, N, (R)nseg, nseg, r, sorted);
         F(array_call)(what, "length_at", API(length_at), c, u, s, n);
         for (size_t i = 0; i < n; i++) {
             const long double uc = F(clamp)(u[i], (long double)nseg);
             const tc_expect e = tc_arclen_at(PREC, uc != uc ? 0 : ar_length_at(ref, uc), length, ref->mag, s[i], uc != uc);
-            note(PREC, TC_ARCLEN_AT, what, i, (long double)u[i], s[i], &e);
+            TH_VALUE(stat_for(PREC, TC_ARCLEN_AT, &e), PREC, s[i], &e, "%s %s length_at [%zu] at %a", what, PNAME, i, (double)u[i]);
         }
         /* u_at_length on arc lengths of the same spread */
         const size_t m = F(params)(s, N, (R)length, nseg, r, sorted);
@@ -71,17 +70,15 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
         F(array_call)(what, "u_at_length", API(u_at_length), c, s, u, m);
         for (size_t i = 0; i < m; i++) {
             const long double t = F(clamp)(s[i], length);
-            if (t == t && !(u[i] >= 0 && u[i] <= (R)nseg)) {
-                fail("%s: u_at_length(%a) = %a is outside [0, nseg]", what, (double)s[i], (double)u[i]);
+            if (!TH_CHECK(t != t || (u[i] >= 0 && u[i] <= (R)nseg), "%s: u_at_length(%a) = %a is inside [0, nseg]",
+                          what, (double)s[i], (double)u[i]))
                 continue;
-            }
             const long double ul = tc_ulp(PREC, u[i]);
             const tc_expect e = tc_arclen_u(PREC, t, length, ref->mag, u[i], t != t ? 0 : ar_speed_near(ref, u[i], ul), t != t);
-            note(PREC, TC_ARCLEN_U, what, i, (long double)s[i], t != t ? (long double)u[i] : ar_length_at(ref, u[i]), &e);
+            TH_VALUE(stat_for(PREC, TC_ARCLEN_U, &e), PREC, t != t ? (long double)u[i] : ar_length_at(ref, u[i]), &e,
+                     "%s %s u_at_length [%zu] at %a (L(u))", what, PNAME, i, (double)s[i]);
         }
     }
-    guard_free(u, N * sizeof(R));
-    guard_free(s, N * sizeof(R));
 }
 
 /* sample_by_length: nout points, orders 0..nd; each layout (one array per order with padding,
@@ -92,8 +89,7 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
 static void F(layout)(R *buf[3], R *o[3], size_t total, size_t dim, int aos)
 {
     for (int k = 0; k < 3; k++) {
-        buf[k] = malloc(total * sizeof(R));
-        if (!buf[k]) abort();
+        buf[k] = th_calloc(total, sizeof(R));
         for (size_t i = 0; i < total; i++) buf[k][i] = (R)-777.0;
         o[k] = aos ? buf[0] + (size_t)k * dim : buf[k];
     }
@@ -102,7 +98,7 @@ static void F(layout)(R *buf[3], R *o[3], size_t total, size_t dim, int aos)
 static int F(same_layout)(R *const a[3], R *const b[3], size_t total)
 {
     for (int k = 0; k < 3; k++)
-        if (!same_bits(a[k], b[k], total * sizeof(R))) return 0;
+        if (th_differences(a[k], b[k], total, sizeof(R))) return 0;
     return 1;
 }
 
@@ -114,25 +110,24 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
     R *buf[3], *ref_buf[3], *o[3], *e[3];
     F(layout)(buf, o, total, dim, aos);
     F(layout)(ref_buf, e, total, dim, aos);
-    check_ok(what, API(sample_by_length)(c, nout, nd, o, stride));
+    TH_OK(API(sample_by_length)(c, nout, nd, o, stride));
     /* The targets as the kernel forms them, u_at_length on them, the ends exact. */
     const R len = (R)tmk_curve_length(c), step = len / (R)(nout - 1);
-    R *t = malloc(nout * sizeof(R)), *uu = malloc(nout * sizeof(R));
+    R *t = th_calloc(nout, sizeof(R)), *uu = th_calloc(nout, sizeof(R));
     for (size_t i = 0; i < nout; i++) t[i] = (R)i * step;
-    check_ok(what, API(u_at_length)(c, t, uu, nout));
+    TH_OK(API(u_at_length)(c, t, uu, nout));
     uu[0] = 0, uu[nout - 1] = (R)nseg;
-    check_ok(what, API(eval)(c, uu, nout, nd, e, stride));
-    if (!F(same_layout)(buf, ref_buf, total))
-        fail("%s: sample_by_length(nout %zu, nderiv %d, %s) differs from eval at u_at_length's u", what, nout, nd,
-             aos ? "interleaved" : "padded");
-    for (int q = 1; q < nrun; q++) {
+    TH_OK(API(eval)(c, uu, nout, nd, e, stride));
+    TH_CHECK(F(same_layout)(buf, ref_buf, total), "%s: sample_by_length(nout %zu, nderiv %d, %s) equals eval at u_at_length's u",
+             what, nout, nd, aos ? "interleaved" : "padded");
+    for (int q = 1; q < plan.n; q++) {
         R *b2[3], *o2[3];
         F(layout)(b2, o2, total, dim, aos);
-        select_isa(run[q]);
-        check_ok(what, API(sample_by_length)(c, nout, nd, o2, stride));
-        select_isa(run[0]);
-        if (!F(same_layout)(buf, b2, total))
-            fail("%s: sample_by_length on %s differs from %s", what, tmk_isa_name(run[q]), tmk_isa_name(run[0]));
+        th_select(plan.isa[q]);
+        TH_OK(API(sample_by_length)(c, nout, nd, o2, stride));
+        th_select(plan.isa[0]);
+        TH_CHECK(F(same_layout)(buf, b2, total), "%s: sample_by_length on %s equals %s", what, tmk_isa_name(plan.isa[q]),
+                 tmk_isa_name(plan.isa[0]));
         for (int k = 0; k < 3; k++) free(b2[k]);
     }
     /* the positions, against the exact curve at the exact root (once per size: the layouts are
@@ -150,7 +145,8 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
         }
         const long double ul = tc_ulp(PREC, us);
         const tc_expect x = tc_arclen_sample(PREC, length, ref->mag, us, ar_speed_near(ref, us, 2 * ul), ar_eval_bound(ref, PREC, us), end);
-        note(PREC, TC_ARCLEN_SAMPLE, what, i, target, sqrtl(dist), &x);
+        TH_VALUE(stat_for(PREC, TC_ARCLEN_SAMPLE, &x), PREC, sqrtl(dist), &x, "%s %s sample_by_length [%zu] at length %La (distance)",
+                 what, PNAME, i, target);
     }
     free(t);
     free(uu);
@@ -158,11 +154,11 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
 }
 
 /* One curve in this precision: its length (f64 pass only), the arrays, and sampling. */
-static void F(curve)(const char *what, const tmk_curve *c, const ar_curve *ref, tt_rng *r, int big)
+static void F(curve)(const char *what, const tmk_curve *c, const ar_curve *ref, th_rng *r, int big)
 {
     if (PREC == TC_F64) {
         const tc_expect e = tc_arclen_length(ref->prefix[ref->nseg], ref->mag);
-        note(TC_F64, TC_ARCLEN_LENGTH, what, 0, 0, tmk_curve_length(c), &e);
+        TH_VALUE(stat_for(TC_F64, TC_ARCLEN_LENGTH, &e), TC_F64, tmk_curve_length(c), &e, "%s tmk_curve_length", what);
     }
     F(arrays)(what, c, ref, r);
     if (big) return;
@@ -180,12 +176,7 @@ static void F(bad)(const tmk_curve *c, const tmk_curve *plain)
     const size_t dim = tmk_curve_dim(c);
     for (int i = 0; i < 64; i++) o[i] = o2[i] = (R)-5.0;
     for (int i = 0; i < 8; i++) s[i] = (R)-5.0;
-#define BAD(call, want)                                                                        \
-    do {                                                                                       \
-        const tmk_status st_ = (call);                                                         \
-        if (st_ != (want)) fail("%s bad input: %s returned %s, want %s", PNAME, #call, tmk_status_string(st_), \
-                                tmk_status_string(want));                                      \
-    } while (0)
+#define BAD(call, want) TH_STATUS(call, want)
     BAD(API(length_at)(NULL, NULL, NULL, 0), TMK_OK);
     BAD(API(length_at)(NULL, u, s, 4), TMK_ERR_NULL);
     BAD(API(length_at)(c, NULL, s, 4), TMK_ERR_NULL);
@@ -223,11 +214,10 @@ static void F(bad)(const tmk_curve *c, const tmk_curve *plain)
     R *near[3] = {o, o + dim - 1, NULL};
     BAD(API(sample_by_length)(c, 4, 1, near, 2 * dim), TMK_ERR_OVERLAP);
 #undef BAD
-    if (!same_bits(o, o2, sizeof o)) fail("%s bad input: a refused sample_by_length wrote", PNAME);
-    for (int i = 0; i < 8; i++)
-        if (s[i] != (R)-5.0) fail("%s bad input: a refused call wrote s", PNAME);
+    TH_SAME(o, o2, 64, "%s bad input: what refused sample_by_length calls left", PNAME);
+    for (int i = 0; i < 8; i++) TH_CHECK(s[i] == (R)-5.0, "%s bad input: refused calls left s[%d]", PNAME, i);
     const R u0[8] = {0, 1, 0.5, 2, 0.25, 3, 0.125, 1.5};
-    if (!same_bits(u, u0, sizeof u)) fail("%s bad input: a refused call wrote u", PNAME);
+    TH_SAME(u, u0, 8, "%s bad input: what refused calls left of u", PNAME);
 }
 
 #undef PNAME

@@ -4,18 +4,11 @@
  * returned, then moves the exact value by just less and just more than the bound (both signs)
  * and requires accept and reject. It also checks the NaN rule and that inputs outside the domain
  * are not held to the bound, and fails if any path was never exercised. */
-#include "testutil.h"
-#include "contract.h"
+#include "harness.h"
 
-static int failures, checked[TC_NPATHS][2];
+static int checked[TC_NPATHS][2];
 
-static void expect(int cond, const char *what, tc_prec p, tc_path path)
-{
-    if (!cond) {
-        printf("FAIL %s (%s, path %d)\n", what, p == TC_F32 ? "f32" : "f64", (int)path);
-        failures++;
-    }
-}
+#define expect(cond, what, p, path) TH_CHECK(cond, "%s (%s, path %d)", what, (p) == TC_F32 ? "f32" : "f64", (int)(path))
 
 /* got: the library's result for x. The oracle must accept it, accept exact +- (1 - 2^-8) bound,
  * and reject exact +- (bound + slack) (1 + 2^-8). */
@@ -30,6 +23,31 @@ static void probe(tc_prec p, tc_path path, long double got, const tc_expect *x)
     expect(!tc_ok(x->exact + out, x) && !tc_ok(x->exact - out, x), "just past rejected", p, path);
     expect(!tc_ok(NAN, x), "NaN rejected where a value is due", p, path);
     checked[path][p]++;
+}
+
+static int same_ld(long double a, long double b) { return a == b || (a != a && b != b); }
+
+/* tc_points_ex for several knot sets gives each set exactly its tc_point_ex verdict: the work it
+ * shares per t is right, and nothing of one set (a NaN, a knot past the domain) leaks into the
+ * next. */
+static void points_as_point(tc_prec p, tc_path path, const tmk_basis *m, long double t, const long double k[4],
+                            double E)
+{
+    long double ks[3][4];
+    const double Es[3] = {E, 2 * E, 0.5 * E};
+    for (int j = 0; j < 4; j++) {
+        ks[0][j] = k[j];
+        ks[1][j] = j == 1 ? NAN : k[j] * 0x1p120L;
+        ks[2][j] = -k[j];
+    }
+    tc_expect many[3];
+    tc_points_ex(p, path, m, t, 3, (const long double(*)[4])ks, Es, 0, many);
+    for (int q = 0; q < 3; q++) {
+        const tc_expect one = tc_point_ex(p, path, m, t, ks[q], Es[q], 0);
+        expect(same_ld(one.exact, many[q].exact) && same_ld(one.bound, many[q].bound) &&
+                   same_ld(one.slack, many[q].slack) && one.applies == many[q].applies && one.nan == many[q].nan,
+               "tc_points_ex gives each knot set its tc_point_ex verdict", p, path);
+    }
 }
 
 static void rules(const tmk_basis *m)
@@ -109,7 +127,9 @@ static void table_error(void)
     const size_t ent = 33;
     const long double h = 1.0L / 32.0L;
     long double sl, e = tc_lut_interp_error(&sq, ent, 0, 5.5L * h, &sl);
-    expect(fabsl(e - h * h / 4.0L) <= sl && sl < h * h * 0x1p-40L, "t^2's midpoint error is h^2/4", TC_F64, TC_TABLE);
+    /* The slack is tiny beside the error where long double has its 64 bits (valgrind's 53 get more). */
+    expect(fabsl(e - h * h / 4.0L) <= sl && (sl < h * h * 0x1p-40L || !tc_ld_resolves(TC_F64)),
+           "t^2's midpoint error is h^2/4", TC_F64, TC_TABLE);
     e = tc_lut_interp_error(&sq, ent, 1, 0.3L, &sl);
     expect(e <= sl, "a linear weight interpolates exactly", TC_F64, TC_TABLE);
     expect(tc_lut_weight_error_max(&sq, ent) == 1.5L * h * h / 4.0L, "the cap is 1.5 h^2/8 max|w''|", TC_F64, TC_TABLE);
@@ -135,17 +155,17 @@ static void table_error(void)
 }
 
 #define CT_BODY(S, SFX, PREC)                                                                           \
-    static void run_##SFX(const tmk_basis *m, tt_rng *r)                                                \
+    static void run_##SFX(const tmk_basis *m, th_rng *r)                                                \
     {                                                                                                   \
         enum { N = 200, NP = 40 };                                                                      \
         static S t[N], k[4][N], out[N], ref[N], bat[2][N], lut_out[N], pts[NP], u[N], sp[N];           \
         static S smp[(NP - 3) * 5 + 1];                                                                 \
         for (int i = 0; i < N; i++) {                                                                   \
-            t[i] = (S)(tt_unit(r) * 1.5 - 0.25);                                                        \
-            u[i] = (S)(tt_unit(r) * (NP - 2) - 0.5);                                                    \
-            for (int j = 0; j < 4; j++) k[j][i] = (S)(tt_unit(r) * 8 - 4);                              \
+            t[i] = (S)(th_unit(r) * 1.5 - 0.25);                                                        \
+            u[i] = (S)(th_unit(r) * (NP - 2) - 0.5);                                                    \
+            for (int j = 0; j < 4; j++) k[j][i] = (S)(th_unit(r) * 8 - 4);                              \
         }                                                                                               \
-        for (int i = 0; i < NP; i++) pts[i] = (S)(tt_unit(r) * 8 - 4);                                  \
+        for (int i = 0; i < NP; i++) pts[i] = (S)(th_unit(r) * 8 - 4);                                  \
         tmk_knots_##SFX kn = {{k[0], k[1], k[2], k[3]}};                                                \
         tmk_knots_##SFX ch[2] = {kn, kn};                                                               \
         S *outs[2] = {bat[0], bat[1]};                                                                  \
@@ -164,6 +184,7 @@ static void table_error(void)
             const long double kk[4] = {k[0][i], k[1][i], k[2][i], k[3][i]};                             \
             tc_expect x = tc_point(PREC, TC_DIRECT, m, t[i], kk, 0);                                    \
             probe(PREC, TC_DIRECT, out[i], &x);                                                         \
+            points_as_point(PREC, (tc_path)(i % TC_NPATHS), m, i % 7 ? t[i] : tc_table_t(t[i]), kk, E);  \
             x = tc_point(PREC, TC_BATCHED, m, t[i], kk, 0);                                             \
             probe(PREC, TC_BATCHED, bat[1][i], &x);                                                     \
             x = tc_point(PREC, TC_REFERENCE, m, t[i], kk, 0);                                           \
@@ -188,10 +209,10 @@ static void table_error(void)
 /* Curves: a Bezier curve (tc_curve, from its exact coefficients) and the same points as a basis
  * curve (tc_curve_basis), every order at a few tau. */
 #define CT_CURVE(S, SFX, PREC)                                                                          \
-    static void curve_##SFX(tt_rng *r)                                                                  \
+    static void curve_##SFX(th_rng *r)                                                                  \
     {                                                                                                   \
         S p[4];                                                                                         \
-        for (int j = 0; j < 4; j++) p[j] = (S)(tt_unit(r) * 8 - 4);                                     \
+        for (int j = 0; j < 4; j++) p[j] = (S)(th_unit(r) * 8 - 4);                                     \
         const long double B[4] = {p[0], p[1], p[2], p[3]};                                              \
         const long double a[4] = {B[0], 3 * (B[1] - B[0]), 3 * (B[0] - 2 * B[1] + B[2]),                \
                                   B[3] - B[0] + 3 * (B[1] - B[2])};                                    \
@@ -271,19 +292,29 @@ CT_ARCLEN(double, f64, TC_F64)
 CT_BODY(float, f32, TC_F32)
 CT_BODY(double, f64, TC_F64)
 
+/* The long double slack follows the long double really computed here (valgrind's has 53 bits):
+ * it can neither miss the exact values' own rounding nor swallow an f32 bound. */
+static void slack(void)
+{
+    const long double eps = th_ld_epsilon(), sl = tc_ld_slack();
+    expect(sl >= 64.0L * eps, "the slack covers 64 roundings of this long double", TC_F32, TC_DIRECT);
+    expect(sl <= 0x1p-40L, "the slack is far below the f32 bound", TC_F32, TC_DIRECT);
+}
+
 int main(int argc, char **argv)
 {
-    const uint64_t seed = tt_seed(argc, argv);
-    printf("contract_test: seed %llu\n", (unsigned long long)seed);
-    tt_rng r;
-    tt_rng_seed(&r, seed);
+    th_start("contract_test");
+    const uint64_t seed = th_seed(argc, argv);
+    th_rng r;
+    th_rng_seed(&r, seed);
     const tmk_basis cr = tmk_basis_catmull_rom();
     tmk_basis g;
     for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) g.m[i][j] = tt_unit(&r) * 4 - 2;
+        for (int j = 0; j < 4; j++) g.m[i][j] = th_unit(&r) * 4 - 2;
     rules(&cr);
     drops();
     table_error();
+    slack();
     const tmk_basis bases[2] = {cr, g};
     for (int b = 0; b < 2; b++) {
         run_f32(&bases[b], &r);
@@ -297,10 +328,8 @@ int main(int argc, char **argv)
     arclen_f64();
     for (int p = 0; p < TC_NPATHS; p++)
         for (int q = 0; q < 2; q++)
-            if (tc_ld_resolves((tc_prec)q) && checked[p][q] == 0 && !(p == TC_ARCLEN_LENGTH && q == TC_F32)) {
-                printf("FAIL path %d (%s) never checked\n", p, q ? "f64" : "f32");
-                failures++;
-            }
-    printf("%s\n", failures ? "FAILED" : "ok: every path's oracle accepts the library, rejects past the bound");
-    return failures ? 1 : 0;
+            if (tc_ld_resolves((tc_prec)q) && !(p == TC_ARCLEN_LENGTH && q == TC_F32))
+                expect(checked[p][q] > 0, "every path checked", (tc_prec)q, (tc_path)p);
+    if (!th_failures()) printf("contract_test: every path's oracle accepts the library, rejects past the bound\n");
+    return th_finish();
 }
