@@ -403,7 +403,16 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * within a quarter of the bound, its coefficients are small enough for their rounding, and the
  * inverse is close enough on the piece that the Newton steps below converge to the bound. Where
  * the speed's square root is not smooth (cusps, isolated zeros) pieces shrink there only, until a
- * piece's whole length is within the bound. Piece lengths (21-point Clenshaw-Curtis) are summed
+ * piece's whole length is within the bound. The tolerances are relative to a lower bound of the
+ * length (three chords a segment, from the coefficients' differences), and never finer than
+ * those for 2^-8 m, m = sum over the coordinates of |3 a_3| + |2 a_2| + |a_1| of the segment
+ * (C' = 3 a_3 tau^2 + 2 a_2 tau + a_1): every segment is at least that long, so this floor costs
+ * no accuracy, and it keeps the work bounded where the speed is at the coefficients' own rounding
+ * (all points equal up to a basis's rounding: about 15 pieces a segment). A budget of 4096 pieces
+ * tried a segment ends the work on inputs outside these conditions. The speed is computed from
+ * C' scaled by a power of two, so curves of any size within double's range (coefficients of
+ * 2^-1000 or 2^900) get their tables; the f32 calls cannot express lengths past FLT_MAX, and
+ * their table is then linear. Piece lengths (21-point Clenshaw-Curtis) are summed
  * with Neumaier's compensation into the prefix sums, so 10^6 segments lose nothing visible.
  * Evaluation is a table look-up and a polynomial: length_at finds the piece in segment floor(u)
  * and evaluates its polynomial at the exactly computed piece variable; u_at_length finds the
@@ -424,6 +433,13 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  *                      within tmk_curve_eval's bound there.
  * Degenerate curves the kinds accept (all points equal with alpha = 0, or a B-spline): length 0,
  * any u may be returned, sampling repeats the point. Cusps and isolated zero speed are fine.
+ * The tables are those of the curve the double coefficients describe. TMK_CURVE_BASIS rounds its
+ * coefficients relative to the points (tmk_curve_eval's bound for that kind): the bounds above hold
+ * for the coefficients' curve, and against the points' exact curve only up to the arc length of
+ * the difference: a segment's at most the norm over the coordinates of tmk_curve_eval's f64 bound
+ * for d/du there (2^-47 sum_j |k_j| sum_r |M'_rj|, M' = tmk_basis_derivative of the basis). All
+ * points p equal under tmk_basis_bspline()'s rounded entries, closed, give about 2^-55 |p| a
+ * segment instead of 0.
  * Results agree bit for bit within each fusedness group of ISAs (scalar = sse2, avx2 = avx512 =
  * neon), whatever the order or position of the samples.
  *

@@ -31,7 +31,9 @@
  * per-segment budget bound the work on inputs outside tmk.h's conditions (such pieces keep the
  * polynomials they have). A piece's length is the fine interpolant's integral (Clenshaw-Curtis, 21
  * points), summed with Neumaier's compensation into the prefix sums. Tolerances are relative to a
- * lower bound of the length (three chords a segment), as tmk.h's bounds are relative to the length.
+ * lower bound of the length (three chords a segment, or a segment's own floor: segment()), as
+ * tmk.h's bounds are relative to the length. The speed is computed from C' scaled by a power of
+ * two, so that curves of any size within double's range (2^-970 or 2^900) get their tables.
  * The grids (kernel_abi.h) let u at length find a piece with one load.
  */
 
@@ -67,12 +69,14 @@ static const struct tshape {
 typedef struct ctx {
     size_t dim, seg, tries, n, cap; /* pieces so far and room for them */
     double vnoise;                  /* the speed's rounding in this segment, with a margin */
+    double vscale;                  /* 2^k: C' is held as 2^-k C', so its squares neither underflow nor overflow */
+    double lo;                      /* the curve's length from below (three chords a segment) */
     float *r32;
     double *r64;
     int nomem;
     double sum, comp; /* Neumaier: the length up to the next piece is sum + comp */
     double tol_l[2], tol_u[2], cabs[2];
-    double e2[TMK_CURVE_MAX_DIM], e1[TMK_CURVE_MAX_DIM], e0[TMK_CURVE_MAX_DIM]; /* C' = (e2 t + e1) t + e0 */
+    double e2[TMK_CURVE_MAX_DIM], e1[TMK_CURVE_MAX_DIM], e0[TMK_CURVE_MAX_DIM]; /* C' = vscale ((e2 t + e1) t + e0) */
     double xn[NV];              /* the nodes in x: -cos(pi j / 20) */
     double tev[NCP], tod[NCP];  /* the even and odd nodes in [0, 1], padded */
     /* The 21-node matrices split by parity (the nodes are symmetric, x_{20-j} = -x_j), by columns:
@@ -103,7 +107,7 @@ static void speeds(const ctx *cx, double a, double h, const double *restrict t, 
             q[j] += g * g;
         }
     }
-    for (int j = 0; j < NCP; j++) v[j] = sqrt(q[j]);
+    for (int j = 0; j < NCP; j++) v[j] = sqrt(q[j]) * cx->vscale;
 }
 
 /* out[0..rows) = M v for M stored by columns (ncol columns of rows entries): axpy over the rows,
@@ -304,7 +308,10 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
     const double e64 = tail_error(cx, cf, MV, h, &r), err[2] = {h * cheb_integral_bound(cx, dif, MV) + e64, e64};
     int st[2];
     for (int i = 0; i < 2; i++) {
-        st[i] = !(len > 0.25 * cx->tol_l[i]) || !isfinite(len) ? LINEAR : err[i] <= cx->tol_l[i] || forced ? POLY : FAIL;
+        /* (float cannot hold a piece's length past 2^120: the f32 table of such a curve is linear,
+         * as the f32 calls cannot express its lengths anyway) */
+        const int big = i == 0 && !(len <= 0x1p120);
+        st[i] = !(len > 0.25 * cx->tol_l[i]) || !isfinite(len) || big ? LINEAR : err[i] <= cx->tol_l[i] || forced ? POLY : FAIL;
         if (st[i] == FAIL) return 0;
     }
     double c[2][NP], q[2][MAXDQ + 1] = {{0}}, y[NP]; /* (q: a forced piece may skip its fit) */
@@ -363,35 +370,63 @@ static void node(ctx *cx, double a, double h, int depth)
     node(cx, m, a + h - m, depth + 1);
 }
 
-/* A lower bound of the length: three chords a segment (norms scaled, so tiny curves stay > 0). */
+/* A lower bound of the length: three chords a segment (norms scaled, so tiny curves stay > 0).
+ * Each chord from the coefficients' differences of t^r, not from two positions, whose constant
+ * term can swallow the motion (all points equal up to a basis's rounding). */
 static double chord_length(const tmk_curve *c)
 {
     double sum = 0.0;
     for (size_t s = 0; s < c->nseg; s++) {
         const double *k = c->coef_f64 + s * 4 * c->pad;
-        double prev[TMK_CURVE_MAX_DIM];
-        for (int i = 0; i <= 3; i++) {
-            const double t = i / 3.0;
-            double cur[TMK_CURVE_MAX_DIM], m = 0.0, q = 0.0;
+        for (int i = 1; i <= 3; i++) {
+            const double t1 = i / 3.0, t0 = (i - 1) / 3.0;
+            const double d3 = t1 * t1 * t1 - t0 * t0 * t0, d2 = t1 * t1 - t0 * t0, d1 = t1 - t0;
+            double ch[TMK_CURVE_MAX_DIM], m = 0.0, q = 0.0;
             for (size_t d = 0; d < c->dim; d++) {
-                cur[d] = ((k[d] * t + k[c->pad + d]) * t + k[2 * c->pad + d]) * t + k[3 * c->pad + d];
-                if (i) m = dmax(m, fabs(cur[d] - prev[d]));
+                ch[d] = k[d] * d3 + k[c->pad + d] * d2 + k[2 * c->pad + d] * d1;
+                m = dmax(m, fabs(ch[d]));
             }
-            if (m > 0.0) {
-                for (size_t d = 0; d < c->dim; d++) q += ((cur[d] - prev[d]) / m) * ((cur[d] - prev[d]) / m);
+            if (m > 0.0 && isfinite(m)) {
+                for (size_t d = 0; d < c->dim; d++) q += (ch[d] / m) * (ch[d] / m);
                 sum += m * sqrt(q);
             }
-            memcpy(prev, cur, sizeof cur);
         }
     }
     return sum;
 }
 
+/* Segment s's derivative C' = (e2 t + e1) t + e0 (from its coefficients k), scaled by a power of
+ * two, and the tolerances for its pieces: relative to the curve's length from below, lo, or to
+ * 2^-8 m, m = sum |e_r| over the coordinates, where that is larger. Every segment's length is at
+ * least 2^-8 m: in one coordinate the integral of |e2 t^2 + e1 t + e0| over [0, 1] is at least
+ * 0.0277 (|e2| + |e1| + |e0|) (its minimum over the sphere), and the Euclidean norm over up to 16
+ * coordinates at least their sum / 4. So the floor keeps the bounds relative to the length, and
+ * the tolerances never fall below the speed's own rounding (vnoise, 2^-49 m) where the chords
+ * lost the motion to rounding (points equal up to a basis's rounding: C' is that rounding). */
+static void segment(ctx *cx, const double *k, size_t pad)
+{
+    double mag = 0.0, top = 0.0;
+    for (size_t d = 0; d < cx->dim; d++) {
+        cx->e2[d] = 3.0 * k[d], cx->e1[d] = 2.0 * k[pad + d], cx->e0[d] = k[2 * pad + d];
+        mag += fabs(cx->e2[d]) + fabs(cx->e1[d]) + fabs(cx->e0[d]);
+        top = dmax(top, dmax(fabs(cx->e2[d]), dmax(fabs(cx->e1[d]), fabs(cx->e0[d]))));
+    }
+    /* 2^-ilogb(top): scaling by it is exact, and top becomes [1, 2) (so the squares of 16
+     * coordinates' 3-term sums stay far from both ends of double's range) */
+    const int ex = top > 0.0 && isfinite(top) ? ilogb(top) : 0;
+    for (size_t d = 0; d < cx->dim; d++)
+        cx->e2[d] = scalbn(cx->e2[d], -ex), cx->e1[d] = scalbn(cx->e1[d], -ex), cx->e0[d] = scalbn(cx->e0[d], -ex);
+    cx->vscale = scalbn(1.0, ex);
+    cx->vnoise = 0x1p-49 * mag;
+    const double ref = dmax(cx->lo, 0x1p-8 * mag);
+    const double tol[2][3] = {{0x1p-23, 0x1p-18, 0x1p-4}, {0x1p-41, 0x1p-37, 0x1p6}}; /* tol_l, tol_u, cabs */
+    for (int i = 0; i < 2; i++) cx->tol_l[i] = tol[i][0] * ref, cx->tol_u[i] = tol[i][1] * ref, cx->cabs[i] = tol[i][2] * ref;
+}
+
 static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 {
     cx->dim = c->dim;
-    const double tol[2][3] = {{0x1p-23, 0x1p-18, 0x1p-4}, {0x1p-41, 0x1p-37, 0x1p6}}; /* tol_l, tol_u, cabs */
-    for (int i = 0; i < 2; i++) cx->tol_l[i] = tol[i][0] * lo, cx->tol_u[i] = tol[i][1] * lo, cx->cabs[i] = tol[i][2] * lo;
+    cx->lo = lo;
     double cs[2 * MV]; /* cos(pi m / 20) */
     for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
     cs[MV / 2] = cs[3 * MV / 2] = 0.0;
@@ -479,13 +514,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     cx->r64 = malloc(cx->cap * W64 * sizeof(double));
     if (!cx->r32 || !cx->r64) goto fail;
     for (size_t s = 0; s < nseg && !cx->nomem; s++) {
-        const double *k = curve->coef_f64 + s * 4 * pad;
-        double mag = 0.0;
-        for (size_t d = 0; d < curve->dim; d++) {
-            cx->e2[d] = 3.0 * k[d], cx->e1[d] = 2.0 * k[pad + d], cx->e0[d] = k[2 * pad + d];
-            mag += fabs(cx->e2[d]) + fabs(cx->e1[d]) + fabs(cx->e0[d]);
-        }
-        cx->vnoise = 0x1p-49 * mag;
+        segment(cx, curve->coef_f64 + s * 4 * pad, pad);
         cx->seg = s, cx->tries = 0;
         al->first[s] = (uint32_t)cx->n;
         node(cx, 0.0, 1.0, 0);

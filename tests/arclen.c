@@ -14,8 +14,11 @@
  * Every bound is contract.h's; the exact values are arclen_ref.h's, which never calls tmk. Bad
  * inputs give their status in tmk.h's order and write nothing.
  */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#include <time.h>
 #include "harness.h"
 #include "arclen_ref.h"
+#include "testing.h"
 
 static th_isas plan; /* the ISAs to run: the first, then the rest of its fusedness group */
 static th_stat stats[2][TC_NPATHS];
@@ -45,7 +48,7 @@ static th_guard g_u, g_s;
 
 /* ---- the curves -------------------------------------------------------------------------------- */
 
-typedef enum { G_IID, G_WALK, G_SMOOTH, G_EQUAL, G_STILL, G_FIXED } gen;
+typedef enum { G_IID, G_WALK, G_SMOOTH, G_EQUAL, G_ONES, G_STILL, G_FIXED } gen;
 typedef struct acase {
     const char *name;
     tmk_curve_kind kind;
@@ -54,38 +57,50 @@ typedef struct acase {
     size_t dim, n, step;
     gen g;
     const double *fixed; /* G_FIXED: n * dim coordinates */
+    int exp2;            /* the points times 2^exp2 (then double points only, f64 calls only) */
+    const tmk_basis *basis; /* TMK_CURVE_BASIS: NULL for the random one */
+    size_t max_pieces;   /* per segment, where create's work must stay bounded (0: not checked) */
 } acase;
 
 static const double cusp_pts[] = {0, 0, 2, 2, 0, 2, 2, 0};       /* C'(1/2) = 0: a cusp */
 static const double zero1d_pts[] = {-1, 1, -1, 1};             /* (2t - 1)^3: v = 6 (2t - 1)^2 */
 static const double kink1d_pts[] = {0, 1, 1, 0};               /* 3t (1 - t): v = |3 - 6t| */
-static tmk_basis rand_basis;
+static tmk_basis rand_basis, bspline_basis;
 
 static const acase cases[] = {
-    {"catmull-rom a=0.5 open walk dim 3", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, 3, 40, 1, G_WALK, NULL},
-    {"catmull-rom a=0.5 closed iid dim 2", TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 0.5, 2, 12, 1, G_IID, NULL},
-    {"catmull-rom a=1 through iid dim 3", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 1.0, 3, 9, 1, G_IID, NULL},
-    {"catmull-rom a=0 open iid dim 1", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, 1, 10, 1, G_IID, NULL},
-    {"catmull-rom a=0 through walk dim 4", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 0.0, 4, 7, 1, G_WALK, NULL},
-    {"catmull-rom a=0.5 open iid dim 7", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, 7, 8, 1, G_IID, NULL},
-    {"catmull-rom a=0.25 closed walk dim 16", TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 0.25, 16, 6, 1, G_WALK, NULL},
-    {"catmull-rom a=0.5 through smooth dim 3", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 0.5, 3, 30, 1, G_SMOOTH, NULL},
-    {"catmull-rom a=0.5 through 2 points", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 0.5, 3, 2, 1, G_IID, NULL},
-    {"bezier open iid dim 2", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 2, 10, 1, G_IID, NULL},
-    {"bezier closed iid dim 3", TMK_CURVE_BEZIER, TMK_ENDS_CLOSED, 0, 3, 9, 1, G_IID, NULL},
-    {"bezier cusp dim 2", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 2, 4, 1, G_FIXED, cusp_pts},
-    {"bezier isolated zero speed dim 1", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 1, 4, 1, G_FIXED, zero1d_pts},
-    {"bezier reversal dim 1", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 1, 4, 1, G_FIXED, kink1d_pts},
-    {"hermite open iid dim 3", TMK_CURVE_HERMITE, TMK_ENDS_OPEN, 0, 3, 8, 1, G_IID, NULL},
-    {"hermite closed iid dim 2", TMK_CURVE_HERMITE, TMK_ENDS_CLOSED, 0, 2, 6, 1, G_IID, NULL},
-    {"bspline open iid dim 3", TMK_CURVE_BSPLINE, TMK_ENDS_OPEN, 0, 3, 10, 1, G_IID, NULL},
-    {"bspline through walk dim 2", TMK_CURVE_BSPLINE, TMK_ENDS_THROUGH, 0, 2, 9, 1, G_WALK, NULL},
-    {"bspline closed iid dim 3", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 3, 7, 1, G_IID, NULL},
-    {"bspline with a still segment dim 3", TMK_CURVE_BSPLINE, TMK_ENDS_OPEN, 0, 3, 12, 1, G_STILL, NULL},
-    {"basis step 2 open dim 3", TMK_CURVE_BASIS, TMK_ENDS_OPEN, 0, 3, 10, 2, G_IID, NULL},
-    {"basis step 1 closed dim 2", TMK_CURVE_BASIS, TMK_ENDS_CLOSED, 0, 2, 6, 1, G_IID, NULL},
-    {"catmull-rom a=0 all points equal", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, 3, 6, 1, G_EQUAL, NULL},
-    {"bspline all points equal", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 2, 5, 1, G_EQUAL, NULL},
+    {"catmull-rom a=0.5 open walk dim 3", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, 3, 40, 1, G_WALK, NULL, 0, NULL, 0},
+    {"catmull-rom a=0.5 closed iid dim 2", TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 0.5, 2, 12, 1, G_IID, NULL, 0, NULL, 0},
+    {"catmull-rom a=1 through iid dim 3", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 1.0, 3, 9, 1, G_IID, NULL, 0, NULL, 0},
+    {"catmull-rom a=0 open iid dim 1", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, 1, 10, 1, G_IID, NULL, 0, NULL, 0},
+    {"catmull-rom a=0 through walk dim 4", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 0.0, 4, 7, 1, G_WALK, NULL, 0, NULL, 0},
+    {"catmull-rom a=0.5 open iid dim 7", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, 7, 8, 1, G_IID, NULL, 0, NULL, 0},
+    {"catmull-rom a=0.25 closed walk dim 16", TMK_CURVE_CATMULL_ROM, TMK_ENDS_CLOSED, 0.25, 16, 6, 1, G_WALK, NULL, 0, NULL, 0},
+    {"catmull-rom a=0.5 through smooth dim 3", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 0.5, 3, 30, 1, G_SMOOTH, NULL, 0, NULL, 0},
+    {"catmull-rom a=0.5 through 2 points", TMK_CURVE_CATMULL_ROM, TMK_ENDS_THROUGH, 0.5, 3, 2, 1, G_IID, NULL, 0, NULL, 0},
+    {"bezier open iid dim 2", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 2, 10, 1, G_IID, NULL, 0, NULL, 0},
+    {"bezier closed iid dim 3", TMK_CURVE_BEZIER, TMK_ENDS_CLOSED, 0, 3, 9, 1, G_IID, NULL, 0, NULL, 0},
+    {"bezier cusp dim 2", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 2, 4, 1, G_FIXED, cusp_pts, 0, NULL, 0},
+    {"bezier isolated zero speed dim 1", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 1, 4, 1, G_FIXED, zero1d_pts, 0, NULL, 0},
+    {"bezier reversal dim 1", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 1, 4, 1, G_FIXED, kink1d_pts, 0, NULL, 0},
+    {"hermite open iid dim 3", TMK_CURVE_HERMITE, TMK_ENDS_OPEN, 0, 3, 8, 1, G_IID, NULL, 0, NULL, 0},
+    {"hermite closed iid dim 2", TMK_CURVE_HERMITE, TMK_ENDS_CLOSED, 0, 2, 6, 1, G_IID, NULL, 0, NULL, 0},
+    {"bspline open iid dim 3", TMK_CURVE_BSPLINE, TMK_ENDS_OPEN, 0, 3, 10, 1, G_IID, NULL, 0, NULL, 0},
+    {"bspline through walk dim 2", TMK_CURVE_BSPLINE, TMK_ENDS_THROUGH, 0, 2, 9, 1, G_WALK, NULL, 0, NULL, 0},
+    {"bspline closed iid dim 3", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 3, 7, 1, G_IID, NULL, 0, NULL, 0},
+    {"bspline with a still segment dim 3", TMK_CURVE_BSPLINE, TMK_ENDS_OPEN, 0, 3, 12, 1, G_STILL, NULL, 0, NULL, 0},
+    {"basis step 2 open dim 3", TMK_CURVE_BASIS, TMK_ENDS_OPEN, 0, 3, 10, 2, G_IID, NULL, 0, NULL, 0},
+    {"basis step 1 closed dim 2", TMK_CURVE_BASIS, TMK_ENDS_CLOSED, 0, 2, 6, 1, G_IID, NULL, 0, NULL, 0},
+    {"catmull-rom a=0 all points equal", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, 3, 6, 1, G_EQUAL, NULL, 0, NULL, 0},
+    {"bspline all points equal", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 2, 5, 1, G_EQUAL, NULL, 0, NULL, 0},
+    /* The B-spline's rounded entries as a basis: all points equal give C' = 3 a_3 t^2 with a_3 of
+     * 2^-55 (their rounding), whose chords vanish at the points' size; create once spent 4097
+     * pieces a segment on it (tmk.h: its length is that of the rounded coefficients). */
+    {"basis (rounded B-spline) closed, 820 points equal, dim 3", TMK_CURVE_BASIS, TMK_ENDS_CLOSED, 0, 3, 820, 1, G_ONES,
+     NULL, 0, &bspline_basis, 32},
+    /* Sizes at both ends of double's range: the squared speed would underflow or overflow. */
+    {"catmull-rom a=0 open walk dim 3 at 2^-970", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, 3, 12, 1, G_WALK, NULL, -970, NULL, 0},
+    {"bspline closed iid dim 2 at 2^-1000", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 2, 7, 1, G_IID, NULL, -1000, NULL, 0},
+    {"bezier open iid dim 16 at 2^900", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 16, 7, 1, G_IID, NULL, 900, NULL, 0},
 };
 
 static void make_points(const acase *k, size_t n, double *p, size_t stride, th_rng *r)
@@ -100,10 +115,11 @@ static void make_points(const acase *k, size_t n, double *p, size_t stride, th_r
             case G_WALK: v = x[d] += u; break;
             case G_SMOOTH: v = (d == 0 ? cos(0.2 * (double)i) : d == 1 ? sin(0.2 * (double)i) : 0.05 * (double)i) + 0.01 * u; break;
             case G_EQUAL: v = 0.25 + 0.5 * (double)d; break;
+            case G_ONES: v = 1.0 + (double)d; break;
             case G_STILL: v = i >= 4 && i < 8 ? 1.5 : u; break;
             default: v = k->fixed[i * k->dim + d]; break;
             }
-            p[i * stride + d] = (float)v; /* float values, so the f32 and f64 curves are one curve */
+            p[i * stride + d] = ldexp((float)v, k->exp2); /* float values, so the f32 and f64 curves are one curve */
         }
 }
 
@@ -111,26 +127,35 @@ static void make_points(const acase *k, size_t n, double *p, size_t stride, th_r
  * each checked in both precisions against the reference from the same points. */
 static void run_case(const acase *k, size_t n, int big, th_rng *r)
 {
-    tmk_curve_spec sp = {k->kind, k->ends, k->alpha, &rand_basis, k->step, k->dim, TMK_CURVE_ARC_LENGTH};
+    tmk_curve_spec sp = {k->kind, k->ends, k->alpha, k->basis ? k->basis : &rand_basis, k->step, k->dim, TMK_CURVE_ARC_LENGTH};
     const size_t stride = k->dim + 1;
     double *pd = th_calloc(n * stride, sizeof *pd);
     float *pf = th_calloc(n * k->dim, sizeof *pf);
     make_points(k, n, pd, stride, r);
     for (size_t i = 0; i < n; i++)
         for (size_t d = 0; d < k->dim; d++) pf[i * k->dim + d] = (float)pd[i * stride + d];
-    for (int from = 0; from < 2; from++) {
+    for (int from = k->exp2 != 0; from < 2; from++) {
         char what[160];
         snprintf(what, sizeof what, "%s (n %zu, %s points)", k->name, n, from ? "double" : "float");
         th_set_case("%s", what);
         tmk_curve *c = NULL, *plain = NULL;
+        struct timespec t0, t1;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
         const tmk_status st = from ? tmk_curve_create_f64(&sp, pd, n, stride, &c) : tmk_curve_create_f32(&sp, pf, n, k->dim, &c);
+        clock_gettime(CLOCK_MONOTONIC, &t1);
         ar_curve ref;
         if (st != TMK_OK || !ar_build(&ref, &sp, from ? NULL : pf, from ? pd : NULL, n, from ? stride : k->dim)) {
             TH_FAIL("%s: create returned %s", what, tmk_status_string(st));
             tmk_curve_destroy(c);
             continue;
         }
-        curve_f32(what, c, &ref, r, big);
+        if (k->max_pieces) {
+            const double us = ((double)(t1.tv_sec - t0.tv_sec) * 1e9 + (double)(t1.tv_nsec - t0.tv_nsec)) / 1e3;
+            printf("arclen: %s: create %.3g us a point, %zu pieces\n", what, us / (double)n, tmk_curve_arclen_pieces(c));
+            TH_CHECK(tmk_curve_arclen_pieces(c) <= k->max_pieces * tmk_curve_segments(c), "%s: %zu pieces for %zu segments",
+                     what, tmk_curve_arclen_pieces(c), tmk_curve_segments(c));
+        }
+        if (k->exp2 == 0) curve_f32(what, c, &ref, r, big); /* (float cannot hold the others) */
         curve_f64(what, c, &ref, r, big);
         if (!big && from == 0) {
             sp.flags = 0;
@@ -164,6 +189,7 @@ int main(int argc, char **argv)
     th_rng_seed(&rng, seed);
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) rand_basis.m[i][j] = 2.0 * th_unit(&rng) - 1.0;
+    bspline_basis = tmk_basis_bspline();
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) run_case(&cases[k], cases[k].n, 0, &rng);
     /* One long curve: the compensated sums and the search over many pieces. Long double is
      * emulated (and slow) where it has 113 bits. */

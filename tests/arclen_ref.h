@@ -147,7 +147,23 @@ static long double ar_speed(const ar_curve *c, size_t s, long double t)
     return sqrtl(q);
 }
 
-/* Gauss-Kronrod 7-15 on [lo, hi] of segment s, halving until the two rules agree to tol. */
+/* The precision long double really has here (LDBL_EPSILON, unless an emulator computes it in
+ * double: valgrind), found once. */
+static long double ar_eps(void)
+{
+    static long double e;
+    if (e == 0) {
+        volatile long double x = 1;
+        while ((long double)(1 + x / 2) != 1) x /= 2;
+        e = x;
+    }
+    return e;
+}
+
+/* Gauss-Kronrod 7-15 on [lo, hi] of segment s, halving until the two rules agree to tol, or to
+ * their own rounding (128 epsilons of K: the 15 positive terms and the speeds' roundings), which
+ * no halving lowers. Without that floor a piece whose rules differ by a few epsilons of rounding
+ * halved down to depth 48, 2^48 pieces: some seeds' curves never finished. */
 static long double ar_gk(const ar_curve *c, size_t s, long double lo, long double hi, long double tol, int depth)
 {
     static const long double xk[8] = {0.991455371120812639206854697526329L, 0.949107912342758524526189684047851L,
@@ -168,7 +184,7 @@ static long double ar_gk(const ar_curve *c, size_t s, long double lo, long doubl
         if (i % 2) G += wg[i / 2] * f;
     }
     K *= h, G *= h;
-    if (depth >= 48 || fabsl(K - G) <= tol || fabsl(K - G) <= 0x1p-62L * fabsl(K)) return K;
+    if (depth >= 48 || fabsl(K - G) <= tol || fabsl(K - G) <= 128 * ar_eps() * fabsl(K)) return K;
     return ar_gk(c, s, lo, m, tol / 2, depth + 1) + ar_gk(c, s, m, hi, tol / 2, depth + 1);
 }
 
@@ -218,7 +234,7 @@ static long double ar_integral(const ar_curve *c, size_t s, long double lo, long
     return sum;
 }
 
-/* The arc length over segment s from 0 to tau, to about 2^-62 of the segment's length. */
+/* The arc length over segment s from 0 to tau, to about 2^-63 of the segment's length, or to the rules' rounding (ar_gk). */
 static long double ar_seg_length(const ar_curve *c, size_t s, long double t)
 {
     if (!(t > 0)) return 0;
