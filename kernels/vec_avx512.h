@@ -233,34 +233,4 @@ static inline void vd_fetch4(const double *base, const size_t off[8], vd k[4])
     k[3] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(3, 1, 3, 1));
 }
 
-/* Quads for the curve kernels (four coordinates of one point): 128-bit float and 256-bit double
- * vectors with the same FMA. store_n writes the first n (1..4) elements only: with 64-bit and
- * single-element moves, since a masked store is microcoded and slow on AMD cores. */
-typedef __m128 qf;
-static inline qf qf_loadu(const float *p) { return _mm_loadu_ps(p); }
-static inline void qf_storeu(float *p, qf a) { _mm_storeu_ps(p, a); }
-static inline void qf_store_n(float *p, qf a, size_t n)
-{
-    if (n >= 4) { _mm_storeu_ps(p, a); return; }
-    if (n >= 2) _mm_storel_pi((__m64 *)(void *)p, a);
-    if (n == 1) _mm_store_ss(p, a);
-    if (n == 3) _mm_store_ss(p + 2, _mm_movehl_ps(a, a));
-}
-static inline qf qf_set1(float x) { return _mm_set1_ps(x); }
-static inline qf qf_mul(qf a, qf b) { return _mm_mul_ps(a, b); }
-static inline qf qf_fma(qf a, qf b, qf c) { return _mm_fmadd_ps(a, b, c); }
-typedef __m256d qd;
-static inline qd qd_loadu(const double *p) { return _mm256_loadu_pd(p); }
-static inline void qd_storeu(double *p, qd a) { _mm256_storeu_pd(p, a); }
-static inline void qd_store_n(double *p, qd a, size_t n)
-{
-    if (n >= 4) { _mm256_storeu_pd(p, a); return; }
-    const __m128d lo = _mm256_castpd256_pd128(a);
-    if (n >= 2) _mm_storeu_pd(p, lo); else _mm_store_sd(p, lo);
-    if (n == 3) _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));
-}
-static inline qd qd_set1(double x) { return _mm256_set1_pd(x); }
-static inline qd qd_mul(qd a, qd b) { return _mm256_mul_pd(a, b); }
-static inline qd qd_fma(qd a, qd b, qd c) { return _mm256_fmadd_pd(a, b, c); }
-
 #endif
