@@ -274,7 +274,9 @@ int main(int argc, char **argv)
     th_rng rng;
     th_rng_seed(&rng, seed);
     make_confs(&rng);
-    const size_t nmain = (size_t)(100 * scale) < 60 ? 60 : (size_t)(100 * scale) > 1000 ? 1000 : (size_t)(100 * scale);
+    /* 100 parameters a call at scale 1; never fewer than 32, which still holds every special u and
+     * some random ones (the emulated, instrumented runs take scale 0.25). */
+    const size_t nmain = (size_t)(100 * scale) < 32 ? 32 : (size_t)(100 * scale) > 1000 ? 1000 : (size_t)(100 * scale);
     for (int q = 0; q < plan.n; q++) {
         th_select(plan.isa[q]);
         for (int i = 0; i < nconf; i++) run_conf(&confs[i], seed ^ ((uint64_t)(i + 1) << 36), nmain, scale >= 0.5);

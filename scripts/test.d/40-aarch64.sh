@@ -4,11 +4,18 @@
 need_pkgs gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
 rc=0
 setup_build build/test-aarch64 --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled
-meson_test build/test-aarch64 --timeout-multiplier 4 || rc=1
+# NEON at full count; the scalar ISA's programs (the same C that 10-native runs at full count on
+# x86, here for AArch64's code generation and 113-bit long double) at TMK_AARCH64_SCALAR_SCALE of
+# their random cases: emulated, they were a third of this stage's time.
+mapfile -t scalar_tests < <(meson test -C build/test-aarch64 --list 2>/dev/null | sed -n 's/^.* \/ \(.*-scalar\)$/\1/p')
+mapfile -t other_tests < <(meson test -C build/test-aarch64 --list 2>/dev/null | sed -n 's/^.* \/ //p' | grep -v -- '-scalar$')
+[ "${#scalar_tests[@]}" -gt 0 ] && [ "${#other_tests[@]}" -gt 0 ] || { echo "40-aarch64: no tests listed" >&2; rc=1; }
+meson_test build/test-aarch64 --timeout-multiplier 4 "${other_tests[@]}" || rc=1
+TMK_TEST_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" meson_test build/test-aarch64 --timeout-multiplier 4 "${scalar_tests[@]}" || rc=1
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
   -Dbuildtype=debugoptimized -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
-# Every test, at a quarter of its random cases (TMK_AARCH64_ASAN_SCALE): the run above checks the
+# Every test, at a quarter of its random cases (TMK_AARCH64_ASAN_SCALE): the run above checks NEON's
 # values at full count, and what the sanitizers look for needs the code paths, not the case count
 # (emulated and instrumented, the full count was half this stage's time).
 TMK_TEST_SCALE="${TMK_AARCH64_ASAN_SCALE:-0.25}" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
