@@ -223,7 +223,9 @@ static void run_conf(const config *c, uint64_t seed, size_t nmain, int all_lengt
     tmk_curve *cv[2] = {NULL, NULL};
     if (!wide) cv[0] = create_f32(c, pts, &m[0]);
     cv[1] = create_f64(c, pts, &m[1]);
-    const size_t nseg = cv[1] ? m[1].nseg : 1, nbig = 1029, nu = nmain > nbig ? nmain : nbig;
+    /* nbig: one long call a curve (1029 at scale >= 0.5; 261, still many whole vectors, in the
+     * scaled emulated and instrumented runs, where this call was most of the program's time). */
+    const size_t nseg = cv[1] ? m[1].nseg : 1, nbig = all_lengths ? 1029 : 261, nu = nmain > nbig ? nmain : nbig;
     double *u = th_calloc(nu, sizeof *u), *lens = th_calloc(nu, sizeof *lens);
     make_params(&r, nseg, nmain, u, lens); /* every call sees every kind of parameter */
     make_params(&r, nseg, nu - nmain, u + nmain, lens + nmain);
