@@ -6,8 +6,6 @@
 /* Pointer arrays of the batched calls: on the stack for the usual few channels. */
 #define SMALL_CHANNELS 16
 
-#define FASTCALL(f) (PyCFunction)(void (*)(void))(f), METH_FASTCALL | METH_KEYWORDS
-
 /* ---- eval, eval_reference -------------------------------------------------------------------- */
 
 enum strategy { DIRECT, BATCHED, REFERENCE };

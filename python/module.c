@@ -205,8 +205,8 @@ static struct PyModuleDef tmk_module = {
     .m_size = -1,
 };
 
-/* Each file of the module contributes a table of functions or a type (tmkpy.h); a new one (the
- * curve objects of issues 12-13, when their C API lands) adds its line here. */
+/* Each file of the module contributes a table of functions or a type (tmkpy.h); a new one adds
+ * its line here. */
 PyMODINIT_FUNC PyInit_tmk(void)
 {
     import_array();
@@ -214,7 +214,7 @@ PyMODINIT_FUNC PyInit_tmk(void)
     if (!m) return NULL;
     if (add_functions(m, module_functions) || add_functions(m, tmkpy_basis_functions) ||
         add_functions(m, tmkpy_eval_functions) || add_type(m, &tmkpy_basis_type, "Basis") ||
-        add_type(m, &tmkpy_lut_type, "Lut") ||
+        add_type(m, &tmkpy_lut_type, "Lut") || add_type(m, &tmkpy_curve_type, "Curve") ||
         add_names(m, "ISAS", TMK_ISA_COUNT, isa_name_i) ||
         add_names(m, "KINDS", TMK_KIND_COUNT, kind_name_i) ||
         PyModule_AddStringConstant(m, "__version__", tmk_version()) ||

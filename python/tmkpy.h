@@ -24,6 +24,9 @@ int tmkpy_parse(const char *fname, PyObject *const *args, Py_ssize_t nargs, PyOb
 int tmkpy_size_arg(PyObject *obj, const char *fname, const char *argname, Py_ssize_t min,
                    Py_ssize_t dflt, Py_ssize_t *out);
 
+/* A METH_FASTCALL | METH_KEYWORDS entry of a PyMethodDef table. */
+#define FASTCALL(f) (PyCFunction)(void (*)(void))(f), METH_FASTCALL | METH_KEYWORDS
+
 /* ---- Arrays ---------------------------------------------------------------------------------- */
 /* The element type of one call: taken from the parameter array (t, u, or the points of
  * spline_sample), which every other array of the call must match. */
@@ -103,5 +106,6 @@ int tmkpy_basis_arg(PyObject *obj, const char *fname, const char *argname, tmk_b
 extern PyMethodDef tmkpy_basis_functions[];
 extern PyMethodDef tmkpy_eval_functions[];
 extern PyTypeObject tmkpy_lut_type;
+extern PyTypeObject tmkpy_curve_type;
 
 #endif /* TMKPY_H */
