@@ -12,6 +12,15 @@ class Basis(C.Structure):
     _fields_ = [("m", C.c_double * 16)]
 
 
+class CurveSpec(C.Structure):
+    _fields_ = [("kind", C.c_int), ("ends", C.c_int), ("alpha", C.c_double), ("basis", C.POINTER(Basis)),
+                ("step", C.c_size_t), ("dim", C.c_size_t), ("flags", C.c_uint)]
+
+
+CURVE_KINDS = ("catmull_rom", "bspline", "bezier", "hermite", "basis")  # tmk_curve_kind order
+CURVE_ENDS = ("open", "through", "closed")  # tmk_curve_ends order
+
+
 class Knots32(C.Structure):
     _fields_ = [("k", F32P * 4)]
 
@@ -49,6 +58,7 @@ class CLib:
         L.tmk_lut_destroy.argtypes = [C.c_void_p]
         L.tmk_lut_weight_error.argtypes = [C.c_void_p]
         L.tmk_lut_weight_error.restype = C.c_double
+        L.tmk_curve_destroy.argtypes = [C.c_void_p]
         for sfx, P, K in (("f32", F32P, Knots32), ("f64", F64P, Knots64)):
             for name in ("eval", "eval_reference"):
                 getattr(L, f"tmk_{name}_{sfx}").argtypes = [C.POINTER(Basis), P, K, P, C.c_size_t]
@@ -60,6 +70,10 @@ class CLib:
             getattr(L, f"tmk_spline_eval_batched_{sfx}").argtypes = [C.POINTER(Basis), C.c_size_t, C.POINTER(P),
                                                                      C.c_size_t, P, C.POINTER(P), C.c_size_t,
                                                                      C.c_size_t]
+            getattr(L, f"tmk_curve_create_{sfx}").argtypes = [C.POINTER(CurveSpec), P, C.c_size_t, C.c_size_t,
+                                                              C.POINTER(C.c_void_p)]
+            getattr(L, f"tmk_curve_eval_{sfx}").argtypes = [C.c_void_p, P, C.c_size_t, C.c_int, C.POINTER(P),
+                                                            C.c_size_t]
             getattr(L, f"tmk_spline_sample_{sfx}").argtypes = [C.POINTER(Basis), C.c_size_t, P, C.c_size_t,
                                                                C.c_size_t, P, C.c_size_t]
 
@@ -184,6 +198,29 @@ class CLib:
             self._ok(getattr(self.lib, f"tmk_spline_sample_{sfx}")(C.byref(self._b(m)), step, _ptr(rows[c], dt),
                                                                    rows.shape[1], per_segment, _ptr(out[c], dt), nout))
         return out.reshape(points.shape[:-1] + (nout,))
+
+    def curve_eval(self, points, u, nderiv=0, kind="catmull_rom", ends="open", alpha=0.0, basis=None, step=1):
+        """tmk_curve_create on C-contiguous points (dtype = points'), then tmk_curve_eval at u (the
+        same dtype): the list of nderiv + 1 (n, dim) arrays."""
+        dt = points.dtype.type
+        sfx = "f32" if dt == np.float32 else "f64"
+        P = F32P if dt == np.float32 else F64P
+        points = np.ascontiguousarray(points)
+        u = np.ascontiguousarray(u, dtype=dt)
+        n, dim = points.shape
+        spec = CurveSpec(CURVE_KINDS.index(kind), CURVE_ENDS.index(ends), alpha, None, step, dim, 0)
+        if basis is not None:
+            b = self._b(basis)
+            spec.basis = C.pointer(b)
+        curve = C.c_void_p()
+        self._ok(getattr(self.lib, f"tmk_curve_create_{sfx}")(C.byref(spec), _ptr(points, dt), n, dim, C.byref(curve)))
+        try:
+            outs = [np.empty((len(u), dim), dt) for _ in range(nderiv + 1)]
+            ptrs = (P * 3)(*[_ptr(o, dt) for o in outs])
+            self._ok(getattr(self.lib, f"tmk_curve_eval_{sfx}")(curve, _ptr(u, dt), len(u), nderiv, ptrs, dim))
+            return outs
+        finally:
+            self.lib.tmk_curve_destroy(curve)
 
 
 def find_libtmk():

@@ -74,3 +74,46 @@ def assert_same(a, b, what=""):
     u = np.uint32 if a.dtype == np.float32 else np.uint64
     diff = np.flatnonzero(a.view(u).ravel() != b.view(u).ravel())
     assert diff.size == 0, f"{what}: {diff.size} of {a.size} values differ, first at {diff[0]}: {a.ravel()[diff[0]]!r} vs {b.ravel()[diff[0]]!r}"
+
+
+def curve_exact(M, points, u, step, nseg):
+    """A curve made of basis M's segments on points (N, dim), segment s on points[s*step + j]
+    (tmk.h's basis kind; open Catmull-Rom alpha 0, B-spline and Bezier chains are the same in exact
+    arithmetic), in long double: (value, d/du, d2/du2) at u (each (n, dim)) and the power-basis
+    coefficients a_r (r = 0..3: a_r multiplies tau^r), each (n, dim)."""
+    ul = np.clip(_ld(u), 0, nseg)
+    s = np.minimum(np.floor(ul), nseg - 1).astype(np.int64)
+    tau = (ul - s)[:, None]
+    P = _ld(points)
+    k = [P[s * step + j] for j in range(4)]
+    Ml = _ld(M)
+    a = [sum(Ml[3 - r, j] * k[j] for j in range(4)) for r in range(4)]
+    val = ((a[3] * tau + a[2]) * tau + a[1]) * tau + a[0]
+    d1 = (3 * a[3] * tau + 2 * a[2]) * tau + a[1]
+    d2 = 6 * a[3] * tau + 2 * a[2]
+    return (val, d1, d2), a, k
+
+
+def curve_bound(a, dtype, order):
+    """tmk.h's curve accuracy for the built-in kinds: 2^-19 (f32) or 2^-44 (f64) times sum_r |a_r|
+    (value), sum_r r |a_r| (d/du), sum_r r^2 |a_r| (d2/du2)."""
+    rel = 2.0 ** -19 if np.dtype(dtype) == np.float32 else 2.0 ** -44
+    return rel * sum(LD(r) ** order * np.abs(a[r]) for r in range(4))
+
+
+def curve_basis_bound(M, k, dtype, order):
+    """tmk.h's curve accuracy for the basis kind: 2^-19 (f32) or 2^-47 (f64) times
+    sum_j |k_j| sum_r |M'_rj|, M' the basis differentiated order times (tmk_basis_derivative)."""
+    rel = 2.0 ** -19 if np.dtype(dtype) == np.float32 else 2.0 ** -47
+    D = _ld(M)
+    for _ in range(order):  # d/dt of [t^3 t^2 t 1] D: rows shift down, scaled by 3, 2, 1
+        D = np.vstack([np.zeros((1, 4), LD), 3 * D[0:1], 2 * D[1:2], D[2:3]])
+    return rel * sum(np.abs(k[j]) * np.abs(D[:, j]).sum() for j in range(4))
+
+
+def assert_curve(out, exact_vals, bounds, what):
+    """Every order's result within its bound of the exact value (NaN fails)."""
+    for o, (got, ex, b) in enumerate(zip(out, exact_vals, bounds)):
+        err = np.abs(_ld(got) - ex)
+        bad = ~(err <= b)
+        assert not bad.any(), f"{what}, order {o}: {bad.sum()} of {bad.size} outside the bound (worst {np.nanmax(err / b):.3g})"
