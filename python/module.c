@@ -206,16 +206,16 @@ static struct PyModuleDef tmk_module = {
 };
 
 /* Each file of the module contributes a table of functions or a type (tmkpy.h); a new one adds
- * its line here (arclen.c: issue 13's calls, each on a curve made for the call). */
+ * its line here. */
 PyMODINIT_FUNC PyInit_tmk(void)
 {
     import_array();
     PyObject *m = PyModule_Create(&tmk_module);
     if (!m) return NULL;
     if (add_functions(m, module_functions) || add_functions(m, tmkpy_basis_functions) ||
-        add_functions(m, tmkpy_eval_functions) ||
-        add_functions(m, tmkpy_arclen_functions) || add_type(m, &tmkpy_basis_type, "Basis") ||
-        add_type(m, &tmkpy_lut_type, "Lut") ||
+        add_functions(m, tmkpy_eval_functions) || add_functions(m, tmkpy_arclen_functions) ||
+        add_type(m, &tmkpy_basis_type, "Basis") || add_type(m, &tmkpy_lut_type, "Lut") ||
+        add_type(m, &tmkpy_curve_type, "Curve") ||
         add_names(m, "ISAS", TMK_ISA_COUNT, isa_name_i) ||
         add_names(m, "KINDS", TMK_KIND_COUNT, kind_name_i) ||
         PyModule_AddStringConstant(m, "__version__", tmk_version()) ||
