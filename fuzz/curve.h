@@ -1,4 +1,4 @@
-/* curve.h -- what the curve driver's files share: the model of tmk_curve_create (curve_model.c) and the memory of an evaluation (curve_layout.c). */
+/* curve.h -- what the curve and arc-length drivers' files share: their create calls (curve_create.c), the model of tmk_curve_create (curve_model.c), the exact arc length (arclen_model.c) and the memory of a call (curve_layout.c). */
 #ifndef TMK_FUZZ_CURVE_H
 #define TMK_FUZZ_CURVE_H
 
@@ -84,6 +84,42 @@ void cc_describe(const fz_case *c, const fz_prec *cp, const cc_create *x);
 /* The create call on guarded points, checked (status, *curve, points untouched and copied,
  * shape); the curve or NULL. */
 tmk_curve *cc_run_create(const fz_case *c, const fz_prec *cp, cc_create_fn create, const cc_create *x);
+
+/* ---- The exact arc length (arclen_model.c) -------------------------------------------------- */
+
+/* A curve the model accepts, for the arc-length checks: per segment the exact coefficients
+ * a[s][d][r] (curve_model.c), the speed scale sum_d sum_r r |a_dr|, tmk_curve_eval's bound (plus
+ * slack) of each order and coordinate in the call's precision; the exact arc lengths from u = 0 to
+ * each joint, the total, mag (the sum of |a| over segments, coordinates and powers: contract.h's
+ * scale of the quadrature's own rounding); applies: tmk_curve_eval's conditions hold for orders 0
+ * and 1 on every segment (the arc-length bounds assume them). */
+#define AM_SPLITS 3
+typedef struct am_curve {
+    size_t nseg, dim;
+    long double (*a)[CM_DIM][4];
+    long double *scale, (*bound)[3][CM_DIM];
+    long double *prefix, length, mag;
+    long double (*split)[AM_SPLITS]; /* per segment, where its speed has a minimum or maximum */
+    int *nsplit;
+    int applies;
+} am_curve;
+
+void am_build(const cm_call *k, size_t nseg, const fz_prec *ep, am_curve *m);
+void am_free(am_curve *m);
+/* The exact arc length from 0 to u (clamped as tmk_curve_eval; NaN: NaN). */
+long double am_length_at(const am_curve *m, long double u);
+/* The speed |C'| of segment s at tau; the larger one-sided speed over [u - h, u + h]. */
+long double am_speed(const am_curve *m, size_t s, long double tau);
+long double am_speed_near(const am_curve *m, long double u, long double h);
+/* The u in [0, nseg] whose arc length is x in [0, length]: the smallest (side 0) or largest
+ * (side 1) where the curve stands still. */
+long double am_u_at(const am_curve *m, long double x, int side);
+/* Order o (0..2) of coordinate d of segment s at tau, exact. */
+long double am_value(const am_curve *m, size_t s, int o, size_t d, long double tau);
+/* The range [lo, hi] of order o of coordinate d over u in [u0, u1] (joints included: either
+ * side's value), and the largest tmk_curve_eval bound (with slack) of the segments it spans. */
+void am_range(const am_curve *m, int o, size_t d, long double u0, long double u1, long double *lo,
+              long double *hi, long double *bound);
 
 /* ---- An evaluation's memory (curve_layout.c) ------------------------------------------------ */
 

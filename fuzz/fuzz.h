@@ -9,6 +9,7 @@
  *   drive_curve.c   the driver of curve objects (create, eval); curve_create.c its create
  *                   calls, curve_model.c its model of tmk.h, curve_layout.c an evaluation's
  *                   memory (curve.h between them)
+ *   drive_arclen.c  the driver of the arc-length calls; arclen_model.c the exact arc length
  *   fuzz_eval.c     the libFuzzer entry and the dispatcher (the list of drivers)
  * A driver owns its entries (the functions it calls) and everything specific to them: the rest of
  * their decoding, the arrays they are called on, and the checks. The checks work on long double and
@@ -214,7 +215,11 @@ typedef struct fz_target {
 /* ---- The oracle (oracle.c) ------------------------------------------------------------------ */
 
 /* The TC_COND_ bits TMK_FUZZ_LITERAL drops (see oracle.c), and the curve driver's own. */
-enum { FZ_COND_H = 1u << 8 }; /* curve coefficients below big (tmk.h's curve conditions lack it) */
+enum {
+    FZ_COND_H = 1u << 8, /* curve coefficients below big (tmk.h's curve conditions lack it) */
+    FZ_COND_S = 1u << 9, /* arc length: the coefficients' squares normal in double (nor this) */
+    FZ_COND_B = 1u << 10, /* arc length: bounds on built-in kinds only (nor this) */
+};
 extern unsigned fz_drop;
 void fz_literal_parse(const char *lit);
 

@@ -1,4 +1,4 @@
-/* fuzz_eval.c -- libFuzzer target: every public evaluation entry point (and the curve objects' create) on every available ISA, checked against long double, the non-finite rules, each other and the bounds of its arrays. */
+/* fuzz_eval.c -- libFuzzer target: every public evaluation entry point (and the curve objects' create and arc length) on every available ISA, checked against long double, the non-finite rules, each other and the bounds of its arrays. */
 /*
  * One input decodes into one case: an entry point, an ISA to select, a basis (built-in, derived,
  * scaled or raw), n, a channel count, a table size, per-array offsets and value styles, in-place or
@@ -6,7 +6,8 @@
  * cases (drive_*.c). Every case runs on every available ISA (and, for the reference, once) and
  * aborts when:
  *   - a call returns another status than the one tmk.h prescribes for the case (curves: a create
- *     or evaluation status other than the one curve_model.c and drive_curve.c derive);
+ *     or evaluation status other than the one curve_model.c and drive_curve.c derive; arc length:
+ *     drive_arclen.c's);
  *   - a result leaves the accuracy contract of tmk.h where it applies (tests/contract.h, exact
  *     value in long double; oracle.c);
  *   - NaN in t, or in a knot whose column of M is not all zero, does not give NaN;
@@ -36,10 +37,11 @@
 
 /* ---- The dispatcher ------------------------------------------------------------------------- */
 
-extern const fz_driver fz_eval_driver, fz_spline_driver, fz_curve_driver;
+extern const fz_driver fz_eval_driver, fz_spline_driver, fz_curve_driver, fz_arclen_driver;
 
 /* The order in which the first byte of an input indexes the entries: append only. */
-static const fz_driver *const drivers[] = {&fz_eval_driver, &fz_spline_driver, &fz_curve_driver};
+static const fz_driver *const drivers[] = {&fz_eval_driver, &fz_spline_driver, &fz_curve_driver,
+                                            &fz_arclen_driver};
 #define NDRIVERS (sizeof drivers / sizeof drivers[0])
 
 const fz_entry *fz_entry_at(uint8_t b, const fz_driver **drv)

@@ -30,7 +30,17 @@
  *      (up to 6 a_3) overflow: a clamped B-spline with points DBL_MAX, DBL_MAX, DBL_MAX, 0 has
  *      a_3 = -DBL_MAX and a finite d2/du2 near -2^1021 that evaluates to -Inf. The curve driver
  *      requires every |a_r| below contract.h's big (MAX/64) as the segment contract does; tmk.h
- *      does not state that yet. */
+ *      does not state that yet;
+ *   s  (FZ_COND_S; arc length, drive_arclen.c) the tables are built from |C'|^2 in double: with
+ *      every coefficient normal but near 2^-970 (points of that size: an open B-spline, length
+ *      about 2^-970) the squared speed underflows and tmk_curve_length returns 0. The arc-length
+ *      driver requires every nonzero r |a_r| (r >= 1) in [2^-500, 2^500], so that the squares
+ *      and their sums over 16 coordinates stay normal; tmk.h does not state that yet;
+ *   b  (FZ_COND_B; arc length) tmk.h's arc-length bounds are relative to the length, but the
+ *      basis kind's coefficients are rounded relative to its points (tmk.h's curve bound for that
+ *      kind is eps sum_j |k_j| sum_r |M_rj|): all points equal under tmk_basis_bspline's rounded
+ *      entries, closed, gives a length near 2^-51 instead of 0. The arc-length driver checks no
+ *      arc-length bound on TMK_CURVE_BASIS curves (their statuses and writes it does). */
 unsigned fz_drop;
 
 void fz_literal_parse(const char *lit)
@@ -39,7 +49,7 @@ void fz_literal_parse(const char *lit)
         char letter;
         unsigned bit;
     } map[] = {{'w', TC_COND_W}, {'c', TC_COND_C}, {'r', TC_COND_R}, {'m', TC_COND_M},
-               {'h', FZ_COND_H}};
+               {'h', FZ_COND_H}, {'s', FZ_COND_S}, {'b', FZ_COND_B}};
     fz_drop = 0;
     if (!lit) return;
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
