@@ -138,6 +138,39 @@ static PyArrayObject *contiguous(PyArrayObject *a, int typenum)
                                               NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED);
 }
 
+/* obj as an array: a numpy array as it is, anything else converted to the call's dtype (C order);
+ * a new reference, or NULL with the exception prefixed by the function and argument names. */
+static PyArrayObject *as_array(PyObject *obj, const tmkpy_call *c, const char *argname)
+{
+    if (PyArray_Check(obj)) {
+        Py_INCREF(obj);
+        return (PyArrayObject *)obj;
+    }
+    PyArrayObject *a = (PyArrayObject *)PyArray_FromAny(obj, PyArray_DescrFromType(c->typenum), 0, 0,
+                                                        NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED |
+                                                            NPY_ARRAY_FORCECAST,
+                                                        NULL);
+    if (!a) prefix_error(c->fname, argname);
+    return a;
+}
+
+/* min_ndim <= a's ndim <= max_ndim, else ValueError naming the argument and its shape. */
+static int check_ndim(PyArrayObject *a, const char *fname, const char *argname, int min_ndim, int max_ndim)
+{
+    const int nd = PyArray_NDIM(a);
+    if (nd >= min_ndim && nd <= max_ndim) return 0;
+    PyObject *got = shape_str(nd, PyArray_DIMS(a));
+    if (got) {
+        if (min_ndim == max_ndim)
+            PyErr_Format(PyExc_ValueError, "%s: %s must be %d-D, got shape %U", fname, argname, min_ndim, got);
+        else
+            PyErr_Format(PyExc_ValueError, "%s: %s must be %d-D to %d-D, got shape %U", fname, argname, min_ndim,
+                         max_ndim, got);
+        Py_DECREF(got);
+    }
+    return -1;
+}
+
 int tmkpy_param(PyObject *obj, tmkpy_call *c, const char *argname, int min_ndim, int max_ndim,
                 PyArrayObject **arr)
 {
@@ -171,18 +204,7 @@ int tmkpy_param(PyObject *obj, tmkpy_call *c, const char *argname, int min_ndim,
     }
     c->typenum = PyArray_TYPE(a);
     c->dtype_arg = argname;
-    const int nd = PyArray_NDIM(a);
-    if (nd < min_ndim || nd > max_ndim) {
-        PyObject *got = shape_str(nd, PyArray_DIMS(a));
-        if (got) {
-            if (min_ndim == max_ndim)
-                PyErr_Format(PyExc_ValueError, "%s: %s must be %d-D, got shape %U", c->fname, argname,
-                             min_ndim, got);
-            else
-                PyErr_Format(PyExc_ValueError, "%s: %s must be %d-D to %d-D, got shape %U", c->fname,
-                             argname, min_ndim, max_ndim, got);
-            Py_DECREF(got);
-        }
+    if (check_ndim(a, c->fname, argname, min_ndim, max_ndim)) {
         Py_DECREF(a);
         return -1;
     }
@@ -199,35 +221,23 @@ int tmkpy_param(PyObject *obj, tmkpy_call *c, const char *argname, int min_ndim,
 int tmkpy_input(PyObject *obj, const tmkpy_call *c, const char *argname, int ndim,
                 const npy_intp *shape, PyArrayObject **arr)
 {
-    PyArrayObject *a;
-    if (PyArray_Check(obj)) {
-        a = (PyArrayObject *)obj;
-        if (PyArray_TYPE(a) != c->typenum) {
-            PyErr_Format(PyExc_TypeError, "%s: %s has dtype %S; expected %s, the dtype of %s", c->fname,
-                         argname, (PyObject *)PyArray_DESCR(a), dtype_name(c->typenum), c->dtype_arg);
-            return -1;
-        }
-        if (check_shape(a, c, argname, ndim, shape)) return -1;
-        if (fits(a)) {
-            Py_INCREF(a);
-            *arr = a;
-            return 0;
-        }
-        a = contiguous(a, c->typenum);
-        if (!a) return -1;
-        *arr = a;
-        return 0;
-    }
-    a = (PyArrayObject *)PyArray_FromAny(obj, PyArray_DescrFromType(c->typenum), 0, 0,
-                                         NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED | NPY_ARRAY_FORCECAST,
-                                         NULL);
-    if (!a) {
-        prefix_error(c->fname, argname);
+    PyArrayObject *a = as_array(obj, c, argname);
+    if (!a) return -1;
+    if (PyArray_TYPE(a) != c->typenum) {
+        PyErr_Format(PyExc_TypeError, "%s: %s has dtype %S; expected %s, the dtype of %s", c->fname,
+                     argname, (PyObject *)PyArray_DESCR(a), dtype_name(c->typenum), c->dtype_arg);
+        Py_DECREF(a);
         return -1;
     }
     if (check_shape(a, c, argname, ndim, shape)) {
         Py_DECREF(a);
         return -1;
+    }
+    if (!fits(a)) {
+        PyArrayObject *f = contiguous(a, c->typenum);
+        Py_DECREF(a);
+        if (!f) return -1;
+        a = f;
     }
     *arr = a;
     return 0;
@@ -236,32 +246,15 @@ int tmkpy_input(PyObject *obj, const tmkpy_call *c, const char *argname, int ndi
 int tmkpy_input_nd(PyObject *obj, const tmkpy_call *c, const char *argname, int min_ndim,
                    int max_ndim, PyArrayObject **arr)
 {
-    PyArrayObject *a;
-    if (PyArray_Check(obj)) {
-        a = (PyArrayObject *)obj;
-        Py_INCREF(a);
-    } else {
-        a = (PyArrayObject *)PyArray_FromAny(obj, PyArray_DescrFromType(c->typenum), 0, 0,
-                                             NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED | NPY_ARRAY_FORCECAST,
-                                             NULL);
-        if (!a) {
-            prefix_error(c->fname, argname);
-            return -1;
-        }
-    }
-    const int nd = PyArray_NDIM(a);
-    if (nd < min_ndim || nd > max_ndim) {
-        PyObject *got = shape_str(nd, PyArray_DIMS(a));
-        if (got)
-            PyErr_Format(PyExc_ValueError, "%s: %s must be %d-D to %d-D, got shape %U", c->fname,
-                         argname, min_ndim, max_ndim, got);
-        Py_XDECREF(got);
+    PyArrayObject *a = as_array(obj, c, argname);
+    if (!a) return -1;
+    if (check_ndim(a, c->fname, argname, min_ndim, max_ndim)) {
         Py_DECREF(a);
         return -1;
     }
     npy_intp any[NPY_MAXDIMS];
-    for (int d = 0; d < nd; d++) any[d] = -1;
-    const int r = tmkpy_input((PyObject *)a, c, argname, nd, any, arr);
+    for (int d = 0; d < PyArray_NDIM(a); d++) any[d] = -1;
+    const int r = tmkpy_input((PyObject *)a, c, argname, PyArray_NDIM(a), any, arr);
     Py_DECREF(a);
     return r;
 }
