@@ -9,7 +9,7 @@ if numpy_inc.returncode() != 0
 endif
 
 py.extension_module('tmk',
-  'module.c', 'args.c', 'basis.c', 'eval.c', 'curve.c', 'arclen.c',
+  'module.c', 'args.c', 'basis.c', 'eval.c', 'curve.c',
   c_args: ['-I' + numpy_inc.stdout().strip()],
   dependencies: [tmk_dep, py.dependency()],
   gnu_symbol_visibility: 'hidden',

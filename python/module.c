@@ -213,7 +213,7 @@ PyMODINIT_FUNC PyInit_tmk(void)
     PyObject *m = PyModule_Create(&tmk_module);
     if (!m) return NULL;
     if (add_functions(m, module_functions) || add_functions(m, tmkpy_basis_functions) ||
-        add_functions(m, tmkpy_eval_functions) || add_functions(m, tmkpy_arclen_functions) ||
+        add_functions(m, tmkpy_eval_functions) ||
         add_type(m, &tmkpy_basis_type, "Basis") || add_type(m, &tmkpy_lut_type, "Lut") ||
         add_type(m, &tmkpy_curve_type, "Curve") ||
         add_names(m, "ISAS", TMK_ISA_COUNT, isa_name_i) ||

@@ -105,7 +105,6 @@ int tmkpy_basis_arg(PyObject *obj, const char *fname, const char *argname, tmk_b
 /* ---- What each file adds to the module -------------------------------------------------------- */
 extern PyMethodDef tmkpy_basis_functions[];
 extern PyMethodDef tmkpy_eval_functions[];
-extern PyMethodDef tmkpy_arclen_functions[];
 extern PyTypeObject tmkpy_lut_type;
 extern PyTypeObject tmkpy_curve_type;
 
