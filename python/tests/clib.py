@@ -29,15 +29,6 @@ class Knots64(C.Structure):
     _fields_ = [("k", F64P * 4)]
 
 
-class CurveSpec(C.Structure):
-    _fields_ = [("kind", C.c_int), ("ends", C.c_int), ("alpha", C.c_double), ("basis", C.c_void_p),
-                ("step", C.c_size_t), ("dim", C.c_size_t), ("flags", C.c_uint)]
-
-
-CURVE_KINDS = ("catmull_rom", "bspline", "bezier", "hermite")  # tmk_curve_kind order
-CURVE_ENDS = ("open", "through", "closed")                       # tmk_curve_ends order
-
-
 def _ptr(a, dt):
     assert a.dtype == dt and (a.ndim == 0 or a.strides[-1] == a.itemsize), "clib wants contiguous rows"
     return a.ctypes.data_as(F32P if dt == np.float32 else F64P)
@@ -89,7 +80,6 @@ class CLib:
                 getattr(L, f"tmk_curve_{name}_{sfx}").argtypes = [C.c_void_p, P, P, C.c_size_t]
             getattr(L, f"tmk_curve_sample_by_length_{sfx}").argtypes = [C.c_void_p, C.c_size_t, C.c_int,
                                                                         C.POINTER(P), C.c_size_t]
-        L.tmk_curve_destroy.argtypes = [C.c_void_p]
         L.tmk_curve_length.argtypes = [C.c_void_p]
         L.tmk_curve_length.restype = C.c_double
 
@@ -215,31 +205,41 @@ class CLib:
                                                                    rows.shape[1], per_segment, _ptr(out[c], dt), nout))
         return out.reshape(points.shape[:-1] + (nout,))
 
-    # ---- arc length: a curve with TMK_CURVE_ARC_LENGTH made from (npoints, dim) points per call
-    def arclen(self, what, points, arg=None, kind="catmull_rom", ends="open", alpha=0.5, nderiv=0):
-        """what: "length" (a float), "length_at" / "u_at_length" (arg: the u or s array) or
-        "sample_by_length" (arg: nout; the points as (nderiv + 1, nout, dim))."""
+    # ---- arc length: a curve made from (npoints, dim) points per call, with TMK_CURVE_ARC_LENGTH
+    def arclen(self, what, points, arg=None, kind="catmull_rom", ends="open", alpha=0.5, nderiv=0, basis=None,
+               step=1):
+        """what: "length" (a float), "length_at" / "u_at_length" (arg: the u or s array, any shape:
+        the result has it) or "sample_by_length" (arg: nout; the points as (nderiv + 1, nout, dim))."""
+        status, result = self.arclen_status(what, points, arg, kind, ends, alpha, nderiv, basis, step)
+        self._ok(status)
+        return result
+
+    def arclen_status(self, what, points, arg=None, kind="catmull_rom", ends="open", alpha=0.5, nderiv=0,
+                      basis=None, step=1, flags=1):
+        """arclen's call, returning (the tmk_status of the arc-length call, its result): flags=0
+        makes the curve without TMK_CURVE_ARC_LENGTH."""
         dt = points.dtype.type
         sfx = "f32" if dt == np.float32 else "f64"
         P = F32P if dt == np.float32 else F64P
         points = np.ascontiguousarray(points)
-        sp = CurveSpec(CURVE_KINDS.index(kind), CURVE_ENDS.index(ends), alpha, None, 0, points.shape[1], 1)
+        sp = CurveSpec(CURVE_KINDS.index(kind), CURVE_ENDS.index(ends), alpha, None, step, points.shape[1], flags)
+        if basis is not None:
+            b = self._b(basis)
+            sp.basis = C.pointer(b)
         curve = C.c_void_p()
         self._ok(getattr(self.lib, f"tmk_curve_create_{sfx}")(C.byref(sp), _ptr(points, dt), points.shape[0],
                                                               points.shape[1], C.byref(curve)))
         try:
             if what == "length":
-                return self.lib.tmk_curve_length(curve)
+                return 0, self.lib.tmk_curve_length(curve)
             if what == "sample_by_length":
                 out = np.empty((nderiv + 1, arg, points.shape[1]), dt)
                 outs = (P * 3)(*[_ptr(out[min(o, nderiv)], dt) for o in range(3)])
-                self._ok(getattr(self.lib, f"tmk_curve_sample_by_length_{sfx}")(curve, arg, nderiv, outs,
-                                                                                points.shape[1]))
-                return out
+                return getattr(self.lib, f"tmk_curve_sample_by_length_{sfx}")(curve, arg, nderiv, outs,
+                                                                              points.shape[1]), out
             a = np.ascontiguousarray(arg)
-            out = np.empty(len(a), dt)
-            self._ok(getattr(self.lib, f"tmk_curve_{what}_{sfx}")(curve, _ptr(a, dt), _ptr(out, dt), len(a)))
-            return out
+            out = np.empty(a.shape, dt)
+            return getattr(self.lib, f"tmk_curve_{what}_{sfx}")(curve, _ptr(a, dt), _ptr(out, dt), a.size), out
         finally:
             self.lib.tmk_curve_destroy(curve)
 

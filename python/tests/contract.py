@@ -78,7 +78,7 @@ def assert_same(a, b, what=""):
 
 # ---- Arc length (tmk.h's arc-length section; tests/contract.h's tc_arclen_*) ----------------------
 def arclen_length_bound(length):
-    """tmk.curve_length: relative error <= 1e-11."""
+    """tmk.Curve.length (tmk_curve_length): relative error <= 1e-11."""
     return 1e-11 * abs(length)
 
 

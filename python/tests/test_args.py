@@ -241,10 +241,14 @@ def test_unsupported_isa_env(tmp_path):
         "import tmk, numpy as np\n"
         "assert tmk.isa_active() == 'unknown', tmk.isa_active()\n"
         "t = np.zeros(3); k = np.zeros((4, 3))\n"
-        "try:\n    tmk.eval(tmk.bezier(), t, k)\nexcept RuntimeError as e:\n    assert 'TMK_ERR_UNSUPPORTED' in str(e), e\n"
-        "else:\n    raise SystemExit('no RuntimeError')\n"
+        "c = tmk.Curve(np.arange(12.0).reshape(6, 2) ** 2, alpha=0.5, arc_length=True)\n"  # create is not dispatched
+        "calls = (lambda: tmk.eval(tmk.bezier(), t, k), lambda: c.eval([0.5]), lambda: c.length_at([0.5]),\n"
+        "         lambda: c.u_at_length([0.5]), lambda: c.sample_by_length(3))\n"
+        "for call in calls:\n"
+        "    try:\n        call()\n    except RuntimeError as e:\n        assert 'TMK_ERR_UNSUPPORTED' in str(e), e\n"
+        "    else:\n        raise SystemExit('no RuntimeError')\n"
         "tmk.isa_select('scalar')\n"
-        "assert tmk.eval(tmk.bezier(), t, k).shape == (3,)\n"
+        "assert tmk.eval(tmk.bezier(), t, k).shape == (3,) and c.sample_by_length(3).shape == (3, 2)\n"
         "print('ok')\n")
     for bad in ("bogus", [n for n in tmk.ISAS if not tmk.isa_available(n)][0]):
         r = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, TMK_ISA=bad),

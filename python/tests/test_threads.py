@@ -4,6 +4,7 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import tmk
 from conftest import AVAILABLE
@@ -63,13 +64,36 @@ def test_workers_while_isa_flips(dtype):
             assert match, f"task {j} part {part}: equals no ISA's result"
 
 
-def _progress_during_call(threshold):
-    """How often another thread ran while this one was inside one long tmk.eval. With the switch
-    interval made huge, that other thread can only run if tmk releases the GIL."""
+def _long_calls():
+    """One long call of each kind that releases the GIL: tmk.eval (3M samples), and a curve's
+    length_at, u_at_length (3M each) and sample_by_length (1M points of dim 3)."""
     n = 3_000_000
-    t = np.random.default_rng(0).uniform(0, 1, n)
+    rng = np.random.default_rng(0)
+    t = rng.uniform(0, 1, n)
     k = np.ones((4, n))
     out = np.empty(n)
+    curve = tmk.Curve(rng.uniform(-1, 1, (1000, 3)), alpha=0.5, arc_length=True)
+    u = np.sort(rng.uniform(0, curve.segments, n))
+    s = np.sort(rng.uniform(0, curve.length, n))
+    return {"eval": lambda: tmk.eval(tmk.catmull_rom(), t, k, out=out),
+            "Curve.length_at": lambda: curve.length_at(u),
+            "Curve.u_at_length": lambda: curve.u_at_length(s),
+            "Curve.sample_by_length": lambda: curve.sample_by_length(1_000_000)}
+
+
+LONG_CALLS = ("eval", "Curve.length_at", "Curve.u_at_length", "Curve.sample_by_length")
+
+
+@pytest.fixture(scope="module")
+def long_calls():
+    calls = _long_calls()
+    assert tuple(calls) == LONG_CALLS
+    return calls
+
+
+def _progress_during_call(threshold, call):
+    """How often another thread ran while this one was inside one long call. With the switch
+    interval made huge, that other thread can only run if tmk releases the GIL."""
     count = [0]
     stop = threading.Event()
     ready = threading.Event()
@@ -90,7 +114,7 @@ def _progress_during_call(threshold):
         best = 0
         for _ in range(5):
             c0 = count[0]
-            tmk.eval(tmk.catmull_rom(), t, k, out=out)
+            call()
             best = max(best, count[0] - c0)
             if best and threshold:  # kept: one sample is enough, it must be zero
                 break
@@ -102,10 +126,12 @@ def _progress_during_call(threshold):
         th.join()
 
 
-def test_gil_released_above_threshold():
-    assert _progress_during_call(0) > 0, "no other thread ran during a 3M-sample call"
+@pytest.mark.parametrize("name", LONG_CALLS)
+def test_gil_released_above_threshold(long_calls, name):
+    assert _progress_during_call(0, long_calls[name]) > 0, f"no other thread ran during a long {name}"
 
 
-def test_gil_kept_below_threshold():
+@pytest.mark.parametrize("name", LONG_CALLS)
+def test_gil_kept_below_threshold(long_calls, name):
     # the control: the same measurement must be able to see "not released"
-    assert _progress_during_call(1 << 40) == 0
+    assert _progress_during_call(1 << 40, long_calls[name]) == 0
