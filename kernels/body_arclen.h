@@ -12,9 +12,10 @@
 #define T_DP TMK_XCAT(TMK_ARCLEN_DP_, T_SFX)
 #define T_DQ TMK_XCAT(TMK_ARCLEN_DQ_, T_SFX)
 #define T_NEWTON TMK_XCAT(TMK_ARCLEN_NEWTON_, T_SFX)
-#define T_AW TMK_ARCLEN_WIDTH(T_DP, T_DQ)
-#define T_OP TMK_ARCLEN_OFF_P(T_DQ)
-#define T_OA TMK_ARCLEN_OFF_A(T_DP, T_DQ)
+#define T_AW TMK_ARCLEN_WIDTH(T_SFX)
+#define T_OQ TMK_ARCLEN_OFF_Q(T_SFX)
+#define T_OP TMK_ARCLEN_OFF_P(T_SFX)
+#define T_OA TMK_ARCLEN_OFF_A(T_SFX)
 #define T_TAB TMK_ARCLEN(T_SFX)
 #define T_CELL TMK_XCAT(tmk_arclen_cell_, T_SFX)
 /* The floor under P'(x) in the Newton step: the smallest normal, so that a flat polynomial gives
@@ -22,6 +23,8 @@
 #define T_TINY_f32 0x1p-126f
 #define T_TINY_f64 0x1p-1022
 #define T_TINY TMK_XCAT(T_TINY_, T_SFX)
+/* Whether the ISA header gathers grid cells (VF_HAS_CELLS / VD_HAS_CELLS: vf_cells, vd_cells). */
+#define T_HAS_CELLS TMK_XCAT(T_UV, _HAS_CELLS)
 
 /* The piece of segment seg that holds tau: the last whose start a <= tau (NaN: the first). Two
  * branch-free steps cover the usual one or two pieces a segment (the row after the segment's
@@ -42,25 +45,55 @@ static inline size_t T_FN(arclen_piece_at)(const T_TAB *TMK_RESTRICT tab, size_t
     return p;
 }
 
-/* The row offset of the piece that holds arc length s (in [0, length], not NaN): the last
- * p < npieces whose cum (row element 0; 0 for p = 0) <= s. Grid cell g (computed by the caller)
- * knows its pieces: one load and two comparisons, no branch but for the rare cell where more
- * than two pieces start (then a binary search). */
-static inline size_t T_FN(arclen_piece_u)(const T_TAB *TMK_RESTRICT tab, size_t g, T_S s)
+/* The piece whose cum (row element 0) is the last <= s, from piece p on (galloping, then binary). */
+static inline size_t T_FN(arclen_search_u)(const T_TAB *TMK_RESTRICT tab, size_t p, T_S s)
 {
-    const T_CELL *c = tab->grid + g;
-    size_t p = (size_t)(c->p & ~TMK_ARCLEN_CELL_SEARCH) + (size_t)(s >= c->c1) + (size_t)(s >= c->c2);
-    if (c->p & TMK_ARCLEN_CELL_SEARCH) {
-        const T_S *cum = tab->rows;
-        size_t lo = 0, hi = tab->npieces;
-        while (hi - lo > 1) {
-            const size_t mid = lo + (hi - lo) / 2;
-            if (cum[mid * T_AW] <= s) lo = mid;
-            else hi = mid;
-        }
-        p = lo;
+    const T_S *cum = tab->rows;
+    size_t step = 1, hi;
+    while (p + step < tab->npieces && cum[(p + step) * T_AW] <= s) p += step, step *= 2;
+    hi = p + step < tab->npieces ? p + step : tab->npieces;
+    while (hi - p > 1) {
+        const size_t mid = p + (hi - p) / 2;
+        if (cum[mid * T_AW] <= s) p = mid;
+        else hi = mid;
     }
-    return p * T_AW;
+    return p;
+}
+
+/* The row offsets of the pieces that hold the arc lengths ss (in [0, length], not NaN) of one
+ * vector: the last p < npieces whose cum <= s. Grid cell g knows its pieces: one load and one
+ * comparison a lane, straight-line code; a cell where more than one piece starts (flagged, rare)
+ * is searched after the others, so that the common path has no branch. */
+static inline void T_FN(arclen_pieces_u)(const T_TAB *TMK_RESTRICT tab, T_V ss, size_t off[T_L])
+{
+    T_S sb[T_L];
+    size_t g[T_L];
+    /* The grid cells, clamped below ngrid (the scale rounds, and s may be length). */
+    const T_V gv = T_O(min_sel)(T_O(mul)(ss, T_O(set1)(tab->grid_scale)), T_O(set1)(tab->grid_last));
+#if T_HAS_CELLS
+    /* gathers where the ISA has them (the same integers and comparisons: the same offsets) */
+    if (tab->ngrid <= ((size_t)1 << 28)) {
+        if (!T_O(cells)(tab->grid, gv, ss, T_AW, off)) return;
+        T_O(storeu)(sb, ss);
+        T_O(trunc_offsets)(gv, 1, g);
+        for (size_t l = 0; l < T_L; l++)
+            if (tab->grid[g[l]].p & TMK_ARCLEN_CELL_SEARCH)
+                off[l] = T_FN(arclen_search_u)(tab, tab->grid[g[l]].p & ~TMK_ARCLEN_CELL_SEARCH, sb[l]) * T_AW;
+        return;
+    }
+#endif
+    T_O(storeu)(sb, ss);
+    T_O(trunc_offsets)(gv, 1, g);
+    uint32_t any = 0;
+    for (size_t l = 0; l < T_L; l++) {
+        const T_CELL *c = tab->grid + g[l];
+        any |= c->p;
+        off[l] = ((size_t)(c->p & ~TMK_ARCLEN_CELL_SEARCH) + (size_t)(sb[l] >= c->c1)) * T_AW;
+    }
+    if (any & TMK_ARCLEN_CELL_SEARCH)
+        for (size_t l = 0; l < T_L; l++)
+            if (tab->grid[g[l]].p & TMK_ARCLEN_CELL_SEARCH)
+                off[l] = T_FN(arclen_search_u)(tab, tab->grid[g[l]].p & ~TMK_ARCLEN_CELL_SEARCH, sb[l]) * T_AW;
 }
 
 /* Chunks c0 .. c1 - 1 (four elements each) of each lane's row (off: row offsets), transposed into
@@ -84,44 +117,63 @@ static inline T_V T_FN(arclen_poly)(const T_V *e, T_V x, T_V *d)
     return p;
 }
 
-/* u at arc lengths sv (one vector): clamp s to [0, length] keeping NaN, find the pieces, start
- * from the inverse polynomial at e = 2 (s - cum) / P(1) - 1, clamp to the piece, T_NEWTON Newton
- * steps on the arc-length polynomial, each clamped, then u = seg + (a + h/2 + x h/2) (x h/2 is exact:
- * h is a power of 2). */
-/* NV vectors of arc lengths at once (their dependency chains overlap). */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline void T_FN(arclen_u_vecs)(const T_TAB *TMK_RESTRICT tab, const T_V *sv, T_V *res, int nv)
+/* The chunks u at length reads: the inverse's, and P's too where Newton steps follow. */
+#define T_UCH (((T_NEWTON ? T_OA : T_OP) + 3) / 4)
+
+/* Arc lengths s clamped to [0, length], NaN kept. */
+static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv)
+{
+    return T_O(min_sel)(T_O(set1)(tab->length), T_O(max_sel)(T_O(set1)((T_S)0), sv));
+}
+
+/* u at the n <= T_ARCLEN_BLOCK arc lengths s, in two passes: the pieces' row offsets of the whole
+ * block first, then per vector the rows and the inverse polynomial at e = 2 (s - cum) / P(1) - 1:
+ * without Newton steps (float) that is u, clamped to [0, nseg]; with them, x in the piece,
+ * clamped to it, then T_NEWTON Newton steps on the arc-length polynomial (each clamped), and
+ * u = seg + (a + h/2 + x h/2) (x h/2 is exact: h is a power of 2). Apart, each pass's vectors are
+ * independent short chains the core overlaps; together (grid cell, row, polynomial) one vector's
+ * chain was longer than the out-of-order window holds. u may be s (each vector reads its s
+ * before it writes its u). */
+#define T_ARCLEN_BLOCK 256
+static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S *s, T_S *u, size_t n)
 {
     const T_V zero = T_O(set1)((T_S)0), one = T_O(set1)((T_S)1), mone = T_O(set1)((T_S)-1);
-    T_V e[2][T_AW], y[2], x[2];
-    for (int w = 0; w < nv; w++) {
-        const T_V sc = T_O(min_sel)(T_O(set1)(tab->length), T_O(max_sel)(zero, sv[w])); /* NaN stays */
-        const T_V ss = T_O(max_sel)(sc, zero);                                            /* NaN becomes 0 */
-        T_S sb[T_L];
-        T_O(storeu)(sb, ss);
-        size_t off[T_L];
-        /* The grid cells, clamped below ngrid (the scale rounds, and s may be length). */
-        T_O(trunc_offsets)(T_O(min_sel)(T_O(mul)(ss, T_O(set1)(tab->grid_scale)), T_O(set1)(tab->grid_last)), 1, off);
-        for (size_t l = 0; l < T_L; l++) off[l] = T_FN(arclen_piece_u)(tab, off[l], sb[l]);
-        T_FN(arclen_rows)(tab->rows, off, 0, (T_OA + 3) / 4, e[w]);
-        y[w] = T_O(sub)(sc, e[w][0]);
-    }
-    for (int w = 0; w < nv; w++) {
-        const T_V en = T_O(fma)(y[w], e[w][1], mone);
-        x[w] = e[w][TMK_ARCLEN_OFF_Q + T_DQ];
-        for (int k = T_DQ - 1; k >= 0; k--) x[w] = T_O(fma)(x[w], en, e[w][TMK_ARCLEN_OFF_Q + k]);
-        x[w] = T_O(min_sel)(one, T_O(max_sel)(mone, x[w]));
-    }
-    for (int it = 0; it < T_NEWTON; it++)
-        for (int w = 0; w < nv; w++) {
-            T_V d;
-            const T_V f = T_O(sub)(T_FN(arclen_poly)(e[w], x[w], &d), y[w]);
-            x[w] = T_O(sub)(x[w], T_O(div)(f, T_O(max_sel)(d, T_O(set1)(T_TINY))));
-            x[w] = T_O(min_sel)(one, T_O(max_sel)(mone, x[w]));
+    size_t off[T_ARCLEN_BLOCK];
+    for (size_t i = 0; i < n; i += T_L) /* NaN: as 0 */
+        T_FN(arclen_pieces_u)(tab, T_O(max_sel)(T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, n - i < T_L ? n - i : T_L)), zero),
+                              off + i);
+    for (size_t i = 0; i < n; i += T_L) {
+        const size_t rem = n - i < T_L ? n - i : T_L;
+        const T_V sc = T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, rem));
+        T_V e[4 * T_UCH];
+        T_FN(arclen_rows)(tab->rows, off + i, 0, T_UCH, e);
+        const T_V y = T_O(sub)(sc, e[0]), en = T_O(fma)(y, e[1], mone);
+        T_V x, r;
+#if T_DQ == 5
+        { /* Estrin: a shorter chain than Horner's, where the chain is what the loop waits for */
+            const T_V e2 = T_O(mul)(en, en), *w = e + T_OQ;
+            const T_V lo = T_O(fma)(w[1], en, w[0]), mi = T_O(fma)(w[3], en, w[2]), hi = T_O(fma)(w[5], en, w[4]);
+            x = T_O(fma)(e2, T_O(fma)(e2, hi, mi), lo);
         }
-    for (int w = 0; w < nv; w++) res[w] = T_O(fma)(x[w], e[w][2], e[w][3]);
+#else
+        x = e[T_OQ + T_DQ];
+        for (int k = T_DQ - 1; k >= 0; k--) x = T_O(fma)(x, en, e[T_OQ + k]);
+#endif
+        if (T_NEWTON == 0) { /* x is u already: clamped to the curve */
+            r = T_O(min_sel)(T_O(set1)(tab->nseg_down), T_O(max_sel)(zero, x));
+        } else {
+            x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
+            for (int it = 0; it < T_NEWTON; it++) {
+                T_V d;
+                const T_V f = T_O(sub)(T_FN(arclen_poly)(e, x, &d), y);
+                x = T_O(sub)(x, T_O(div)(f, T_O(max_sel)(d, T_O(set1)(T_TINY))));
+                x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
+            }
+            r = T_O(fma)(x, e[2], e[3]);
+        }
+        if (rem == T_L) T_O(storeu)(u + i, r);
+        else T_O(store_partial)(u + i, r, rem);
+    }
 }
 
 static TMK_ARCLEN_AT_SIG(T_FN(arclen_at), T_S, T_TAB)
@@ -149,41 +201,21 @@ static TMK_ARCLEN_AT_SIG(T_FN(arclen_at), T_S, T_TAB)
 
 static TMK_ARCLEN_U_SIG(T_FN(arclen_u), T_S, T_TAB)
 {
-    size_t i = 0;
-    for (; i + 2 * T_L <= n; i += 2 * T_L) {
-        const T_V sv[2] = {T_O(loadu)(s + i), T_O(loadu)(s + i + T_L)};
-        T_V r[2];
-        T_FN(arclen_u_vecs)(tab, sv, r, 2);
-        T_O(storeu)(u + i, r[0]);
-        T_O(storeu)(u + i + T_L, r[1]);
-    }
-    for (; i < n; i += T_L) {
-        const size_t rem = n - i < T_L ? n - i : T_L;
-        const T_V sv = T_FN(load_u)(s + i, rem);
-        T_V r;
-        T_FN(arclen_u_vecs)(tab, &sv, &r, 1);
-        if (rem == T_L) T_O(storeu)(u + i, r);
-        else T_O(store_partial)(u + i, r, rem);
-    }
+    for (size_t i = 0; i < n; i += T_ARCLEN_BLOCK)
+        T_FN(arclen_u_block)(tab, s + i, u + i, n - i < T_ARCLEN_BLOCK ? n - i : T_ARCLEN_BLOCK);
 }
 
-/* Blocks of T_ARCLEN_BLOCK parameters on the stack (a multiple of every T_L), each evaluated by
- * the curve kernel; the first sample is at u = 0 and the last at u = nseg exactly. */
-#define T_ARCLEN_BLOCK 256
+/* Blocks of T_ARCLEN_BLOCK arc lengths on the stack (a multiple of every T_L), their u, then the
+ * curve kernel at those; the first sample is at u = 0 and the last at u = nseg exactly. */
 static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
 {
     T_S ub[T_ARCLEN_BLOCK];
     const T_V step = T_O(set1)(tab->length / (T_S)(nout - 1)), iota = T_O(iota)();
     for (size_t i0 = 0; i0 < nout; i0 += T_ARCLEN_BLOCK) {
         const size_t cnt = nout - i0 < T_ARCLEN_BLOCK ? nout - i0 : T_ARCLEN_BLOCK;
-        for (size_t j = 0; j < cnt; j += 2 * T_L) { /* (ub has room: cnt <= T_ARCLEN_BLOCK) */
-            const T_V sv[2] = {T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j)), iota), step),
-                               T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j + T_L)), iota), step)};
-            T_V r[2];
-            T_FN(arclen_u_vecs)(tab, sv, r, 2);
-            T_O(storeu)(ub + j, r[0]);
-            T_O(storeu)(ub + j + T_L, r[1]);
-        }
+        for (size_t j = 0; j < cnt; j += T_L) /* (ub has room: cnt <= T_ARCLEN_BLOCK) */
+            T_O(storeu)(ub + j, T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j)), iota), step));
+        T_FN(arclen_u_block)(tab, ub, ub, cnt);
         if (i0 == 0) ub[0] = (T_S)0;
         if (i0 + cnt == nout) ub[cnt - 1] = tab->nseg_down;
         T_S *o[3] = {NULL, NULL, NULL};
@@ -193,12 +225,15 @@ static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
 }
 #undef T_ARCLEN_BLOCK
 
+#undef T_UCH
+#undef T_HAS_CELLS
 #undef T_TINY
 #undef T_TINY_f64
 #undef T_TINY_f32
 #undef T_CELL
 #undef T_TAB
 #undef T_OA
+#undef T_OQ
 #undef T_OP
 #undef T_AW
 #undef T_NEWTON

@@ -66,35 +66,45 @@ extern "C" {
 
 /* Arc length (src/curve_arclen.c builds the tables at create, from the double coefficients). The
  * curve is split into pieces, each an interval [a, a + h] of one segment's tau, pieces in u order.
- * Piece p's row (TMK_ARCLEN_WIDTH elements, four-element chunks for vf_fetch4), with
- * x = 2 (tau - a) / h - 1 in [-1, 1]:
+ * Piece p's row (TMK_ARCLEN_WIDTH(sfx) elements, four-element chunks for vf_fetch4), with
+ * x = 2 (tau - a) / h - 1 in [-1, 1] and e = 2 (s - cum) / P(1) - 1:
  *   [0] cum = arc length from u = 0 to the piece's start  [1] 2/P(1) (0 for a piece of length 0)
- *   [2] h/2  [3] seg + a + h/2 (the piece's middle in u)
- *   [TMK_ARCLEN_OFF_Q ..] q_0 .. q_DQ: x ~ q_0 + q_1 e + ... + q_DQ e^DQ, e = 2 (s - cum) / P(1) - 1
+ *   with Newton steps (TMK_ARCLEN_NEWTON_sfx > 0): [2] h/2  [3] seg + a + h/2 (the piece's middle
+ *     in u), then at TMK_ARCLEN_OFF_Q q_0 .. q_DQ: x ~ q_0 + q_1 e + ... + q_DQ e^DQ, the start
+ *     of the steps on P;
+ *   without: at TMK_ARCLEN_OFF_Q (2) the inverse in u directly, u ~ w_0 + w_1 e + ... + w_DQ e^DQ
+ *     (w = q h/2, w_0 plus the middle), so that u at length reads two chunks;
  *   [TMK_ARCLEN_OFF_P ..] c_0 .. c_DP: L(seg + tau) - cum ~ c_0 + c_1 x + ... + c_DP x^DP
  *   [TMK_ARCLEN_OFF_A] a  [+1] 2/h
- * so that u at length reads the first TMK_ARCLEN_OFF_A elements and length at u all but the q.
+ * so that u at length reads the first TMK_ARCLEN_OFF_P elements (TMK_ARCLEN_OFF_A with Newton
+ * steps, which take P) and length at u all but the inverse.
  * first[s] is segment s's first piece (first[nseg] = npieces); length is the table's total; the
  * grid starts the search for an arc length near its piece, whatever the order of the inputs. DP,
- * DQ and the Newton steps after the inverse are per element type. */
+ * DQ and the Newton steps after the inverse are per element type: float's inverse alone meets its
+ * bound (create checks it so), double's takes two steps. */
 #define TMK_ARCLEN_DP_f32 7
-#define TMK_ARCLEN_DQ_f32 3
-#define TMK_ARCLEN_NEWTON_f32 1
+#define TMK_ARCLEN_DQ_f32 5
+#define TMK_ARCLEN_NEWTON_f32 0
 #define TMK_ARCLEN_DP_f64 21
 #define TMK_ARCLEN_DQ_f64 5
 #define TMK_ARCLEN_NEWTON_f64 2
-#define TMK_ARCLEN_OFF_Q 4
-#define TMK_ARCLEN_OFF_P(dq) (5 + (dq))
-#define TMK_ARCLEN_OFF_A(dp, dq) (6 + (dq) + (dp))
-#define TMK_ARCLEN_WIDTH(dp, dq) (((size_t)(8 + (dp) + (dq)) + 3) / 4 * 4)
+#define TMK_ARCLEN_OFF_Q(sfx) (TMK_XCAT(TMK_ARCLEN_NEWTON_, sfx) ? 4 : 2)
+#define TMK_ARCLEN_OFF_P(sfx) (TMK_ARCLEN_OFF_Q(sfx) + TMK_XCAT(TMK_ARCLEN_DQ_, sfx) + 1)
+#define TMK_ARCLEN_OFF_A(sfx) (TMK_ARCLEN_OFF_P(sfx) + TMK_XCAT(TMK_ARCLEN_DP_, sfx) + 1)
+#define TMK_ARCLEN_WIDTH(sfx) ((size_t)(TMK_ARCLEN_OFF_A(sfx) + 2 + 3) / 4 * 4)
 /* A grid cell: the piece p at the cell's start (less a margin for the rounding of the cell
- * index) and the starts c1 <= c2 of the next two pieces (+inf if none) up to its end (plus the
- * margin), so the piece of an arc length s in the cell is p + (s >= c1) + (s >= c2); bit 31 of p
- * set: more pieces start there, search. */
+ * index) and the start c1 of the next piece (+inf if none) up to its end (plus the margin), so the
+ * piece of an arc length s in the cell is p + (s >= c1); bit 31 of p set: more pieces start there,
+ * search. The grid is fine enough (8 cells a piece in float, 4 in double) that few cells are. */
 #define TMK_ARCLEN_CELL_SEARCH 0x80000000u
-#define TMK_ARCLEN_CELL(S, name) typedef struct name { uint32_t p; S c1, c2; } name
+#define TMK_ARCLEN_CELL(S, name) typedef struct name { uint32_t p; S c1; } name
 TMK_ARCLEN_CELL(float, tmk_arclen_cell_f32);
 TMK_ARCLEN_CELL(double, tmk_arclen_cell_f64);
+/* The layout the ISA headers' cell gathers (vf_cells, vd_cells) read. */
+TMK_STATIC_ASSERT(sizeof(tmk_arclen_cell_f32) == 8 && offsetof(tmk_arclen_cell_f32, c1) == 4,
+                  "f32 cells: words p, c1");
+TMK_STATIC_ASSERT(sizeof(tmk_arclen_cell_f64) == 16 && offsetof(tmk_arclen_cell_f64, c1) == 8,
+                  "f64 cells: p, padding, c1");
 #define TMK_ARCLEN_TAB(S, CELL, name)                                                           \
     typedef struct name {                                                                      \
         const S *rows;         /* npieces rows, then a sentinel row (a = cum = +inf) */        \

@@ -131,6 +131,22 @@ static inline void vf_fetch4(const float *base, const size_t off[8], vf k[4])
                                     _mm_loadu_ps(base + off[i + 4]), 1);
     vf_transpose4_(&k[0], &k[1], &k[2], &k[3]);
 }
+/* Arc-length grid cells (kernel_abi.h's tmk_arclen_cell_f32: 32-bit words p, c1) by gathers:
+ * lane i's cell g_i, off[i] = ((p & ~bit 31) + (s_i >= c1)) * w; returns whether a lane's p has
+ * bit 31 (a cell to search). The caller keeps 2 g < 2^31 (gather indices are int32). */
+#define VF_HAS_CELLS 1
+static inline int vf_cells(const void *cells, vf g, vf s, size_t w, size_t off[8])
+{
+    const __m256i gi = _mm256_slli_epi32(_mm256_cvttps_epi32(g), 1);
+    const __m256i p = _mm256_i32gather_epi32((const int *)cells, gi, 4);
+    const __m256 c1 = _mm256_i32gather_ps((const float *)cells + 1, gi, 4);
+    const __m256i m1 = _mm256_castps_si256(_mm256_cmp_ps(s, c1, _CMP_GE_OQ));
+    const __m256i q = _mm256_sub_epi32(_mm256_and_si256(p, _mm256_set1_epi32(0x7fffffff)), m1);
+    const __m256i wv = _mm256_set1_epi64x((long long)w);
+    _mm256_storeu_si256((__m256i *)(void *)off, _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_castsi256_si128(q)), wv));
+    _mm256_storeu_si256((__m256i *)(void *)(off + 4), _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_extracti128_si256(q, 1)), wv));
+    return _mm256_movemask_ps(_mm256_castsi256_ps(p));
+}
 static inline vd vd_iota(void) { return _mm256_setr_pd(0, 1, 2, 3); }
 static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[4])
 {
@@ -139,6 +155,18 @@ static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[4])
     _mm_storeu_si128((__m128i *)idx, iv);
     for (int i = 0; i < 4; i++) off[i] = (size_t)idx[i] * step;
     return _mm256_cvtepi32_pd(iv);
+}
+/* The same for tmk_arclen_cell_f64 (p, 4 bytes of padding, double c1: 16 bytes); 4 g < 2^31. */
+#define VD_HAS_CELLS 1
+static inline int vd_cells(const void *cells, vd g, vd s, size_t w, size_t off[4])
+{
+    const __m128i g2 = _mm_slli_epi32(_mm256_cvttpd_epi32(g), 1);
+    const double *c = (const double *)cells;
+    const __m128i p = _mm_i32gather_epi32((const int *)cells, _mm_add_epi32(g2, g2), 4);
+    const __m256i m1 = _mm256_castpd_si256(_mm256_cmp_pd(s, _mm256_i32gather_pd(c + 1, g2, 8), _CMP_GE_OQ));
+    const __m256i q = _mm256_sub_epi64(_mm256_cvtepu32_epi64(_mm_and_si128(p, _mm_set1_epi32(0x7fffffff))), m1);
+    _mm256_storeu_si256((__m256i *)(void *)off, _mm256_mul_epu32(q, _mm256_set1_epi64x((long long)w)));
+    return _mm_movemask_ps(_mm_castsi128_ps(p));
 }
 static inline void vd_fetch4(const double *base, const size_t off[4], vd k[4])
 {

@@ -49,20 +49,20 @@ struct tmk_arclen {
     uint32_t first[]; /* nseg + 1, shared: both tables have the same pieces */
 };
 
-enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 5 };
+enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 7, MAXCK = 16 };
 enum { BUDGET = 4096, MAXDEPTH = 40 };
 #define PI 3.14159265358979323846
-#define W32 TMK_ARCLEN_WIDTH(TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32)
-#define W64 TMK_ARCLEN_WIDTH(TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64)
+#define W32 TMK_ARCLEN_WIDTH(f32)
+#define W64 TMK_ARCLEN_WIDTH(f64)
 _Static_assert(TMK_ARCLEN_DP_f64 == MV + 1 && TMK_ARCLEN_DP_f32 <= MC + 1,
                "P's degree is one more than its speed interpolant's (f32: truncated)");
 _Static_assert(TMK_ARCLEN_DQ_f64 <= MAXDQ && TMK_ARCLEN_DQ_f32 <= MAXDQ, "MAXDQ");
 
 /* The two tables' shapes ([0] f32, [1] f64); qn: the nodes (of the NV) the inverse interpolates. */
 static const struct tshape {
-    int f32, dp, dq, newton, qn[MAXDQ + 1], nck, ck[8]; /* ck: the nodes the inverse is checked at */
+    int f32, dp, dq, newton, qn[MAXDQ + 1], nck, ck[MAXCK]; /* ck: the nodes the inverse is checked at */
 } shape[2] = {
-    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32, {0, 6, 14, 20}, 6, {1, 3, 10, 17, 19, 8}},
+    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32, {0, 4, 8, 12, 16, 20}, 15, {1, 2, 3, 5, 6, 7, 9, 10, 11, 13, 14, 15, 17, 18, 19}},
     {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64, {0, 4, 8, 12, 16, 20}, 7, {1, 2, 6, 10, 14, 18, 19}},
 };
 
@@ -229,6 +229,11 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
         double x0 = horner(q, sh->dq, en[j]);
         x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
         double dx = fabs(x0 - cx->xn[j]);
+        if (sh->newton == 0) { /* the inverse alone: its x moves the arc length by (h/2) v dx */
+            const double vhi = 1.5 * dmax(v[j], dmax(v[j - 1], v[j + 1]));
+            if (!(dx <= dmin(gl, gr) && 0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i])) return 0;
+            continue;
+        }
         if (!(vlo > 0.0 && dx <= dmin(gl, gr) && B * dx <= vlo)) return 0;
         for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
         if (!(h * B * dx * dx <= cx->tol_u[i])) return 0;
@@ -251,15 +256,20 @@ static int grow(ctx *cx)
     return 1;
 }
 
-/* A row of kernel_abi.h's layout into r (width W, degrees DP and DQ, element type T). */
-#define FILL_ROW(T, r, W, DP, DQ, c, q)                                                          \
-    do {                                                                                         \
-        for (size_t i_ = TMK_ARCLEN_OFF_A(DP, DQ) + 2; i_ < (W); i_++) (r)[i_] = (T)0;           \
-        (r)[0] = (T)cum, (r)[1] = (T)(len > 0.0 ? 2.0 / len : 0.0), (r)[2] = (T)(0.5 * h);       \
-        (r)[3] = (T)((double)cx->seg + a + 0.5 * h);                                             \
-        for (int j_ = 0; j_ <= (DQ); j_++) (r)[TMK_ARCLEN_OFF_Q + j_] = (T)(q)[j_];              \
-        for (int j_ = 0; j_ <= (DP); j_++) (r)[TMK_ARCLEN_OFF_P(DQ) + j_] = (T)(c)[j_];          \
-        (r)[TMK_ARCLEN_OFF_A(DP, DQ)] = (T)a, (r)[TMK_ARCLEN_OFF_A(DP, DQ) + 1] = (T)(2.0 / h);  \
+/* A row of kernel_abi.h's layout into r (element type T, suffix SFX). Without Newton steps the
+ * inverse is stored in u: w_j = q_j h/2, w_0 plus the piece's middle. */
+#define FILL_ROW(T, SFX, r, c, q)                                                                  \
+    do {                                                                                           \
+        const int nw_ = TMK_ARCLEN_NEWTON_##SFX, oq_ = TMK_ARCLEN_OFF_Q(SFX);                      \
+        const int op_ = TMK_ARCLEN_OFF_P(SFX), oa_ = TMK_ARCLEN_OFF_A(SFX);                        \
+        const double mid_ = (double)cx->seg + a + 0.5 * h;                                         \
+        for (size_t i_ = (size_t)oa_ + 2; i_ < TMK_ARCLEN_WIDTH(SFX); i_++) (r)[i_] = (T)0;         \
+        (r)[0] = (T)cum, (r)[1] = (T)(len > 0.0 ? 2.0 / len : 0.0);                                \
+        if (nw_) (r)[2] = (T)(0.5 * h), (r)[3] = (T)mid_;                                          \
+        for (int j_ = 0; j_ <= TMK_ARCLEN_DQ_##SFX; j_++)                                          \
+            (r)[oq_ + j_] = (T)(nw_ ? (q)[j_] : 0.5 * h * (q)[j_] + (j_ == 0 ? mid_ : 0.0));       \
+        for (int j_ = 0; j_ <= TMK_ARCLEN_DP_##SFX; j_++) (r)[op_ + j_] = (T)(c)[j_];             \
+        (r)[oa_] = (T)a, (r)[oa_ + 1] = (T)(2.0 / h);                                              \
     } while (0)
 
 /* Appends the piece [a, a + h] of length len to both tables. */
@@ -267,8 +277,8 @@ static void emit(ctx *cx, double a, double h, double c[2][NP], double q[2][MAXDQ
 {
     if (!grow(cx)) return;
     const double cum = cx->sum + cx->comp;
-    FILL_ROW(float, cx->r32 + cx->n * W32, W32, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, c[0], q[0]);
-    FILL_ROW(double, cx->r64 + cx->n * W64, W64, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, c[1], q[1]);
+    FILL_ROW(float, f32, cx->r32 + cx->n * W32, c[0], q[0]);
+    FILL_ROW(double, f64, cx->r64 + cx->n * W64, c[1], q[1]);
     const double s = cx->sum + len;
     cx->comp += fabs(cx->sum) >= fabs(len) ? (cx->sum - s) + len : (len - s) + cx->sum;
     cx->sum = s;
@@ -486,7 +496,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 }
 
 /* The grid of a table (rows of width W, element T; np pieces, the rows' cum as stored): cell g's
- * first piece at (g - m) cells and the next two starts up to (g + 1 + m), or the search flag. */
+ * first piece at (g - m) cells and the next start up to (g + 1 + m), or the search flag. */
 #define FILL_GRID(T, grid, ng, rows, W, m)                                                         \
     do {                                                                                           \
         const double w_ = length / (double)(ng);                                                   \
@@ -494,10 +504,9 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
             const double lo_ = ((double)g_ - (m)) * w_, hi_ = ((double)g_ + 1.0 + (m)) * w_;      \
             while (p_ + 1 < np && (double)(rows)[(p_ + 1) * (W)] <= lo_) p_++;                     \
             size_t k_ = 0;                                                                         \
-            while (k_ < 3 && p_ + 1 + k_ < np && (double)(rows)[(p_ + 1 + k_) * (W)] <= hi_) k_++; \
-            (grid)[g_].p = (uint32_t)p_ | (k_ > 2 ? TMK_ARCLEN_CELL_SEARCH : 0u);                  \
+            while (k_ < 2 && p_ + 1 + k_ < np && (double)(rows)[(p_ + 1 + k_) * (W)] <= hi_) k_++; \
+            (grid)[g_].p = (uint32_t)p_ | (k_ > 1 ? TMK_ARCLEN_CELL_SEARCH : 0u);                  \
             (grid)[g_].c1 = k_ >= 1 ? (rows)[(p_ + 1) * (W)] : (T)INFINITY;                        \
-            (grid)[g_].c2 = k_ >= 2 ? (rows)[(p_ + 2) * (W)] : (T)INFINITY;                        \
         }                                                                                          \
     } while (0)
 
@@ -522,8 +531,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     if (cx->nomem || !grow(cx)) goto fail;
     const size_t np = cx->n;
     /* The sentinel row after the last piece: a = cum = +inf, so searches stop before it. */
-    const size_t a32 = TMK_ARCLEN_OFF_A(TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32);
-    const size_t a64 = TMK_ARCLEN_OFF_A(TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64);
+    const size_t a32 = TMK_ARCLEN_OFF_A(f32), a64 = TMK_ARCLEN_OFF_A(f64);
     for (size_t i = 0; i < W32; i++) cx->r32[np * W32 + i] = i == 0 || i == a32 ? INFINITY : 0.0f;
     for (size_t i = 0; i < W64; i++) cx->r64[np * W64 + i] = i == 0 || i == a64 ? INFINITY : 0.0;
     /* Shrinking in place, usually; a failure leaves the larger block, which is as good. */
@@ -531,8 +539,8 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     if (r32) cx->r32 = r32;
     double *r64 = realloc(cx->r64, (np + 1) * W64 * sizeof(double));
     if (r64) cx->r64 = r64;
-    const size_t nfirst = nseg + 1, ng32 = np < ((size_t)1 << 28) ? 4 * np : (size_t)1 << 30;
-    const size_t ng64 = np < ((size_t)1 << 29) ? 2 * np : (size_t)1 << 30;
+    const size_t nfirst = nseg + 1, ng32 = np < ((size_t)1 << 27) ? 8 * np : (size_t)1 << 30;
+    const size_t ng64 = np < ((size_t)1 << 28) ? 4 * np : (size_t)1 << 30;
     const double length = cx->sum + cx->comp;
     struct tmk_arclen *al2 = realloc(al, sizeof *al + nfirst * sizeof(uint32_t));
     tmk_arclen_cell_f32 *g32 = malloc(ng32 * sizeof *g32);
