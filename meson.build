@@ -80,7 +80,14 @@ ref_lib = static_library('tmk_reference', 'src/reference.c',
   include_directories: kernels_inc,
   gnu_symbol_visibility: 'hidden')
 
-tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/curve.c', 'src/curve_arclen.c', 'src/dispatch.c', 'src/kind.c',
+# The arc-length tables' build takes 21 square roots a piece of non-negative sums: without errno
+# (which they never set) they vectorize.
+arclen_lib = static_library('tmk_arclen', 'src/curve_arclen.c',
+  c_args: cc.get_supported_arguments('-fno-math-errno') + have_args + native_args,
+  include_directories: kernels_inc,
+  gnu_symbol_visibility: 'hidden')
+
+tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/curve.c', 'src/dispatch.c', 'src/kind.c',
   'src/lut.c')
 
 # -Dpython=enabled builds the Python module, which links the static library in: its install (a
@@ -89,7 +96,7 @@ tmk_src = files('src/api.c', 'src/basis.c', 'src/cpu.c', 'src/curve.c', 'src/cur
 python_only = get_option('python').enabled()
 
 tmk_lib = both_libraries('tmk', tmk_src,
-  objects: kernel_objects + ref_lib.extract_all_objects(recursive: false),
+  objects: kernel_objects + ref_lib.extract_all_objects(recursive: false) + arclen_lib.extract_all_objects(recursive: false),
   c_args: have_args + native_args,
   include_directories: kernels_inc,
   dependencies: m_dep,

@@ -111,9 +111,13 @@ static void speeds(const ctx *cx, double a, double h, const double *restrict t, 
 }
 
 /* out[0..rows) = M v for M stored by columns (ncol columns of rows entries): axpy over the rows,
- * so the sums are independent rather than one latency chain each. */
-static void matvec(const double *restrict mt, const double *restrict v, int ncol, int rows,
-                   double *restrict out)
+ * so the sums are independent rather than one latency chain each; inlined, so that the sizes are
+ * constants and the sums stay in registers. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void matvec(const double *restrict mt, const double *restrict v, int ncol, int rows,
+                          double *restrict out)
 {
     for (int k = 0; k < rows; k++) out[k] = 0.0;
     for (int j = 0; j < ncol; j++) {
@@ -208,19 +212,29 @@ static void interp(const double *e, const double *x, int n, double *q)
     }
 }
 
+/* The last inverse fitted in a piece, for the other table to reuse when its nodes are the same. */
+struct fit {
+    const struct tshape *sh;
+    double q[MAXDQ + 1];
+};
+
 /* The inverse of table i from the nodes' x and scaled arc lengths e (2 L / len - 1, -1 to 1), and
  * whether the run time's Newton steps from it converge within tol_u / 4 at the check nodes (where
  * the interpolation error peaks: between its nodes, and next to the ends). At check node j, with
  * B bounding |dv/dx| and vlo the speed from below next to it (from its neighbours, with margins),
  * K = B / (2 vlo): a Newton step maps an error dx <= the node spacing to K dx^2 when K dx <= 1/2,
  * and the last one leaves at most (h/4) B dx^2 of arc length. */
-static int inverse(const ctx *cx, int i, const double *en, const double *v, double h, double *q)
+static int inverse(const ctx *cx, int i, const double *en, const double *v, double h, double *q,
+                   struct fit *fit)
 {
     const struct tshape *sh = &shape[i];
-    double e[MAXDQ + 1], x[MAXDQ + 1];
-    for (int m = 0; m <= sh->dq; m++) e[m] = en[sh->qn[m]], x[m] = cx->xn[sh->qn[m]];
-    interp(e, x, sh->dq, q);
-    for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, q[m]);
+    if (!fit->sh || fit->sh->dq != sh->dq || memcmp(fit->sh->qn, sh->qn, sizeof sh->qn)) {
+        double e[MAXDQ + 1], x[MAXDQ + 1]; /* (the tables' fits are one when their nodes are) */
+        for (int m = 0; m <= sh->dq; m++) e[m] = en[sh->qn[m]], x[m] = cx->xn[sh->qn[m]];
+        interp(e, x, sh->dq, fit->q);
+        fit->sh = sh;
+    }
+    for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, fit->q[m]);
     for (int c = 0; c < sh->nck; c++) {
         const int j = sh->ck[c];
         const double gl = cx->xn[j] - cx->xn[j - 1], gr = cx->xn[j + 1] - cx->xn[j];
@@ -336,10 +350,11 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
             y[j] = (ie[j] + io[j]) * sc - 1.0;
             y[MV - j] = 1.0 - (ie[j] - io[j]) * sc;
         }
+        struct fit fit = {NULL, {0}};
         for (int i = 0; i < 2; i++) {
             if (st[i] != POLY) continue;
             const int ok = arc_poly(cx, shape[i].f32, i ? cf : cc, h, c[i]) <= cx->cabs[i] &&
-                           inverse(cx, i, y, v, h, q[i]);
+                           inverse(cx, i, y, v, h, q[i], &fit);
             if (!ok && !forced) return 0;
         }
     }
@@ -397,7 +412,8 @@ static double chord_length(const tmk_curve *c)
                 m = dmax(m, fabs(ch[d]));
             }
             if (m > 0.0 && isfinite(m)) {
-                for (size_t d = 0; d < c->dim; d++) q += (ch[d] / m) * (ch[d] / m);
+                const double rm = 1.0 / m; /* (its rounding moves a lower bound by 2^-52) */
+                for (size_t d = 0; d < c->dim; d++) q += (ch[d] * rm) * (ch[d] * rm);
                 sum += m * sqrt(q);
             }
         }
@@ -424,8 +440,13 @@ static void segment(ctx *cx, const double *k, size_t pad)
     /* 2^-ilogb(top): scaling by it is exact, and top becomes [1, 2) (so the squares of 16
      * coordinates' 3-term sums stay far from both ends of double's range) */
     const int ex = top > 0.0 && isfinite(top) ? ilogb(top) : 0;
-    for (size_t d = 0; d < cx->dim; d++)
-        cx->e2[d] = scalbn(cx->e2[d], -ex), cx->e1[d] = scalbn(cx->e1[d], -ex), cx->e0[d] = scalbn(cx->e0[d], -ex);
+    if (ex > -1000 && ex < 1000) { /* 2^-ex a normal double: its products are exact, as scalbn's */
+        const double sc = scalbn(1.0, -ex);
+        for (size_t d = 0; d < cx->dim; d++) cx->e2[d] *= sc, cx->e1[d] *= sc, cx->e0[d] *= sc;
+    } else {
+        for (size_t d = 0; d < cx->dim; d++)
+            cx->e2[d] = scalbn(cx->e2[d], -ex), cx->e1[d] = scalbn(cx->e1[d], -ex), cx->e0[d] = scalbn(cx->e0[d], -ex);
+    }
     cx->vscale = scalbn(1.0, ex);
     cx->vnoise = 0x1p-49 * mag;
     const double ref = dmax(cx->lo, 0x1p-8 * mag);
