@@ -398,10 +398,12 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * Chebyshev-Lobatto points, and the arc length over the piece stored as a polynomial in the
  * piece's variable (degree 21 for f64, from the interpolant through all 21 points; degree 7 for
  * f32, from the one through every other point, truncated), with a polynomial of its inverse
- * (degree 5 and 3). A piece is split until its error estimate (f32: the difference to the
- * 21-point interpolant, integrated; f64: the Chebyshev tail, extrapolated from its decay) is
- * within a quarter of the bound, its coefficients are small enough for their rounding, and the
- * inverse is close enough on the piece that the Newton steps below converge to the bound. Where
+ * (degree 5 for both, through 6 of the points). A piece is split until its error estimate (f32:
+ * the difference to the 21-point interpolant, integrated; f64: the Chebyshev tail, extrapolated
+ * from its decay) is within a quarter of the bound, its coefficients are small enough for their
+ * rounding, and the inverse, checked at the other 15 points, is within a quarter of the f32
+ * u_at_length bound there by itself (f32), or close enough that the Newton steps below converge
+ * to the f64 bound (f64). Where
  * the speed's square root is not smooth (cusps, isolated zeros) pieces shrink there only, until a
  * piece's whole length is within the bound. The tolerances are relative to a lower bound of the
  * length (three chords a segment, from the coefficients' differences), and never finer than
@@ -416,10 +418,10 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * with Neumaier's compensation into the prefix sums, so 10^6 segments lose nothing visible.
  * Evaluation is a table look-up and a polynomial: length_at finds the piece in segment floor(u)
  * and evaluates its polynomial at the exactly computed piece variable; u_at_length finds the
- * piece from a uniform grid over the arc length whose cells know their pieces (sorted and random
- * s alike), evaluates the inverse polynomial and takes Newton steps on the arc-length polynomial
- * (one for f32, two for f64), clamped to the piece. Evaluation allocates nothing and is
- * thread-safe.
+ * piece from a uniform grid over the arc length whose cells know their pieces (8 cells a piece
+ * for f32, 4 for f64; sorted and random s alike) and evaluates the inverse polynomial: for f32
+ * that is u (stored in u, clamped to [0, nseg]); for f64 it starts two Newton steps on the
+ * arc-length polynomial, clamped to the piece. Evaluation allocates nothing and is thread-safe.
  *
  * Accuracy (against the exact arc length of the curve from the given points; length = the exact
  * total length), under tmk_curve_eval's conditions:
