@@ -120,10 +120,11 @@ static inline T_V T_FN(arclen_poly)(const T_V *e, T_V x, T_V *d)
 /* The chunks u at length reads: the inverse's, and P's too where Newton steps follow. */
 #define T_UCH (((T_NEWTON ? T_OA : T_OP) + 3) / 4)
 
-/* Arc lengths s clamped to [0, length], NaN kept. */
-static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv)
+/* Arc lengths s in the table's unit (times unit: exact, a power of 2) clamped to [0, length], NaN
+ * kept. */
+static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv, T_V unit)
 {
-    return T_O(min_sel)(T_O(set1)(tab->length), T_O(max_sel)(T_O(set1)((T_S)0), sv));
+    return T_O(min_sel)(T_O(set1)(tab->length), T_O(max_sel)(T_O(set1)((T_S)0), T_O(mul)(sv, unit)));
 }
 
 /* u at the n <= T_ARCLEN_BLOCK arc lengths s, in two passes: the pieces' row offsets of the whole
@@ -135,16 +136,16 @@ static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv)
  * chain was longer than the out-of-order window holds. u may be s (each vector reads its s
  * before it writes its u). */
 #define T_ARCLEN_BLOCK 256
-static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S *s, T_S *u, size_t n)
+static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S *s, T_S *u, size_t n, T_V unit)
 {
     const T_V zero = T_O(set1)((T_S)0), one = T_O(set1)((T_S)1), mone = T_O(set1)((T_S)-1);
     size_t off[T_ARCLEN_BLOCK];
     for (size_t i = 0; i < n; i += T_L) /* NaN: as 0 */
-        T_FN(arclen_pieces_u)(tab, T_O(max_sel)(T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, n - i < T_L ? n - i : T_L)), zero),
+        T_FN(arclen_pieces_u)(tab, T_O(max_sel)(T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, n - i < T_L ? n - i : T_L), unit), zero),
                               off + i);
     for (size_t i = 0; i < n; i += T_L) {
         const size_t rem = n - i < T_L ? n - i : T_L;
-        const T_V sc = T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, rem));
+        const T_V sc = T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, rem), unit);
         T_V e[4 * T_UCH];
         T_FN(arclen_rows)(tab->rows, off + i, 0, T_UCH, e);
         const T_V y = T_O(sub)(sc, e[0]), en = T_O(fma)(y, e[1], mone);
@@ -193,7 +194,7 @@ static TMK_ARCLEN_AT_SIG(T_FN(arclen_at), T_S, T_TAB)
         T_FN(arclen_rows)(tab->rows, off, 0, 1, e);
         T_FN(arclen_rows)(tab->rows, off, T_OP / 4, T_AW / 4, e);
         const T_V x = T_O(fma)(T_O(sub)(tau, e[T_OA]), e[T_OA + 1], T_O(set1)((T_S)-1));
-        const T_V r = T_O(add)(e[0], T_FN(arclen_poly)(e, x, NULL));
+        const T_V r = T_O(mul)(T_O(add)(e[0], T_FN(arclen_poly)(e, x, NULL)), T_O(set1)(tab->unit_inv));
         if (rem == T_L) T_O(storeu)(s + i, r);
         else T_O(store_partial)(s + i, r, rem);
     }
@@ -202,7 +203,7 @@ static TMK_ARCLEN_AT_SIG(T_FN(arclen_at), T_S, T_TAB)
 static TMK_ARCLEN_U_SIG(T_FN(arclen_u), T_S, T_TAB)
 {
     for (size_t i = 0; i < n; i += T_ARCLEN_BLOCK)
-        T_FN(arclen_u_block)(tab, s + i, u + i, n - i < T_ARCLEN_BLOCK ? n - i : T_ARCLEN_BLOCK);
+        T_FN(arclen_u_block)(tab, s + i, u + i, n - i < T_ARCLEN_BLOCK ? n - i : T_ARCLEN_BLOCK, T_O(set1)(tab->unit));
 }
 
 /* Blocks of T_ARCLEN_BLOCK arc lengths on the stack (a multiple of every T_L), their u, then the
@@ -215,7 +216,7 @@ static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
         const size_t cnt = nout - i0 < T_ARCLEN_BLOCK ? nout - i0 : T_ARCLEN_BLOCK;
         for (size_t j = 0; j < cnt; j += T_L) /* (ub has room: cnt <= T_ARCLEN_BLOCK) */
             T_O(storeu)(ub + j, T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j)), iota), step));
-        T_FN(arclen_u_block)(tab, ub, ub, cnt);
+        T_FN(arclen_u_block)(tab, ub, ub, cnt, T_O(set1)((T_S)1)); /* (ub: in the table's unit) */
         if (i0 == 0) ub[0] = (T_S)0;
         if (i0 + cnt == nout) ub[cnt - 1] = tab->nseg_down;
         T_S *o[3] = {NULL, NULL, NULL};

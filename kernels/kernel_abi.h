@@ -112,6 +112,8 @@ TMK_STATIC_ASSERT(sizeof(tmk_arclen_cell_f64) == 16 && offsetof(tmk_arclen_cell_
         const CELL *grid;      /* ngrid cells, cell g from arc length g * length / ngrid */    \
         size_t npieces, ngrid;                                                                 \
         S length, grid_scale;  /* grid_scale = ngrid / length (0 for length 0) */              \
+        S unit, unit_inv;      /* lengths in rows, grid and length are arc lengths times unit, \
+                                  a power of 2 (float's tables of curves shorter than 1) */     \
         S grid_last;           /* ngrid - 1 rounded down to S (ngrid <= 2^30) */               \
         S nseg_down, last_down; /* nseg, nseg - 1 as TMK_CURVE_SIG takes them */               \
     } name

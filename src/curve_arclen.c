@@ -71,6 +71,7 @@ typedef struct ctx {
     double vnoise;                  /* the speed's rounding in this segment, with a margin */
     double vscale;                  /* 2^k: C' is held as 2^-k C', so its squares neither underflow nor overflow */
     double lo;                      /* the curve's length from below (three chords a segment) */
+    double unit32;                  /* the f32 table's unit (kernel_abi.h): 2^k, lo 2^k in [1, 2) for lo < 1 */
     float *r32;
     double *r64;
     int nomem;
@@ -183,8 +184,8 @@ static double arc_poly(const ctx *cx, int f32, const double *ck, double h, doubl
         for (int ii = 0; ii < MC; ii++) c[2 * ii + 2] = oo[ii];
     }
     for (int i = 0; i <= dp; i++) {
-        c[i] = round_to(f32, 0.5 * h * c[i]);
-        sabs += fabs(c[i]);
+        c[i] = round_to(f32, 0.5 * h * c[i] * (f32 ? cx->unit32 : 1.0));
+        sabs += fabs(c[i]) / (f32 ? cx->unit32 : 1.0);
     }
     return sabs;
 }
@@ -199,7 +200,7 @@ static double horner(const double *q, int n, double x)
 /* Newton's divided differences through (e_m, x_m), m = 0..n, then the monomial coefficients q. */
 static void interp(const double *e, const double *x, int n, double *q)
 {
-    double d[MAXDQ + 1], r[MAXDQ + 1][MAXDQ + 1];
+    double d[MAXDQ + 1] = {0}, r[MAXDQ + 1][MAXDQ + 1]; /* (d zeroed: GCC cannot see n <= MAXDQ) */
     for (int l = 1; l <= n; l++) /* the denominators first: independent divisions pipeline */
         for (int m = l; m <= n; m++) r[l][m] = 1.0 / (e[m] - e[m - l]);
     for (int m = 0; m <= n; m++) d[m] = x[m], q[m] = 0.0;
@@ -271,14 +272,14 @@ static int grow(ctx *cx)
 }
 
 /* A row of kernel_abi.h's layout into r (element type T, suffix SFX). Without Newton steps the
- * inverse is stored in u: w_j = q_j h/2, w_0 plus the piece's middle. */
-#define FILL_ROW(T, SFX, r, c, q)                                                                  \
+ * inverse is stored in u: w_j = q_j h/2, w_0 plus the piece's middle. Lengths times UNIT. */
+#define FILL_ROW(T, SFX, UNIT, r, c, q)                                                                  \
     do {                                                                                           \
         const int nw_ = TMK_ARCLEN_NEWTON_##SFX, oq_ = TMK_ARCLEN_OFF_Q(SFX);                      \
         const int op_ = TMK_ARCLEN_OFF_P(SFX), oa_ = TMK_ARCLEN_OFF_A(SFX);                        \
-        const double mid_ = (double)cx->seg + a + 0.5 * h;                                         \
+        const double mid_ = (double)cx->seg + a + 0.5 * h, un_ = UNIT;                             \
         for (size_t i_ = (size_t)oa_ + 2; i_ < TMK_ARCLEN_WIDTH(SFX); i_++) (r)[i_] = (T)0;         \
-        (r)[0] = (T)cum, (r)[1] = (T)(len > 0.0 ? 2.0 / len : 0.0);                                \
+        (r)[0] = (T)(cum * un_), (r)[1] = (T)(len > 0.0 ? 2.0 / (len * un_) : 0.0);                \
         if (nw_) (r)[2] = (T)(0.5 * h), (r)[3] = (T)mid_;                                          \
         for (int j_ = 0; j_ <= TMK_ARCLEN_DQ_##SFX; j_++)                                          \
             (r)[oq_ + j_] = (T)(nw_ ? (q)[j_] : 0.5 * h * (q)[j_] + (j_ == 0 ? mid_ : 0.0));       \
@@ -291,8 +292,8 @@ static void emit(ctx *cx, double a, double h, double c[2][NP], double q[2][MAXDQ
 {
     if (!grow(cx)) return;
     const double cum = cx->sum + cx->comp;
-    FILL_ROW(float, f32, cx->r32 + cx->n * W32, c[0], q[0]);
-    FILL_ROW(double, f64, cx->r64 + cx->n * W64, c[1], q[1]);
+    FILL_ROW(float, f32, cx->unit32, cx->r32 + cx->n * W32, c[0], q[0]);
+    FILL_ROW(double, f64, 1.0, cx->r64 + cx->n * W64, c[1], q[1]);
     const double s = cx->sum + len;
     cx->comp += fabs(cx->sum) >= fabs(len) ? (cx->sum - s) + len : (len - s) + cx->sum;
     cx->sum = s;
@@ -362,7 +363,7 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
         if (st[i] == LINEAR) {
             memset(c[i], 0, sizeof c[i]);
             memset(q[i], 0, sizeof q[i]);
-            c[i][0] = c[i][1] = round_to(shape[i].f32, 0.5 * len);
+            c[i][0] = c[i][1] = round_to(shape[i].f32, 0.5 * len * (shape[i].f32 ? cx->unit32 : 1.0));
             q[i][1] = 1.0;
         }
     emit(cx, a, h, c, q, len);
@@ -458,6 +459,9 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 {
     cx->dim = c->dim;
     cx->lo = lo;
+    /* Float's table in units of 2^-k, so that the pieces of a short curve keep 2 / P(1) finite (k
+     * at most 120, for 2^k to stay a float) */
+    cx->unit32 = lo > 0.0 && lo < 1.0 ? scalbn(1.0, ilogb(lo) < -120 ? 120 : -ilogb(lo)) : 1.0;
     double cs[2 * MV]; /* cos(pi m / 20) */
     for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
     cs[MV / 2] = cs[3 * MV / 2] = 0.0;
@@ -518,7 +522,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 
 /* The grid of a table (rows of width W, element T; np pieces, the rows' cum as stored): cell g's
  * first piece at (g - m) cells and the next start up to (g + 1 + m), or the search flag. */
-#define FILL_GRID(T, grid, ng, rows, W, m)                                                         \
+#define FILL_GRID(T, grid, ng, rows, W, m, length)                                                         \
     do {                                                                                           \
         const double w_ = length / (double)(ng);                                                   \
         for (size_t g_ = 0, p_ = 0; g_ < (ng); g_++) {                                             \
@@ -574,20 +578,20 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     al->first[nseg] = (uint32_t)np;
     /* Cell g covers [g - m, g + 1 + m] cells of arc length, the margin m covering the rounding of
      * the cell index (in float: s * scale is within ngrid 2^-23 cells). */
-    FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22);
-    FILL_GRID(double, g64, ng64, cx->r64, W64, 0.0625);
+    FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22, length * cx->unit32);
+    FILL_GRID(double, g64, ng64, cx->r64, W64, 0.0625, length);
     al->grid32 = g32, al->grid64 = g64;
     al->rows32 = cx->r32;
     al->rows64 = cx->r64;
     al->length = length;
     al->bytes = sizeof *al + nfirst * sizeof(uint32_t) + ng32 * sizeof *g32 + ng64 * sizeof *g64 +
                 (np + 1) * (W32 * sizeof(float) + W64 * sizeof(double));
-    const float l32 = (float)length;
+    const float l32 = (float)(length * cx->unit32), u32 = (float)cx->unit32, ui32 = (float)(1.0 / cx->unit32);
     al->t32 = (tmk_arclen_f32){al->rows32, al->first, g32, np, ng32, l32,
-                               l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f,
+                               l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f, u32, ui32,
                                tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
     al->t64 = (tmk_arclen_f64){al->rows64, al->first, g64, np, ng64, length,
-                               length > 0.0 ? (double)ng64 / length : 0.0, tmk_round_down_f64(ng64 - 1),
+                               length > 0.0 ? (double)ng64 / length : 0.0, 1.0, 1.0, tmk_round_down_f64(ng64 - 1),
                                tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1)};
     curve->arclen = al;
     free(cx);

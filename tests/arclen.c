@@ -57,7 +57,7 @@ typedef struct acase {
     size_t dim, n, step;
     gen g;
     const double *fixed; /* G_FIXED: n * dim coordinates */
-    int exp2;            /* the points times 2^exp2 (then double points only, f64 calls only) */
+    int exp2;            /* the points times 2^exp2 (outside float's range: double points, f64 calls only) */
     const tmk_basis *basis; /* TMK_CURVE_BASIS: NULL for the random one */
     size_t max_pieces;   /* per segment, where create's work must stay bounded (0: not checked) */
 } acase;
@@ -98,6 +98,8 @@ static const acase cases[] = {
     {"basis (rounded B-spline) closed, 820 points equal, dim 3", TMK_CURVE_BASIS, TMK_ENDS_CLOSED, 0, 3, 820, 1, G_ONES,
      NULL, 0, &bspline_basis, 32},
     /* Sizes at both ends of double's range: the squared speed would underflow or overflow. */
+    /* Float's too: pieces of 2^-128 (2 / P(1) past FLT_MAX) once gave NaN for s = 0. */
+    {"catmull-rom a=0.5 open iid dim 2 at 2^-120", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.5, 2, 16, 1, G_IID, NULL, -120, NULL, 0},
     {"catmull-rom a=0 open walk dim 3 at 2^-970", TMK_CURVE_CATMULL_ROM, TMK_ENDS_OPEN, 0.0, 3, 12, 1, G_WALK, NULL, -970, NULL, 0},
     {"bspline closed iid dim 2 at 2^-1000", TMK_CURVE_BSPLINE, TMK_ENDS_CLOSED, 0, 2, 7, 1, G_IID, NULL, -1000, NULL, 0},
     {"bezier open iid dim 16 at 2^900", TMK_CURVE_BEZIER, TMK_ENDS_OPEN, 0, 16, 7, 1, G_IID, NULL, 900, NULL, 0},
@@ -134,7 +136,8 @@ static void run_case(const acase *k, size_t n, int big, th_rng *r)
     make_points(k, n, pd, stride, r);
     for (size_t i = 0; i < n; i++)
         for (size_t d = 0; d < k->dim; d++) pf[i * k->dim + d] = (float)pd[i * stride + d];
-    for (int from = k->exp2 != 0; from < 2; from++) {
+    const int in_float = k->exp2 >= -120 && k->exp2 <= 100;
+    for (int from = !in_float; from < 2; from++) {
         char what[160];
         snprintf(what, sizeof what, "%s (n %zu, %s points)", k->name, n, from ? "double" : "float");
         th_set_case("%s", what);
@@ -155,7 +158,7 @@ static void run_case(const acase *k, size_t n, int big, th_rng *r)
             TH_CHECK(tmk_curve_arclen_pieces(c) <= k->max_pieces * tmk_curve_segments(c), "%s: %zu pieces for %zu segments",
                      what, tmk_curve_arclen_pieces(c), tmk_curve_segments(c));
         }
-        if (k->exp2 == 0) curve_f32(what, c, &ref, r, big); /* (float cannot hold the others) */
+        if (in_float) curve_f32(what, c, &ref, r, big); /* (float cannot hold the others) */
         curve_f64(what, c, &ref, r, big);
         if (!big && from == 0) {
             sp.flags = 0;
