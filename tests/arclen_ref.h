@@ -261,10 +261,16 @@ static long double ar_u_at(const ar_curve *c, long double target)
         if (c->prefix[mid] <= target) lo = mid;
         else hi = mid;
     }
+    /* Done when L is within 2^-60 of the segment's length of the target (or at the rounding of
+     * long double as it runs here): stopping only on a bracket below an ulp took some 60
+     * bisections after Newton had converged, each a quadrature (and under valgrind, whose long
+     * double is a double, all 200). */
+    const long double seg = c->prefix[lo + 1] - c->prefix[lo];
+    const long double ftol = (0x1p-60L > 64 * ar_eps() ? 0x1p-60L : 64 * ar_eps()) * seg;
     long double a = 0, b = 1, t = 0.5L;
     for (int it = 0; it < 200 && b - a > 0x1p-66L; it++) {
         const long double f = c->prefix[lo] + ar_seg_length(c, lo, t) - target;
-        if (f == 0) break;
+        if (fabsl(f) <= ftol) break;
         if (f < 0) a = t;
         else b = t;
         const long double v = ar_speed(c, lo, t), tn = v > 0 ? t - f / v : -1;
