@@ -1,9 +1,9 @@
 # 40-aarch64 -- the whole suite cross-built for AArch64 (scalar and neon) and run under qemu-aarch64, then under ASan+UBSan.
 # meson runs every test through the cross file's exe_wrapper (qemu-aarch64 -L /usr/aarch64-linux-gnu).
 # The sanitizer run happens even when the plain one failed: its findings often explain the failure.
-need_pkgs gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
+need_pkgs "${TMK_AARCH64_PKGS[@]}"
 rc=0
-setup_build build/test-aarch64 --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled
+setup_build build/test-aarch64 "${TMK_AARCH64_ARGS[@]}"
 # NEON at full count; the scalar ISA's programs (the same C that 10-native runs at full count on
 # x86, here for AArch64's code generation and 113-bit long double) at TMK_AARCH64_SCALAR_SCALE of
 # their random cases: emulated, they were a third of this stage's time.
