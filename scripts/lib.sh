@@ -122,6 +122,19 @@ native_build() {
   fi
 }
 
+# The sanitizer builds' optimisation and debug info (20-sanitize, 40-aarch64's ASan build, 61-tsan):
+# -O1 with line tables (-g1), not debugoptimized's -O2 -g: ASan and UBSan instrument every access
+# and operation of the inlined kernel bodies, which made these compiles the largest share of the
+# test command's CPU time, and -O1 -g1 halves them. What the sanitizers check is the same at -O1
+# (it is the level ASan's documentation recommends), the tests' run time barely moves, and every
+# report's stack trace keeps its file:line (only variables and types are gone from the debug info).
+# (b_ndebug=false: assertions stay on, as in debugoptimized; -g1 comes only from c_args.)
+TMK_SAN_OPT=(-Doptimization=1 -Ddebug=false -Db_ndebug=false -Dc_args=-g1)
+
+# 40-aarch64's plain cross build (build/test-aarch64) and what it needs; 35-mca reads its kernel objects.
+TMK_AARCH64_PKGS=(gcc-aarch64-linux-gnu g++-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user)
+TMK_AARCH64_ARGS=(--cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled)
+
 # ninja_build DIR [TARGETS...] -- bring a configured DIR up to date (ninja reruns meson when a meson.build changed).
 ninja_build() {
   local dir=$1; shift

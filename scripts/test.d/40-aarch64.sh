@@ -13,7 +13,7 @@ mapfile -t other_tests < <(meson test -C build/test-aarch64 --list 2>/dev/null |
 meson_test build/test-aarch64 --timeout-multiplier 4 "${other_tests[@]}" || rc=1
 TMK_TEST_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" meson_test build/test-aarch64 --timeout-multiplier 4 "${scalar_tests[@]}" || rc=1
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
-  -Dbuildtype=debugoptimized -Db_sanitize=address,undefined -Db_lundef=false
+  "${TMK_SAN_OPT[@]}" -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
 # Every test, at a quarter of its random cases (TMK_AARCH64_ASAN_SCALE): the run above checks NEON's
 # values at full count, and what the sanitizers look for needs the code paths, not the case count
