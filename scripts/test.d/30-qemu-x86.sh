@@ -45,9 +45,24 @@ check "natively, TMK_ISA=sse2 forces sse2" picks sse2 env TMK_ISA=sse2 "$probe" 
 
 # The whole check program on an AVX2 machine, through the real detection path. qemu 7.2 faults on
 # masked-off lanes of vmaskmovps at a page end (hardware does not), so no guard-page layouts here.
+# At TMK_QEMU_X86_SCALE (default 0.5) of its random cases: this is 10-native's own binary, which
+# 10-native runs at full count on each of these ISAs; what only this run shows is the program on
+# the ISAs that detection finds on a Haswell, which needs the code paths, not the count (at full
+# count the three emulated runs were most of this stage's time). 0.5, not lower: below 0.5 check
+# leaves out its largest tables (all bases' but Catmull-Rom's), fixed cases that this run keeps.
+# The three runs are independent: TMK_JOBS at a time.
+qx_scale=${TMK_QEMU_X86_SCALE:-0.5}
+qx_out=$(mktemp -d)
 for isa in avx2 sse2 scalar; do
-  check "qemu -cpu Haswell: check --isa $isa" quiet env TMK_TEST_GUARD=0 qemu-x86_64 -cpu Haswell "$checkexe" --isa $isa || failed=1
+  while [ "$(jobs -rp | wc -l)" -ge "$TMK_JOBS" ]; do wait -n || true; done
+  ( rc=0; quiet env TMK_TEST_GUARD=0 TMK_TEST_SCALE="$qx_scale" qemu-x86_64 -cpu Haswell "$checkexe" --isa $isa \
+      > "$qx_out/$isa" 2>&1 || rc=$?; echo "$rc" > "$qx_out/$isa.rc" ) &
 done
+wait
+for isa in avx2 sse2 scalar; do
+  check "qemu -cpu Haswell: check --isa $isa (scale $qx_scale)" sh -c 'cat "$1"; exit "$(cat "$1.rc")"' sh "$qx_out/$isa" || failed=1
+done
+rm -rf "$qx_out"
 check "qemu -cpu Haswell: check --isa avx512 skips" skips qemu-x86_64 -cpu Haswell "$checkexe" --isa avx512 || failed=1
 check "qemu -cpu Nehalem: check --isa avx2 skips" skips qemu-x86_64 -cpu Nehalem "$checkexe" --isa avx2 || failed=1
 # Every check above ran; the stage fails if any did.
