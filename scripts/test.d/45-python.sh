@@ -3,12 +3,20 @@
 t0=$(date +%s)
 need_pkgs "${TMK_PYTHON_PKGS[@]}"
 failed=
-# A separate release build (-O3, warnings as errors, the module included): its libtmk.so is what
-# the tests hold the pip-installed module to, bit for bit, through ctypes
+# What the tests hold the pip-installed module to, bit for bit, through ctypes: 10-native's
+# libtmk.so (a release build, -O3, warnings as errors: lib.sh native_build). The module's own
+# sources compile with warnings as errors in build/test-python (-Dpython=enabled), only as far as
+# their objects: the library's objects there would be 10-native's again, and the module that the
+# tests import is the one pip builds and links.
 t1=$(date +%s)
-setup_build build/test-python --werror -Dtests=false -Dbench=disabled -Dpython=enabled
+native_build
+setup_build build/test-python --werror -Dtests=false -Dbench=disabled -Dpython=enabled -- build.ninja
+mapfile -t py_objects < <(ninja -C build/test-python -t targets all | sed -n 's/^\(python\/[^:]*\.c\.o\): .*/\1/p')
+[ "${#py_objects[@]}" -gt 0 ] || { echo "45-python: no module objects in build/test-python"; exit 1; }
+check "the module's sources compile with warnings as errors (${#py_objects[@]} files)" \
+  ninja_build build/test-python "${py_objects[@]}" || failed=1
 t2=$(date +%s)
-libtmk=$TMK_ROOT/build/test-python/libtmk.so
+libtmk=$TMK_ROOT/build/test-native/libtmk.so
 venv=$TMK_ROOT/build/python-venv
 py=$venv/bin/python
 
