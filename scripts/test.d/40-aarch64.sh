@@ -6,12 +6,19 @@ rc=0
 setup_build build/test-aarch64 "${TMK_AARCH64_ARGS[@]}"
 # NEON at full count; the scalar ISA's programs (the same C that 10-native runs at full count on
 # x86, here for AArch64's code generation and 113-bit long double) at TMK_AARCH64_SCALAR_SCALE of
-# their random cases: emulated, they were a third of this stage's time.
-mapfile -t scalar_tests < <(meson test -C build/test-aarch64 --list 2>/dev/null | sed -n 's/^.* \/ \(.*-scalar\)$/\1/p')
-mapfile -t other_tests < <(meson test -C build/test-aarch64 --list 2>/dev/null | sed -n 's/^.* \/ //p' | grep -v -- '-scalar$')
-[ "${#scalar_tests[@]}" -gt 0 ] && [ "${#other_tests[@]}" -gt 0 ] || { echo "40-aarch64: no tests listed" >&2; rc=1; }
-meson_test build/test-aarch64 --timeout-multiplier 4 "${other_tests[@]}" || rc=1
-TMK_TEST_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" meson_test build/test-aarch64 --timeout-multiplier 4 "${scalar_tests[@]}" || rc=1
+# their random cases: emulated, they were a third of this stage's time. One meson test for both,
+# so that the two cores stay busy to the end (two runs one after the other each ended on one long
+# program, the other core idle); the wrapper gives the programs run with --isa scalar their scale.
+a64_wrap=$PWD/build/aarch64-scalar-scale.sh
+cat > "$a64_wrap" <<'WRAP'
+#!/bin/sh
+# meson test --wrapper of 40-aarch64: TMK_TEST_SCALE=$TMK_AARCH64_SCALAR_SCALE for "--isa scalar".
+case " $* " in *" --isa scalar "*) TMK_TEST_SCALE=$TMK_AARCH64_SCALAR_SCALE; export TMK_TEST_SCALE ;; esac
+exec "$@"
+WRAP
+chmod +x "$a64_wrap"
+TMK_AARCH64_SCALAR_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" \
+  meson_test build/test-aarch64 --timeout-multiplier 4 --wrapper "$a64_wrap" --logbase testlog || rc=1
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
   "${TMK_SAN_OPT[@]}" -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
