@@ -18,7 +18,11 @@ rc=$?
 exit "$rc"
 WRAP
 chmod +x "$mc_wrap"  # (add --track-origins=yes above to trace an uninitialised value)
+# curves, curve_obj and arclen run every ISA of the named one's fusedness group (scalar and sse2 on
+# x86), the same calls on each: their -scalar test runs the sse2 kernels as its -sse2 test does,
+# so memcheck sees nothing new in the -sse2 ones (10-native runs both at full count) and they are
+# left out here (on this branch arclen-scalar and arclen-sse2 each ran into the 1200 s timeout here).
 mc_tests=$(meson test -C "$mc_dir" --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p' \
-  | grep -vE '(-avx512|^embed-.*)$')
+  | grep -vE '(-avx512|^embed-.*|^(curves|curve_obj|arclen)-sse2)$')
 TMK_TEST_SCALE="${TMK_MEMCHECK_SCALE:-0.05}" meson_test "$mc_dir" --no-rebuild --wrapper "$mc_wrap" \
   --logbase memcheck --timeout-multiplier 4 $mc_tests
