@@ -144,7 +144,9 @@ struct Row {
     // the outputs and every control value once. Curves: u, the outputs, and the coefficient block
     // (4 rows of TMK_CURVE_PAD(dim) elements) of each segment some u falls in, once: what the eval
     // kernel reads (10^6 u over 10^6 segments visit 1 - 1/e of them; sorted u visits them in
-    // order, skipping the others); the user's loop reads the points instead, create the points
+    // order, skipping the others -- in gaps of a line or two, which the prefetchers fetch anyway,
+    // so issue 12's target takes every block's stream, targets.cpp); the user's loop reads the
+    // points instead, create the points
     // and writes both coefficient copies.
     double bytes() const
     {

@@ -99,7 +99,7 @@ void print_curves(const View &v)
                 if (!r.sorted) continue;
                 so.every_block = true;
                 const double best = std::min(v.nsi(so), v.nsi(so.nontemporal()));
-                std::printf("    %s against the every-block stream: %.0f%% (the target counts the blocks read)\n",
+                std::printf("    %s against the every-block stream: %.0f%% (the target's limit: the prefetchers fetch the skipped blocks)\n",
                             curve_label(r).c_str(), 100 * best / v.nsi(r));
             }
         }

@@ -97,7 +97,7 @@ const Goal goals[] = {
      Unit::times},
     {G::curve_vs_user, "12", "curve value, {case}, {isa}: speed / user's loop without tmk", 4, false,
      Unit::times},
-    {G::curve_stream, "12", "curve value, cr0.5 d3, 10^6 pts, 10^6 sorted u, {isa}: share of the streaming limit (same bytes)",
+    {G::curve_stream, "12", "curve value, cr0.5 d3, 10^6 pts, 10^6 sorted u, {isa}: share of the streaming limit (same bytes: every block)",
      0.85, false, Unit::percent},
     {G::curve_create, "12", "curve_create cr0.5 d3, 10^3 pts, flags 0: time per point", 100, true, Unit::ns},
     // Issue 13: arc length on the same curve with its tables, against tmk_curve_eval on as many
@@ -176,9 +176,17 @@ template <class Add, class Ratio, class Values> void curve_targets(const View &v
         add(k == Kind::curve_peer_coeffs ? G::curve_vs_coeffs : G::curve_vs_user, {{"case", cs}, {"isa", b}},
             ratio(mk_curve(k, cr, 3, 0, curve_points, curve_n), curve(0)));
     {
+        // The bytes this call moves: u, the outputs and every segment's coefficient block. Its
+        // sorted u (one a segment) skip 1/e of the blocks, but in gaps of one or two 64-byte lines
+        // between lines read in order, which the hardware prefetchers fetch anyway: measured on
+        // Zen 3, the call takes the time of u at every block's middle (all blocks) within 2-5 %,
+        // while the same 63 % of blocks in runs of 632 (gaps of 368) take 20 % less. A stream of
+        // the visited blocks alone, packed, moves bytes no kernel on these u can avoid moving.
         const Row c = mk_curve(Kind::curve, cr, 3, 0, curve_big, curve_big, true, best);
         double factor = 1;
-        const Row so = c.stream_equivalent(factor), snt = so.nontemporal();
+        Row so = c.stream_equivalent(factor);
+        so.every_block = true;
+        const Row snt = so.nontemporal();
         std::vector<Row> rs = {c, so};
         if (stream_nontemporal_supported()) rs.push_back(snt);
         const auto val = values(rs);
