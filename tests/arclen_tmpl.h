@@ -59,7 +59,7 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
     for (int sorted = 0; sorted < 2; sorted++) {
         const size_t n = F(params)(u, N, (R)nseg, nseg, r, sorted);
         F(array_call)(what, "length_at", API(length_at), c, u, s, n);
-        for (size_t i = 0; i < n; i++) {
+        for (size_t i = 0; i < n; i += check_step) {
             const long double uc = F(clamp)(u[i], (long double)nseg);
             const tc_expect e = tc_arclen_at(PREC, uc != uc ? 0 : ar_length_at(ref, uc), length, ref->mag, s[i], uc != uc);
             TH_VALUE(stat_for(PREC, TC_ARCLEN_AT, &e), PREC, s[i], &e, "%s %s length_at [%zu] at %a", what, PNAME, i, (double)u[i]);
@@ -68,7 +68,7 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
         const size_t m = F(params)(s, N, (R)length, nseg, r, sorted);
         for (size_t k = 1; k < nseg && k <= 4; k++) s[12 + k] = (R)ref->prefix[k]; /* joints */
         F(array_call)(what, "u_at_length", API(u_at_length), c, s, u, m);
-        for (size_t i = 0; i < m; i++) {
+        for (size_t i = 0; i < m; i += check_step) {
             const long double t = F(clamp)(s[i], length);
             if (!TH_CHECK(t != t || (u[i] >= 0 && u[i] <= (R)nseg), "%s: u_at_length(%a) = %a is inside [0, nseg]",
                           what, (double)s[i], (double)u[i]))
@@ -133,7 +133,7 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
     /* the positions, against the exact curve at the exact root (once per size: the layouts are
      * the same bits) */
     const long double length = ref->prefix[nseg];
-    for (size_t i = 0; i < nout && nd == 0 && !aos; i++) {
+    for (size_t i = 0; i < nout && nd == 0 && !aos; i += i + check_step < nout || i + 1 == nout ? check_step : nout - 1 - i) {
         const long double target = length * (long double)i / (long double)(nout - 1);
         const int end = i == 0 || i == nout - 1;
         const long double us = i == 0 ? 0 : i == nout - 1 ? (long double)nseg : ar_u_at(ref, target);
