@@ -31,7 +31,7 @@ static th_stat *stat_for(tc_prec p, tc_path path, const tc_expect *e)
 /* Reusable guarded regions: the parameter and output arrays end at a guard page. */
 static th_guard g_u, g_s;
 /* Every check_step-th result is compared with the reference (all of them are computed, guarded and
- * compared across ISAs): 1, but 4 where the cases are scaled below 0.1 (62-memcheck's 0.05: the
+ * compared across ISAs): 1, but 32 where the cases are scaled below 0.1 (62-memcheck's 0.05: the
  * reference's long double quadratures were most of valgrind's time there; 10-native checks all). */
 static size_t check_step = 1;
 
@@ -188,8 +188,8 @@ int main(int argc, char **argv)
     const uint64_t seed = th_seed(argc, argv);
     fflush(stdout); /* the seed survives a timeout's kill */
     const double scale = th_scale();
-    check_step = scale < 0.1 ? 4 : 1;
-    printf("arclen: scale %g, every %zu%s result against the reference\n", scale, check_step, check_step == 1 ? "st" : "th");
+    check_step = scale < 0.1 ? 32 : 1;
+    printf("arclen: scale %g, 1 result in %zu against the reference\n", scale, check_step);
     const int rc = th_isa_plan(want, 1, &plan);
     if (rc) return rc;
     th_select(plan.isa[0]);

@@ -184,7 +184,12 @@ static long double ar_gk(const ar_curve *c, size_t s, long double lo, long doubl
         if (i % 2) G += wg[i / 2] * f;
     }
     K *= h, G *= h;
-    if (depth >= 48 || fabsl(K - G) <= tol || fabsl(K - G) <= 128 * ar_eps() * fabsl(K)) return K;
+    /* The speeds' own rounding: C' = 3 a_3 t^2 + 2 a_2 t + a_1 cancels near a zero of the speed, to
+     * about eps (3 |a_3| + 2 |a_2| + |a_1|) whatever the speed; without that term, where long
+     * double is a double (valgrind) every piece next to a zero halved down to depth 48. */
+    long double vm = 0;
+    for (size_t d = 0; d < c->dim; d++) vm += 3 * fabsl(c->a[s][3][d]) + 2 * fabsl(c->a[s][2][d]) + fabsl(c->a[s][1][d]);
+    if (depth >= 48 || fabsl(K - G) <= tol || fabsl(K - G) <= 128 * ar_eps() * (fabsl(K) + 2 * h * vm)) return K;
     return ar_gk(c, s, lo, m, tol / 2, depth + 1) + ar_gk(c, s, m, hi, tol / 2, depth + 1);
 }
 
