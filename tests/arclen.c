@@ -31,8 +31,8 @@ static th_stat *stat_for(tc_prec p, tc_path path, const tc_expect *e)
 /* Reusable guarded regions: the parameter and output arrays end at a guard page. */
 static th_guard g_u, g_s;
 /* Every check_step-th result is compared with the reference (all of them are computed, guarded and
- * compared across ISAs): 1, but 32 where the cases are scaled below 0.1 (62-memcheck's 0.05: the
- * reference's long double quadratures were most of valgrind's time there; 10-native checks all). */
+ * compared across ISAs): 1, but 32 where the cases are scaled below 0.1 (a quick look: the
+ * reference's long double quadratures are most of the time; 10-native checks all). */
 static size_t check_step = 1;
 
 #define R float
