@@ -2,9 +2,9 @@
 /* In body_tmpl.h's scope (T_S, T_V, T_O, T_L, T_FN, spline_t, load_u) and body_curve.h's curve
  * kernel. The tables are kernel_abi.h's (TMK_ARCLEN_TAB): per piece of a segment, a polynomial of
  * the arc length over the piece and one of its inverse. Per vector of samples the lanes find their
- * pieces with scalar searches (length at u: within the segment floor(u), usually one or two
- * pieces; u at length: from a uniform grid over the arc length, so sorted and random input alike
- * cost a look-up and a comparison or two), fetch their rows in four-element
+ * pieces (length at u: a scalar search within the segment floor(u), usually one or two pieces; u
+ * at length: a uniform grid over the arc length, so sorted and random input alike cost a look-up
+ * and one comparison a lane, gathered where the ISA header can), fetch their rows in four-element
  * chunks (fetch4, as the curve kernel fetches coefficients), and the rest is vector arithmetic in
  * one fixed order per lane, so a result does not depend on the lane, the vector width or the
  * neighbouring samples, and the ISAs of one fusedness group agree bit for bit. */
