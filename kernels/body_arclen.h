@@ -70,30 +70,28 @@ static inline void T_FN(arclen_pieces_u)(const T_TAB *TMK_RESTRICT tab, T_V ss, 
     size_t g[T_L];
     /* The grid cells, clamped below ngrid (the scale rounds, and s may be length). */
     const T_V gv = T_O(min_sel)(T_O(mul)(ss, T_O(set1)(tab->grid_scale)), T_O(set1)(tab->grid_last));
+    int gathered = 0;
 #if T_HAS_CELLS
     /* gathers where the ISA has them (the same integers and comparisons: the same offsets) */
     if (tab->ngrid <= ((size_t)1 << 28)) {
         if (!T_O(cells)(tab->grid, gv, ss, T_AW, off)) return;
-        T_O(storeu)(sb, ss);
-        T_O(trunc_offsets)(gv, 1, g);
-        for (size_t l = 0; l < T_L; l++)
-            if (tab->grid[g[l]].p & TMK_ARCLEN_CELL_SEARCH)
-                off[l] = T_FN(arclen_search_u)(tab, tab->grid[g[l]].p & ~TMK_ARCLEN_CELL_SEARCH, sb[l]) * T_AW;
-        return;
+        gathered = 1;
     }
 #endif
     T_O(storeu)(sb, ss);
     T_O(trunc_offsets)(gv, 1, g);
-    uint32_t any = 0;
-    for (size_t l = 0; l < T_L; l++) {
-        const T_CELL *c = tab->grid + g[l];
-        any |= c->p;
-        off[l] = ((size_t)(c->p & ~TMK_ARCLEN_CELL_SEARCH) + (size_t)(sb[l] >= c->c1)) * T_AW;
+    if (!gathered) {
+        uint32_t any = 0;
+        for (size_t l = 0; l < T_L; l++) {
+            const T_CELL *c = tab->grid + g[l];
+            any |= c->p;
+            off[l] = ((size_t)(c->p & ~TMK_ARCLEN_CELL_SEARCH) + (size_t)(sb[l] >= c->c1)) * T_AW;
+        }
+        if (!(any & TMK_ARCLEN_CELL_SEARCH)) return;
     }
-    if (any & TMK_ARCLEN_CELL_SEARCH)
-        for (size_t l = 0; l < T_L; l++)
-            if (tab->grid[g[l]].p & TMK_ARCLEN_CELL_SEARCH)
-                off[l] = T_FN(arclen_search_u)(tab, tab->grid[g[l]].p & ~TMK_ARCLEN_CELL_SEARCH, sb[l]) * T_AW;
+    for (size_t l = 0; l < T_L; l++)
+        if (tab->grid[g[l]].p & TMK_ARCLEN_CELL_SEARCH)
+            off[l] = T_FN(arclen_search_u)(tab, tab->grid[g[l]].p & ~TMK_ARCLEN_CELL_SEARCH, sb[l]) * T_AW;
 }
 
 /* Chunks c0 .. c1 - 1 (four elements each) of each lane's row (off: row offsets), transposed into
