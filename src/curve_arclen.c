@@ -239,8 +239,6 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
     for (int c = 0; c < sh->nck; c++) {
         const int j = sh->ck[c];
         const double gl = cx->xn[j] - cx->xn[j - 1], gr = cx->xn[j + 1] - cx->xn[j];
-        const double B = 1.5 * dmax(fabs(v[j] - v[j - 1]) / gl, fabs(v[j + 1] - v[j]) / gr);
-        const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
         double x0 = horner(q, sh->dq, en[j]);
         x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
         double dx = fabs(x0 - cx->xn[j]);
@@ -249,6 +247,8 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
             if (!(dx <= dmin(gl, gr) && 0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i])) return 0;
             continue;
         }
+        const double B = 1.5 * dmax(fabs(v[j] - v[j - 1]) / gl, fabs(v[j + 1] - v[j]) / gr);
+        const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
         if (!(vlo > 0.0 && dx <= dmin(gl, gr) && B * dx <= vlo)) return 0;
         for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
         if (!(h * B * dx * dx <= cx->tol_u[i])) return 0;
@@ -305,12 +305,11 @@ enum { FAIL = 0, POLY, LINEAR };
 /* The piece [a, a + h] (depth levels down): both tables' polynomials, or a linear piece for a
  * table where the whole length is within its bound or the work is forced to end; 0 when a table
  * needs it halved (nothing appended). */
-static int try_piece(ctx *cx, double a, double h, int depth, double *v)
+static int try_piece(ctx *cx, double a, double h, int depth, double *ve)
 {
     const int forced = depth >= MAXDEPTH || ++cx->tries > BUDGET;
-    double ve[NCP], vo[NCP], cc[NCP], r;
+    double v[NV], vo[NCP], cc[NCP], r;
     speeds(cx, a, h, cx->tev, ve);
-    for (int j = 0; j < NV; j++) v[j] = ve[j / 2]; /* the odd ones, if a split needs them, from the even */
     matvec(&cx->dct_c[0][0], ve, NC, NCP, cc);
     /* The coarse coefficients alone: a piece whose tail predicts an error 16 times the tolerance
      * is halved at once. */
@@ -320,7 +319,8 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
         return 0;
     speeds(cx, a, h, cx->tod, vo);
     double cf[NP], dif[NP], vs[NCP], va[MC], ce[NCP], co[MC];
-    for (int j = 0; j < NV; j++) v[j] = (j & 1) ? vo[j / 2] : ve[j / 2];
+    for (int j = 0; j < MC; j++) v[2 * j] = ve[j], v[2 * j + 1] = vo[j];
+    v[MV] = ve[MC];
     for (int j = 0; j < MC; j++) vs[j] = v[j] + v[MV - j], va[j] = v[j] - v[MV - j];
     vs[MC] = v[MC];
     matvec(&cx->dct_e[0][0], vs, NC, NCP, ce);
@@ -329,16 +329,17 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
     for (int kk = 0; kk < MC; kk++) cf[2 * kk + 1] = co[kk];
     cf[NV] = 0.0;
     const double len = h * half_integral(cx, cf, MV);
-    for (int k = 0; k < NV; k++) dif[k] = cf[k] - (k < TMK_ARCLEN_DP_f32 ? cc[k] : 0.0);
-    const double e64 = tail_error(cx, cf, MV, h, &r), err[2] = {h * cheb_integral_bound(cx, dif, MV) + e64, e64};
+    const double e64 = tail_error(cx, cf, MV, h, &r);
     int st[2];
-    for (int i = 0; i < 2; i++) {
-        /* (float cannot hold a piece's length past 2^120: the f32 table of such a curve is linear,
-         * as the f32 calls cannot express its lengths anyway) */
-        const int big = i == 0 && !(len <= 0x1p120);
-        st[i] = !(len > 0.25 * cx->tol_l[i]) || !isfinite(len) || big ? LINEAR : err[i] <= cx->tol_l[i] || forced ? POLY : FAIL;
-        if (st[i] == FAIL) return 0;
-    }
+    /* f64 first: where its tail fails (the usual failure) f32's bound is not needed */
+    st[1] = !(len > 0.25 * cx->tol_l[1]) || !isfinite(len) ? LINEAR : e64 <= cx->tol_l[1] || forced ? POLY : FAIL;
+    if (st[1] == FAIL) return 0;
+    for (int k = 0; k < NV; k++) dif[k] = cf[k] - (k < TMK_ARCLEN_DP_f32 ? cc[k] : 0.0);
+    const double e32 = h * cheb_integral_bound(cx, dif, MV) + e64;
+    /* (float cannot hold a piece's length past 2^120: the f32 table of such a curve is linear, as
+     * the f32 calls cannot express its lengths anyway) */
+    st[0] = !(len > 0.25 * cx->tol_l[0]) || !isfinite(len) || !(len <= 0x1p120) ? LINEAR : e32 <= cx->tol_l[0] || forced ? POLY : FAIL;
+    if (st[0] == FAIL) return 0;
     double c[2][NP], q[2][MAXDQ + 1] = {{0}}, y[NP]; /* (q: a forced piece may skip its fit) */
     if (st[0] == POLY || st[1] == POLY) {
         /* 2 L(x_j) / len - 1 at the nodes, the right half by symmetry: the integral to x_{20-j}
@@ -370,15 +371,15 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *v)
     return 1;
 }
 
-/* Where to split [a, a + h] (speeds v at the nodes): where the speed falls steeply towards an end
+/* Where to split [a, a + h] (ve: the speeds at the even nodes): where the speed falls steeply towards an end
  * (a near-cusp just beyond it, the usual case at a curve's sharp turns), a quarter of the way
  * from that end, grading the pieces geometrically towards it; else in the middle. The split is
  * rounded to a multiple of h / 64, so that piece starts have few bits (exact in float down to
- * pieces of 2^-17). v: the even nodes at least. */
-static double split_at(const ctx *cx, const double *v, double a, double h)
+ * pieces of 2^-17). */
+static double split_at(const ctx *cx, const double *ve, double a, double h)
 {
-    const double gl = (v[2] - v[0]) / ((cx->xn[2] - cx->xn[0]) * v[0]);
-    const double gr = (v[MV - 2] - v[MV]) / ((cx->xn[MV] - cx->xn[MV - 2]) * v[MV]);
+    const double gl = (ve[1] - ve[0]) / ((cx->xn[2] - cx->xn[0]) * ve[0]);
+    const double gr = (ve[MC - 1] - ve[MC]) / ((cx->xn[MV] - cx->xn[MV - 2]) * ve[MC]);
     double f = 0.5;
     if (gl > 4.0 && gl > 4.0 * gr) f = 0.25;
     else if (gr > 4.0 && gr > 4.0 * gl) f = 0.75;
@@ -389,9 +390,9 @@ static double split_at(const ctx *cx, const double *v, double a, double h)
 /* The subtree of [a, a + h]: the piece if both tables take it, else its parts. */
 static void node(ctx *cx, double a, double h, int depth)
 {
-    double v[NV];
-    if (try_piece(cx, a, h, depth, v) || cx->nomem) return;
-    const double m = split_at(cx, v, a, h);
+    double ve[NCP];
+    if (try_piece(cx, a, h, depth, ve) || cx->nomem) return;
+    const double m = split_at(cx, ve, a, h);
     node(cx, a, m - a, depth + 1);
     node(cx, m, a + h - m, depth + 1);
 }
