@@ -79,6 +79,7 @@ typedef struct ctx {
     double tol_l[2], tol_u[2], cabs[2];
     double e2[TMK_CURVE_MAX_DIM], e1[TMK_CURVE_MAX_DIM], e0[TMK_CURVE_MAX_DIM]; /* C' = vscale ((e2 t + e1) t + e0) */
     double xn[NV];              /* the nodes in x: -cos(pi j / 20) */
+    double gap[MV], gapmin[MV]; /* xn[j + 1] - xn[j], and the smaller gap next to node j (j >= 1) */
     double tev[NCP], tod[NCP];  /* the even and odd nodes in [0, 1], padded */
     /* The 21-node matrices split by parity (the nodes are symmetric, x_{20-j} = -x_j), by columns:
      * even k from v_j + v_{20-j} (j < 10) and v_10, odd k from v_j - v_{20-j}; the integrals of
@@ -192,6 +193,7 @@ static double arc_poly(const ctx *cx, int f32, const double *ck, double h, doubl
 
 static double horner(const double *q, int n, double x)
 {
+    if (n == 5) return ((((q[5] * x + q[4]) * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]; /* both tables' DQ: no loop */
     double v = q[n];
     for (int i = n - 1; i >= 0; i--) v = v * x + q[i];
     return v;
@@ -238,18 +240,18 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
     for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, fit->q[m]);
     for (int c = 0; c < sh->nck; c++) {
         const int j = sh->ck[c];
-        const double gl = cx->xn[j] - cx->xn[j - 1], gr = cx->xn[j + 1] - cx->xn[j];
+        const double gl = cx->gap[j - 1], gr = cx->gap[j], gmin = cx->gapmin[j];
         double x0 = horner(q, sh->dq, en[j]);
         x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
         double dx = fabs(x0 - cx->xn[j]);
         if (sh->newton == 0) { /* the inverse alone: its x moves the arc length by (h/2) v dx */
             const double vhi = 1.5 * dmax(v[j], dmax(v[j - 1], v[j + 1]));
-            if (!(dx <= dmin(gl, gr) && 0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i])) return 0;
+            if (!(dx <= gmin && 0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i])) return 0;
             continue;
         }
         const double B = 1.5 * dmax(fabs(v[j] - v[j - 1]) / gl, fabs(v[j + 1] - v[j]) / gr);
         const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
-        if (!(vlo > 0.0 && dx <= dmin(gl, gr) && B * dx <= vlo)) return 0;
+        if (!(vlo > 0.0 && dx <= gmin && B * dx <= vlo)) return 0;
         for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
         if (!(h * B * dx * dx <= cx->tol_u[i])) return 0;
     }
@@ -467,6 +469,8 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
     for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
     cs[MV / 2] = cs[3 * MV / 2] = 0.0;
     for (int j = 0; j < NV; j++) cx->xn[j] = -cs[j];
+    for (int j = 0; j < MV; j++) cx->gap[j] = cx->xn[j + 1] - cx->xn[j];
+    for (int j = 1; j < MV; j++) cx->gapmin[j] = dmin(cx->gap[j - 1], cx->gap[j]);
     for (int j = 0; j < NCP; j++) {
         cx->tev[j] = 0.5 * (cx->xn[j < NC ? 2 * j : MV] + 1.0);
         cx->tod[j] = 0.5 * (cx->xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
