@@ -88,8 +88,8 @@ typedef struct ctx {
     double dct_e[NC][NCP], dct_o[MC][MC], int_e[NC][NCP], int_o[MC][NCP];
     double conv_e[NC][NCP], conv_o[MC][MC], conv0[NV];
     double dct_c[NC][NCP];
-    double conv32[TMK_ARCLEN_DP_f32][NP]; /* [k][i]: x^i in the antiderivative of T_k(-x) that
-                                             vanishes at -1, k < DP (f32's truncation) */
+    double conv32[TMK_ARCLEN_DP_f32][TMK_ARCLEN_DP_f32 + 1]; /* [k][i]: x^i in the antiderivative
+                                of T_k(-x) that vanishes at -1, k < DP (f32's truncation) */
     double wint[NP];            /* 1 / (1 - k^2) for even k, else 0: half the integral of T_k */
     double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
 } ctx;
@@ -171,7 +171,7 @@ static double arc_poly(const ctx *cx, int f32, const double *ck, double h, doubl
     double sabs = 0.0;
     const int dp = f32 ? TMK_ARCLEN_DP_f32 : TMK_ARCLEN_DP_f64;
     if (f32) {
-        matvec(&cx->conv32[0][0], ck, TMK_ARCLEN_DP_f32, NP, c);
+        matvec(&cx->conv32[0][0], ck, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DP_f32 + 1, c);
     } else {
         double ce[NCP], co[MC], oe[NCP], oo[MC];
         for (int kk = 0; kk < NC; kk++) ce[kk] = ck[2 * kk];
@@ -516,8 +516,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
             if (k % 2 == 1 && ii < MC) cx->conv_o[k / 2][ii] = col[2 * ii + 2];
         }
         if (k < TMK_ARCLEN_DP_f32) {
-            memcpy(cx->conv32[k], col, sizeof col);
-            for (int i = TMK_ARCLEN_DP_f32 + 1; i < NP; i++) cx->conv32[k][i] = 0.0;
+            memcpy(cx->conv32[k], col, sizeof cx->conv32[k]); /* (degree k + 1 <= DP) */
             cx->conv32[k][0] = c0;
         }
     }
