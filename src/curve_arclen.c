@@ -141,8 +141,9 @@ static double half_integral(const ctx *cx, const double *c, int M)
  * by at most 2 |A_k|. */
 static double cheb_integral_bound(const ctx *cx, const double *d, int M)
 {
-    double s = fabs(2.0 * d[0] - d[2]) * 0.5;
-    for (int k = 2; k <= M + 1; k++) s += fabs(d[k - 1] - (k + 1 <= M ? d[k + 1] : 0.0)) * 0.5 * cx->rk[k];
+    double t[NP + 1], s = fabs(2.0 * d[0] - d[2]) * 0.5; /* d[M + 1], d[M + 2]: zeros */
+    for (int k = 2; k <= M + 1; k++) t[k] = fabs(d[k - 1] - d[k + 1]) * 0.5 * cx->rk[k]; /* (vectorizes) */
+    for (int k = 2; k <= M + 1; k++) s += t[k];
     return s;
 }
 
@@ -320,7 +321,7 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *ve)
         (ec > 16.0 * cx->tol_l[0] || ec * r10 > 16.0 * cx->tol_l[1]))
         return 0;
     speeds(cx, a, h, cx->tod, vo);
-    double cf[NP], dif[NP], vs[NCP], va[MC], ce[NCP], co[MC];
+    double cf[NP], dif[NP + 1], vs[NCP], va[MC], ce[NCP], co[MC];
     for (int j = 0; j < MC; j++) v[2 * j] = ve[j], v[2 * j + 1] = vo[j];
     v[MV] = ve[MC];
     for (int j = 0; j < MC; j++) vs[j] = v[j] + v[MV - j], va[j] = v[j] - v[MV - j];
@@ -336,7 +337,9 @@ static int try_piece(ctx *cx, double a, double h, int depth, double *ve)
     /* f64 first: where its tail fails (the usual failure) f32's bound is not needed */
     st[1] = !(len > 0.25 * cx->tol_l[1]) || !isfinite(len) ? LINEAR : e64 <= cx->tol_l[1] || forced ? POLY : FAIL;
     if (st[1] == FAIL) return 0;
-    for (int k = 0; k < NV; k++) dif[k] = cf[k] - (k < TMK_ARCLEN_DP_f32 ? cc[k] : 0.0);
+    for (int k = 0; k < TMK_ARCLEN_DP_f32; k++) dif[k] = cf[k] - cc[k];
+    for (int k = TMK_ARCLEN_DP_f32; k < NV; k++) dif[k] = cf[k];
+    dif[NV] = dif[NV + 1] = 0.0;
     const double e32 = h * cheb_integral_bound(cx, dif, MV) + e64;
     /* (float cannot hold a piece's length past 2^120: the f32 table of such a curve is linear, as
      * the f32 calls cannot express its lengths anyway) */
