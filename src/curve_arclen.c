@@ -239,17 +239,24 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
         fit->sh = sh;
     }
     for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, fit->q[m]);
+    if (sh->newton == 0) { /* the inverse alone: its x moves the arc length by (h/2) v dx (every
+                              node, no early exit: the loop has no branches) */
+        int ok = 1;
+        for (int c = 0; c < sh->nck; c++) {
+            const int j = sh->ck[c];
+            double x0 = horner(q, sh->dq, en[j]);
+            x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
+            const double dx = fabs(x0 - cx->xn[j]), vhi = 1.5 * dmax(v[j], dmax(v[j - 1], v[j + 1]));
+            ok &= (dx <= cx->gapmin[j]) & (0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i]);
+        }
+        return ok;
+    }
     for (int c = 0; c < sh->nck; c++) {
         const int j = sh->ck[c];
         const double gl = cx->gap[j - 1], gr = cx->gap[j], gmin = cx->gapmin[j];
         double x0 = horner(q, sh->dq, en[j]);
         x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
         double dx = fabs(x0 - cx->xn[j]);
-        if (sh->newton == 0) { /* the inverse alone: its x moves the arc length by (h/2) v dx */
-            const double vhi = 1.5 * dmax(v[j], dmax(v[j - 1], v[j + 1]));
-            if (!(dx <= gmin && 0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i])) return 0;
-            continue;
-        }
         const double B = 1.5 * dmax(fabs(v[j] - v[j - 1]) / gl, fabs(v[j + 1] - v[j]) / gr);
         const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
         if (!(vlo > 0.0 && dx <= gmin && B * dx <= vlo)) return 0;
