@@ -85,10 +85,17 @@ typedef struct ctx {
      * even k from v_j + v_{20-j} (j < 10) and v_10, odd k from v_j - v_{20-j}; the integrals of
      * the even and the odd T_k(-x) over [-1, x_j] for j <= 10; the antiderivatives' odd powers
      * from even k, even powers from odd k. */
-    double dct_e[NC][NCP], dct_o[MC][MC], int_e[NC][NCP], int_o[MC][NCP];
-    double conv_e[NC][NCP], conv_o[MC][MC], conv0[NV];
-    double dct_c[NC][NCP];
-    double conv32[TMK_ARCLEN_DP_f32][TMK_ARCLEN_DP_f32 + 1]; /* [k][i]: x^i in the antiderivative
+    /* (16-byte aligned, with columns of an even number of rows: matvec's SSE2 multiplies read them
+     * from memory directly) */
+    _Alignas(16) double dct_e[NC][NCP];
+    _Alignas(16) double dct_o[MC][MC];
+    _Alignas(16) double int_e[NC][NCP];
+    _Alignas(16) double int_o[MC][NCP];
+    _Alignas(16) double conv_e[NC][NCP];
+    _Alignas(16) double conv_o[MC][MC];
+    _Alignas(16) double dct_c[NC][NCP];
+    double conv0[NV];
+    _Alignas(16) double conv32[TMK_ARCLEN_DP_f32][TMK_ARCLEN_DP_f32 + 1]; /* [k][i]: x^i in the antiderivative
                                 of T_k(-x) that vanishes at -1, k < DP (f32's truncation) */
     double wint[NP];            /* 1 / (1 - k^2) for even k, else 0: half the integral of T_k */
     double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
@@ -121,6 +128,9 @@ __attribute__((always_inline))
 static inline void matvec(const double *restrict mt, const double *restrict v, int ncol, int rows,
                           double *restrict out)
 {
+#if defined(__GNUC__)
+    mt = __builtin_assume_aligned(mt, 16); /* (ctx's matrices) */
+#endif
     for (int k = 0; k < rows; k++) out[k] = 0.0;
     for (int j = 0; j < ncol; j++) {
         const double vj = v[j], *col = mt + j * rows;
