@@ -104,9 +104,28 @@ typedef struct ctx {
 static double dmin(double a, double b) { return b < a ? b : a; }
 static double dmax(double a, double b) { return b > a ? b : a; }
 
-/* The speed at a + h t_j for the NCP nodes t (vectorisable: no loop-carried chain). */
+/* The speed at a + h t_j for the NCP nodes t. GCC's vectors hold the nodes in pairs (SSE2 on
+ * x86-64): GCC would vectorize the plain loops over the coordinates instead, adding lanes one by
+ * one. Either way each lane's operations are the same. */
 static void speeds(const ctx *cx, double a, double h, const double *restrict t, double *restrict v)
 {
+#if defined(__GNUC__)
+    typedef double v2d __attribute__((vector_size(16)));
+    enum { NH = NCP / 2 };
+    v2d tt[NH], q[NH];
+    for (int j = 0; j < NH; j++) {
+        const v2d tj = {t[2 * j], t[2 * j + 1]};
+        tt[j] = a + h * tj, q[j] = (v2d){0.0, 0.0};
+    }
+    for (size_t d = 0; d < cx->dim; d++) {
+        const v2d e2 = {cx->e2[d], cx->e2[d]}, e1 = {cx->e1[d], cx->e1[d]}, e0 = {cx->e0[d], cx->e0[d]};
+        for (int j = 0; j < NH; j++) {
+            const v2d g = (e2 * tt[j] + e1) * tt[j] + e0;
+            q[j] += g * g;
+        }
+    }
+    for (int j = 0; j < NH; j++) v[2 * j] = sqrt(q[j][0]) * cx->vscale, v[2 * j + 1] = sqrt(q[j][1]) * cx->vscale;
+#else
     double tt[NCP], q[NCP] = {0};
     for (int j = 0; j < NCP; j++) tt[j] = a + h * t[j];
     for (size_t d = 0; d < cx->dim; d++) {
@@ -117,6 +136,7 @@ static void speeds(const ctx *cx, double a, double h, const double *restrict t, 
         }
     }
     for (int j = 0; j < NCP; j++) v[j] = sqrt(q[j]) * cx->vscale;
+#endif
 }
 
 /* out[0..rows) = M v for M stored by columns (ncol columns of rows entries): axpy over the rows,
