@@ -57,6 +57,7 @@ enum { BUDGET = 4096, MAXDEPTH = 40 };
 _Static_assert(TMK_ARCLEN_DP_f64 == MV + 1 && TMK_ARCLEN_DP_f32 <= MC + 1,
                "P's degree is one more than its speed interpolant's (f32: truncated)");
 _Static_assert(TMK_ARCLEN_DQ_f64 <= MAXDQ && TMK_ARCLEN_DQ_f32 <= MAXDQ, "MAXDQ");
+#include "curve_arclen_poly.h" /* (after MAXDQ) */
 
 /* The two tables' shapes ([0] f32, [1] f64); qn: the nodes (of the NV) the inverse interpolates. */
 static const struct tshape {
@@ -139,25 +140,6 @@ static void speeds(const ctx *cx, double a, double h, const double *restrict t, 
 #endif
 }
 
-/* out[0..rows) = M v for M stored by columns (ncol columns of rows entries): axpy over the rows,
- * so the sums are independent rather than one latency chain each; inlined, so that the sizes are
- * constants and the sums stay in registers. */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline void matvec(const double *restrict mt, const double *restrict v, int ncol, int rows,
-                          double *restrict out)
-{
-#if defined(__GNUC__)
-    mt = __builtin_assume_aligned(mt, 16); /* (ctx's matrices) */
-#endif
-    for (int k = 0; k < rows; k++) out[k] = 0.0;
-    for (int j = 0; j < ncol; j++) {
-        const double vj = v[j], *col = mt + j * rows;
-        for (int k = 0; k < rows; k++) out[k] += col[k] * vj;
-    }
-}
-
 /* The integral over x in [-1, 1] of sum_{k<=M} c_k T_k, halved (the piece's length over h). */
 static double half_integral(const ctx *cx, const double *c, int M)
 {
@@ -220,30 +202,6 @@ static double arc_poly(const ctx *cx, int f32, const double *ck, double h, doubl
         sabs += fabs(c[i]) / (f32 ? cx->unit32 : 1.0);
     }
     return sabs;
-}
-
-static double horner(const double *q, int n, double x)
-{
-    if (n == 5) return ((((q[5] * x + q[4]) * x + q[3]) * x + q[2]) * x + q[1]) * x + q[0]; /* both tables' DQ: no loop */
-    double v = q[n];
-    for (int i = n - 1; i >= 0; i--) v = v * x + q[i];
-    return v;
-}
-
-/* Newton's divided differences through (e_m, x_m), m = 0..n, then the monomial coefficients q. */
-static void interp(const double *e, const double *x, int n, double *q)
-{
-    double d[MAXDQ + 1] = {0}, r[MAXDQ + 1][MAXDQ + 1]; /* (d zeroed: GCC cannot see n <= MAXDQ) */
-    for (int l = 1; l <= n; l++) /* the denominators first: independent divisions pipeline */
-        for (int m = l; m <= n; m++) r[l][m] = 1.0 / (e[m] - e[m - l]);
-    for (int m = 0; m <= n; m++) d[m] = x[m], q[m] = 0.0;
-    for (int l = 1; l <= n; l++)
-        for (int m = n; m >= l; m--) d[m] = (d[m] - d[m - 1]) * r[l][m];
-    q[0] = d[n];
-    for (int m = n - 1; m >= 0; m--) { /* q = q (e - e_m) + d_m */
-        for (int i = n - m; i >= 1; i--) q[i] = q[i - 1] - e[m] * q[i];
-        q[0] = d[m] - e[m] * q[0];
-    }
 }
 
 /* The last inverse fitted in a piece, for the other table to reuse when its nodes are the same. */
