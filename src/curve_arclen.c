@@ -72,7 +72,7 @@ typedef struct ctx {
     double vnoise;                  /* the speed's rounding in this segment, with a margin */
     double vscale;                  /* 2^k: C' is held as 2^-k C', so its squares neither underflow nor overflow */
     double lo;                      /* the curve's length from below (three chords a segment) */
-    double unit32;                  /* the f32 table's unit (kernel_abi.h): 2^k, lo 2^k in [1, 2) for lo < 1 */
+    double unit32, unit32_inv;      /* the f32 table's unit (kernel_abi.h): 2^k, lo 2^k in [1, 2) for lo < 1 */
     float *r32;
     double *r64;
     int nomem;
@@ -197,9 +197,10 @@ static double arc_poly(const ctx *cx, int f32, const double *ck, double h, doubl
         for (int ii = 0; ii < NC; ii++) c[2 * ii + 1] = oe[ii];
         for (int ii = 0; ii < MC; ii++) c[2 * ii + 2] = oo[ii];
     }
+    const double un = f32 ? cx->unit32 : 1.0, ui = f32 ? cx->unit32_inv : 1.0; /* (/ un, exactly) */
     for (int i = 0; i <= dp; i++) {
-        c[i] = round_to(f32, 0.5 * h * c[i] * (f32 ? cx->unit32 : 1.0));
-        sabs += fabs(c[i]) / (f32 ? cx->unit32 : 1.0);
+        c[i] = round_to(f32, 0.5 * h * c[i] * un);
+        sabs += fabs(c[i]) * ui;
     }
     return sabs;
 }
@@ -463,6 +464,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
     /* Float's table in units of 2^-k, so that the pieces of a short curve keep 2 / P(1) finite (k
      * at most 120, for 2^k to stay a float) */
     cx->unit32 = lo > 0.0 && lo < 1.0 ? scalbn(1.0, ilogb(lo) < -120 ? 120 : -ilogb(lo)) : 1.0;
+    cx->unit32_inv = 1.0 / cx->unit32;
     double cs[2 * MV]; /* cos(pi m / 20) */
     for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
     cs[MV / 2] = cs[3 * MV / 2] = 0.0;
