@@ -1,9 +1,13 @@
-/* arclen_ref.h -- an independent long double arc-length reference: a curve's segments from its points (tmk.h's formulas, written afresh), adaptive Gauss-Kronrod on the speed, bisection for the inverse. */
+/* arclen_ref.h -- an independent long double arc-length reference: a curve's segments from its points (tmk.h's formulas, written afresh), adaptive Gauss-Kronrod on the speed, Newton in a bisection bracket for the inverse. */
 /* Nothing here calls the library: the segments' power-basis coefficients come from the given
  * points in long double (Catmull-Rom in tmk.h's plain tangent form, not the library's
  * cancellation-free one; the clamped B-spline by de Boor's algorithm sampled at four points),
  * the arc length from an adaptive 15-point Gauss-Kronrod rule on sqrt(sum of C'^2), and the
- * arc length's inverse from bisection. */
+ * arc length's inverse from Newton kept inside a bisection bracket. The lengths at AR_NODES
+ * fixed points of each segment are integrated once, at ar_build: a length at u is then the
+ * node's below it plus a quadrature over at most 1/AR_NODES of a segment, not one from the
+ * segment's start (where long double is software, binary128 under qemu-aarch64, those
+ * quadratures were nearly all of the arclen tests' time). */
 #ifndef TMK_TESTS_ARCLEN_REF_H
 #define TMK_TESTS_ARCLEN_REF_H
 
@@ -13,9 +17,18 @@
 #include "contract.h"
 #include "tmk.h"
 
+/* Fixed nodes per segment (tau = j / AR_NODES, a power of two so that they are exact). 16 makes a
+ * check's quadrature one or two 15-point rules on smooth pieces; more would add to ar_build's
+ * quadratures (one per node piece at least) what they take off the checks'. */
+#define AR_NODES 16
+
 typedef struct ar_curve {
     size_t dim, nseg;
     long double (*a)[4][TMK_CURVE_MAX_DIM]; /* a[s][r][d]: coefficient of tau^r */
+    long double (*d)[3][TMK_CURVE_MAX_DIM]; /* C' = sum_r d[s][r] tau^r, times 2^-e (e per segment) */
+    long double *up;                        /* 2^e: so sqrt(sum of squares) cannot overflow or underflow */
+    long double *vm;                        /* sum over d of 3 |a_3| + 2 |a_2| + |a_1|: C''s size (ar_gk) */
+    long double (*node)[AR_NODES + 1];      /* node[s][j]: the length of segment s from 0 to j / AR_NODES */
     long double *prefix;                    /* nseg + 1 exact lengths from u = 0 to each joint */
     long double mag;                        /* the sum of |a[s][r][d]| */
 } ar_curve;
@@ -136,15 +149,18 @@ static void ar_segment(const tmk_curve_spec *sp, const long double *pts, size_t 
         }
 }
 
-/* The speed of segment s at tau. */
+/* The speed of segment s at tau. The derivative's coefficients are scaled by a power of two
+ * (exactly) to about 1, so that the squares neither overflow nor underflow whatever the range of
+ * long double: under valgrind, which computes it as a double, a curve at 2^900 gave infinite
+ * speeds and one at 2^-1000 zero ones. */
 static long double ar_speed(const ar_curve *c, size_t s, long double t)
 {
     long double q = 0;
     for (size_t d = 0; d < c->dim; d++) {
-        const long double g = (3 * c->a[s][3][d] * t + 2 * c->a[s][2][d]) * t + c->a[s][1][d];
+        const long double g = (c->d[s][2][d] * t + c->d[s][1][d]) * t + c->d[s][0][d];
         q += g * g;
     }
-    return sqrtl(q);
+    return sqrtl(q) * c->up[s];
 }
 
 /* The precision long double really has here (LDBL_EPSILON, unless an emulator computes it in
@@ -160,10 +176,20 @@ static long double ar_eps(void)
     return e;
 }
 
-/* Gauss-Kronrod 7-15 on [lo, hi] of segment s, halving until the two rules agree to tol, or to
- * their own rounding (128 epsilons of K: the 15 positive terms and the speeds' roundings), which
- * no halving lowers. Without that floor a piece whose rules differ by a few epsilons of rounding
- * halved down to depth 48, 2^48 pieces: some seeds' curves never finished. */
+/* Gauss-Kronrod 7-15 on [lo, hi] of segment s, halving until the two rules agree to tol (halved
+ * with the piece, so that the pieces' differences add up to at most the first tol) or to their own
+ * rounding, which no halving lowers: 128 epsilons of K (the 15 positive terms and the speeds'
+ * roundings) plus the cancellation in C' = 3 a_3 t^2 + 2 a_2 t + a_1 near a zero of the speed,
+ * about eps (3 |a_3| + 2 |a_2| + |a_1|) a speed whatever the speed. Without that floor a piece
+ * whose rules differed by a few epsilons of rounding halved down to the depth limit, 2^48 pieces.
+ * Both tol and the floor shrink as the piece does; on a piece holding a kink of the speed (a zero
+ * of C' that the breaks place only to rounding) |K - G| is about h^2 |C''|, so its ratio to them
+ * halves each level and it stops within some 50 levels of two pieces each: a cost linear in the
+ * bits. At depth 48 (2^-48 of a segment) such a piece is off by some 2^-96 of the segment's size,
+ * far below any tolerance here: that is the depth limit. A NaN (a speed that overflowed: valgrind
+ * computes long double with a double's range, the reason ar_speed scales; or NaN points) never
+ * compares below a tolerance and no halving mends it: it is returned at once, not halved down to
+ * depth 48 everywhere (2^48 pieces: what kept the curve at 2^900 from finishing under valgrind). */
 static long double ar_gk(const ar_curve *c, size_t s, long double lo, long double hi, long double tol, int depth)
 {
     static const long double xk[8] = {0.991455371120812639206854697526329L, 0.949107912342758524526189684047851L,
@@ -184,12 +210,8 @@ static long double ar_gk(const ar_curve *c, size_t s, long double lo, long doubl
         if (i % 2) G += wg[i / 2] * f;
     }
     K *= h, G *= h;
-    /* The speeds' own rounding: C' = 3 a_3 t^2 + 2 a_2 t + a_1 cancels near a zero of the speed, to
-     * about eps (3 |a_3| + 2 |a_2| + |a_1|) whatever the speed; without that term, where long
-     * double is a double (valgrind) every piece next to a zero halved down to depth 48. */
-    long double vm = 0;
-    for (size_t d = 0; d < c->dim; d++) vm += 3 * fabsl(c->a[s][3][d]) + 2 * fabsl(c->a[s][2][d]) + fabsl(c->a[s][1][d]);
-    if (depth >= 48 || fabsl(K - G) <= tol || fabsl(K - G) <= 128 * ar_eps() * (fabsl(K) + 2 * h * vm)) return K;
+    const long double diff = fabsl(K - G);
+    if (depth >= 48 || diff != diff || diff <= tol || diff <= 128 * ar_eps() * (fabsl(K) + 2 * h * c->vm[s])) return K;
     return ar_gk(c, s, lo, m, tol / 2, depth + 1) + ar_gk(c, s, m, hi, tol / 2, depth + 1);
 }
 
@@ -224,26 +246,32 @@ static int ar_breaks(const ar_curve *c, size_t s, long double *b)
     return n;
 }
 
-/* The arc length over segment s from lo to hi, in pieces between the possible kinks, each to about
- * 2^-63 of scale (an estimate of the segment's length). */
-static long double ar_integral(const ar_curve *c, size_t s, long double lo, long double hi, long double scale)
+/* The tolerance of every piece of segment s's quadratures, from its length (or an estimate):
+ * 2^-63 of it over the AR_NODES + 1 pieces a length at tau adds up. */
+static long double ar_tol(long double seg) { return 0x1p-67L * seg + 0x1p-16000L; }
+
+/* The arc length over segment s from lo to hi, in pieces between the possible kinks, each to tol
+ * (or to the rules' rounding: ar_gk). */
+static long double ar_integral(const ar_curve *c, size_t s, long double lo, long double hi, long double tol)
 {
     long double b[2 * TMK_CURVE_MAX_DIM], sum = 0, from = lo;
     const int nb = ar_breaks(c, s, b);
     for (int i = 0; i <= nb; i++) {
         const long double to = i < nb && b[i] < hi ? b[i] : hi;
-        if (to > from) sum += ar_gk(c, s, from, to, 0x1p-63L * scale + 0x1p-16000L, 0);
+        if (to > from) sum += ar_gk(c, s, from, to, tol, 0);
         from = to > from ? to : from;
         if (to == hi) break;
     }
     return sum;
 }
 
-/* The arc length over segment s from 0 to tau, to about 2^-63 of the segment's length, or to the rules' rounding (ar_gk). */
+/* The arc length over segment s from 0 to tau: the node's at or below tau, plus the rest. */
 static long double ar_seg_length(const ar_curve *c, size_t s, long double t)
 {
     if (!(t > 0)) return 0;
-    return ar_integral(c, s, 0, t, c->prefix[s + 1] - c->prefix[s]);
+    long double jf = floorl(t * AR_NODES); /* (exact: a power of two) */
+    if (jf > AR_NODES - 1) jf = AR_NODES - 1;
+    return c->node[s][(int)jf] + ar_integral(c, s, jf / AR_NODES, t, ar_tol(c->node[s][AR_NODES]));
 }
 
 /* L(u) for u already clamped to [0, nseg]. */
@@ -255,9 +283,9 @@ static long double ar_length_at(const ar_curve *c, long double u)
     return c->prefix[s] + ar_seg_length(c, s, u - sf);
 }
 
-/* The u in [0, nseg] with L(u) = target: the segment by bisection on the prefix sums, then
- * Newton on the exact speed kept inside a bisection bracket (where the curve stands still, any u
- * there). */
+/* The u in [0, nseg] with L(u) = target: the segment by bisection on the prefix sums, the node
+ * piece by bisection on its node lengths, then Newton on the exact speed from the linear guess
+ * between them, kept inside that bracket (where the curve stands still, any u there). */
 static long double ar_u_at(const ar_curve *c, long double target)
 {
     size_t lo = 0, hi = c->nseg;
@@ -266,13 +294,25 @@ static long double ar_u_at(const ar_curve *c, long double target)
         if (c->prefix[mid] <= target) lo = mid;
         else hi = mid;
     }
+    const long double *node = c->node[lo];
+    int jl = 0, jh = AR_NODES;
+    while (jh - jl > 1) { /* the node piece: node[jl] <= target - prefix[lo] < node[jh] */
+        const int mid = (jl + jh) / 2;
+        if (c->prefix[lo] + node[mid] <= target) jl = mid;
+        else jh = mid;
+    }
     /* Done when L is within 2^-60 of the segment's length of the target (or at the rounding of
-     * long double as it runs here): stopping only on a bracket below an ulp took some 60
-     * bisections after Newton had converged, each a quadrature (and under valgrind, whose long
-     * double is a double, all 200). */
-    const long double seg = c->prefix[lo + 1] - c->prefix[lo];
-    const long double ftol = (0x1p-60L > 64 * ar_eps() ? 0x1p-60L : 64 * ar_eps()) * seg;
-    long double a = 0, b = 1, t = 0.5L;
+     * long double as it runs here, in the segment and in the sum up to it): stopping only on a
+     * bracket below an ulp took some 60 bisections after Newton had converged, each a quadrature
+     * (and under valgrind, whose long double is a double, all 200). The bracket's ends are known
+     * without one: a target on a node (a joint's, say) needs none. */
+    const long double ftol = (0x1p-60L > 64 * ar_eps() ? 0x1p-60L : 64 * ar_eps()) * node[AR_NODES] + 4 * ar_eps() * target;
+    long double a = (long double)jl / AR_NODES, b = (long double)jh / AR_NODES;
+    const long double fa = c->prefix[lo] + node[jl] - target, fb = c->prefix[lo] + node[jh] - target;
+    if (fabsl(fa) <= ftol) return (long double)lo + a;
+    if (fabsl(fb) <= ftol) return (long double)lo + b;
+    long double t = a + (b - a) * (-fa / (fb - fa));
+    if (!(t > a && t < b)) t = (a + b) / 2;
     for (int it = 0; it < 200 && b - a > 0x1p-66L; it++) {
         const long double f = c->prefix[lo] + ar_seg_length(c, lo, t) - target;
         if (fabsl(f) <= ftol) break;
@@ -334,6 +374,23 @@ static long double ar_eval_bound(const ar_curve *c, tc_prec p, long double u)
     return best;
 }
 
+/* Segment s's derivative, scaled (ar_speed), and its size vm (ar_gk's floor). */
+static void ar_derivative(ar_curve *c, size_t s)
+{
+    long double big = 0;
+    c->vm[s] = 0;
+    for (size_t d = 0; d < c->dim; d++) {
+        const long double g[3] = {c->a[s][1][d], 2 * c->a[s][2][d], 3 * c->a[s][3][d]};
+        for (int r = 0; r < 3; r++) big = fabsl(g[r]) > big ? fabsl(g[r]) : big;
+        c->vm[s] += fabsl(g[2]) + fabsl(g[1]) + fabsl(g[0]);
+    }
+    int e = 0;
+    if (big > 0 && isfinite(big)) frexpl(big, &e);
+    c->up[s] = ldexpl(1.0L, e);
+    for (size_t d = 0; d < c->dim; d++)
+        for (int r = 0; r < 3; r++) c->d[s][r][d] = ldexpl((long double)(r + 1) * c->a[s][r + 1][d], -e);
+}
+
 /* The reference for n points (float or double, stride as tmk_curve_create's) of the spec;
  * returns 0 when the count does not fit. */
 static int ar_build(ar_curve *c, const tmk_curve_spec *sp, const float *pf, const double *pd, size_t n,
@@ -344,8 +401,12 @@ static int ar_build(ar_curve *c, const tmk_curve_spec *sp, const float *pf, cons
     if (!c->nseg) return 0;
     long double *pts = malloc(n * sp->dim * sizeof *pts);
     c->a = malloc(c->nseg * sizeof *c->a);
+    c->d = malloc(c->nseg * sizeof *c->d);
+    c->up = malloc(c->nseg * sizeof *c->up);
+    c->vm = malloc(c->nseg * sizeof *c->vm);
+    c->node = malloc(c->nseg * sizeof *c->node);
     c->prefix = malloc((c->nseg + 1) * sizeof *c->prefix);
-    if (!pts || !c->a || !c->prefix) abort();
+    if (!pts || !c->a || !c->d || !c->up || !c->vm || !c->node || !c->prefix) abort();
     for (size_t i = 0; i < n; i++)
         for (size_t d = 0; d < sp->dim; d++) pts[i * sp->dim + d] = pf ? pf[i * stride + d] : pd[i * stride + d];
     c->prefix[0] = 0;
@@ -353,9 +414,14 @@ static int ar_build(ar_curve *c, const tmk_curve_spec *sp, const float *pf, cons
         ar_segment(sp, pts, n, c->nseg, s, c->a[s]);
         for (int r = 0; r < 4; r++)
             for (size_t d = 0; d < sp->dim; d++) c->mag += fabsl(c->a[s][r][d]);
-        /* The segment's length: tolerance from a first 15-point estimate. */
-        const long double est = ar_gk(c, s, 0, 1, INFINITY, 0);
-        c->prefix[s + 1] = c->prefix[s] + ar_integral(c, s, 0, 1, est);
+        ar_derivative(c, s);
+        /* The lengths at the nodes: tolerance from a first 15-point estimate of the segment's. */
+        const long double tol = ar_tol(ar_gk(c, s, 0, 1, INFINITY, 0));
+        c->node[s][0] = 0;
+        for (int j = 1; j <= AR_NODES; j++)
+            c->node[s][j] = c->node[s][j - 1] +
+                            ar_integral(c, s, (long double)(j - 1) / AR_NODES, (long double)j / AR_NODES, tol);
+        c->prefix[s + 1] = c->prefix[s] + c->node[s][AR_NODES];
     }
     free(pts);
     return 1;
@@ -364,6 +430,10 @@ static int ar_build(ar_curve *c, const tmk_curve_spec *sp, const float *pf, cons
 static void ar_free(ar_curve *c)
 {
     free(c->a);
+    free(c->d);
+    free(c->up);
+    free(c->vm);
+    free(c->node);
     free(c->prefix);
 }
 
