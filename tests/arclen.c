@@ -31,9 +31,18 @@ static th_stat *stat_for(tc_prec p, tc_path path, const tc_expect *e)
 /* Reusable guarded regions: the parameter and output arrays end at a guard page. */
 static th_guard g_u, g_s;
 /* Every check_step-th result is compared with the reference (all of them are computed, guarded and
- * compared across ISAs): 1, but 32 where the cases are scaled below 0.1 (a quick look: the
- * reference's long double quadratures are most of the time; 10-native checks all). */
+ * compared across ISAs): 1, but 31 where the cases are scaled below 0.1 (a quick look: the
+ * reference's long double quadratures are most of the time; 10-native checks all). Odd, so that
+ * the checked results move through every lane of 4- and 8-lane vectors: an even step from an
+ * aligned start would check the same lane or two every time. */
 static size_t check_step = 1;
+/* Where an array's checks start: 0, or with a step, one further each array (mod the step), so
+ * that over the arrays of 96 (three or four checks each) every lane of 8 is checked too. */
+static size_t check_start(void)
+{
+    static size_t k;
+    return check_step > 1 ? k++ % check_step : 0;
+}
 
 #define R float
 #define SFX f32
@@ -156,6 +165,8 @@ static void run_case(const acase *k, size_t n, int big, th_rng *r)
             tmk_curve_destroy(c);
             continue;
         }
+        /* (a reference that overflowed would leave every check outside the contract: none run) */
+        TH_CHECK(isfinite(ref.prefix[ref.nseg]), "%s: the reference's length %La is finite", what, ref.prefix[ref.nseg]);
         if (k->max_pieces) {
             const double us = ((double)(t1.tv_sec - t0.tv_sec) * 1e9 + (double)(t1.tv_nsec - t0.tv_nsec)) / 1e3;
             printf("arclen: %s: create %.3g us a point, %zu pieces\n", what, us / (double)n, tmk_curve_arclen_pieces(c));
@@ -188,7 +199,7 @@ int main(int argc, char **argv)
     const uint64_t seed = th_seed(argc, argv);
     fflush(stdout); /* the seed survives a timeout's kill */
     const double scale = th_scale();
-    check_step = scale < 0.1 ? 32 : 1;
+    check_step = scale < 0.1 ? 31 : 1;
     printf("arclen: scale %g, 1 result in %zu against the reference\n", scale, check_step);
     const int rc = th_isa_plan(want, 1, &plan);
     if (rc) return rc;

@@ -1,7 +1,8 @@
 /* arclen_tmpl.h -- arclen.c's checks of one curve in one precision, written once and included for float and for double. */
 /* Parameters (defined by arclen.c before each inclusion): R (float or double), SFX (f32 or f64),
  * PREC (TC_F32 or TC_F64). In arclen.c's scope: plan (the ISAs of the fusedness group, the first
- * active), the guarded regions g_u and g_s, stats[][] (the oracle's counts per precision and path). */
+ * active), the guarded regions g_u and g_s, stats[][] (the oracle's counts per precision and path),
+ * check_step and check_start() (which results are compared with the reference). */
 #define C_CAT_(a, b) a##_##b
 #define C_CAT(a, b) C_CAT_(a, b)
 #define F(name) C_CAT(name, SFX)
@@ -59,7 +60,7 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
     for (int sorted = 0; sorted < 2; sorted++) {
         const size_t n = F(params)(u, N, (R)nseg, nseg, r, sorted);
         F(array_call)(what, "length_at", API(length_at), c, u, s, n);
-        for (size_t i = 0; i < n; i += check_step) {
+        for (size_t i = check_start(); i < n; i += check_step) {
             const long double uc = F(clamp)(u[i], (long double)nseg);
             const tc_expect e = tc_arclen_at(PREC, uc != uc ? 0 : ar_length_at(ref, uc), length, ref->mag, s[i], uc != uc);
             TH_VALUE(stat_for(PREC, TC_ARCLEN_AT, &e), PREC, s[i], &e, "%s %s length_at [%zu] at %a", what, PNAME, i, (double)u[i]);
@@ -68,7 +69,7 @@ static void F(arrays)(const char *what, const tmk_curve *c, const ar_curve *ref,
         const size_t m = F(params)(s, N, (R)length, nseg, r, sorted);
         for (size_t k = 1; k < nseg && k <= 4; k++) s[12 + k] = (R)ref->prefix[k]; /* joints */
         F(array_call)(what, "u_at_length", API(u_at_length), c, s, u, m);
-        for (size_t i = 0; i < m; i += check_step) {
+        for (size_t i = check_start(); i < m; i += check_step) {
             const long double t = F(clamp)(s[i], length);
             if (!TH_CHECK(t != t || (u[i] >= 0 && u[i] <= (R)nseg), "%s: u_at_length(%a) = %a is inside [0, nseg]",
                           what, (double)s[i], (double)u[i]))
