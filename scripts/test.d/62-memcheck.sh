@@ -21,11 +21,11 @@ chmod +x "$mc_wrap"  # (add --track-origins=yes above to trace an uninitialised 
 # curves, curve_obj and arclen run every ISA of the named one's fusedness group (scalar and sse2 on
 # x86), the same calls on each: their -scalar test runs the sse2 kernels as its -sse2 test does,
 # so memcheck sees nothing new in the -sse2 ones (10-native runs both at full count) and they are
-# left out here. arclen is left out whole: its reference (tests/arclen_ref.h, adaptive long double
-# quadratures) under valgrind's x87, which computes in 64 bits, recurses along every kink of the
-# speed to depth 48 and ran past the 1200 s timeout even at 1 result in 32 checked (2026-12-17);
-# 20-sanitize (ASan + UBSan) and 40-aarch64's ASan build run it in full, guard pages included.
+# left out here. arclen-scalar and arclen-avx2 take about 5 s each here (Zen 3, 2026-12-17): their
+# reference (tests/arclen_ref.h) scales the speed so that valgrind's double-range long double
+# cannot overflow it (at 2^900 it did, and its quadrature halved a NaN to 2^48 pieces: arclen was
+# left out until then), and f64 values go unjudged here as in curves.
 mc_tests=$(meson test -C "$mc_dir" --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p' \
-  | grep -vE '(-avx512|^embed-.*|^(curves|curve_obj)-sse2|^arclen-.*)$')
+  | grep -vE '(-avx512|^embed-.*|^(curves|curve_obj|arclen)-sse2)$')
 TMK_TEST_SCALE="${TMK_MEMCHECK_SCALE:-0.05}" meson_test "$mc_dir" --no-rebuild --wrapper "$mc_wrap" \
   --logbase memcheck --timeout-multiplier 4 $mc_tests
