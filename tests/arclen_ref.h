@@ -294,27 +294,30 @@ static long double ar_u_at(const ar_curve *c, long double target)
         if (c->prefix[mid] <= target) lo = mid;
         else hi = mid;
     }
-    const long double *node = c->node[lo];
+    /* The rest from the segment's start, rounded once: f below is then free of the rounding of
+     * the sum up to the segment (about eps target, far above 2^-60 of a segment on a long curve,
+     * where Newton then ran to the bracket's limit), and u is as close as the target allows. */
+    const long double *node = c->node[lo], rem = target - c->prefix[lo];
     int jl = 0, jh = AR_NODES;
-    while (jh - jl > 1) { /* the node piece: node[jl] <= target - prefix[lo] < node[jh] */
+    while (jh - jl > 1) { /* the node piece: node[jl] <= rem < node[jh] */
         const int mid = (jl + jh) / 2;
-        if (c->prefix[lo] + node[mid] <= target) jl = mid;
+        if (node[mid] <= rem) jl = mid;
         else jh = mid;
     }
     /* Done when L is within 2^-60 of the segment's length of the target (or at the rounding of
-     * long double as it runs here, in the segment and in the sum up to it): stopping only on a
-     * bracket below an ulp took some 60 bisections after Newton had converged, each a quadrature
-     * (and under valgrind, whose long double is a double, all 200). The bracket's ends are known
-     * without one: a target on a node (a joint's, say) needs none. */
-    const long double ftol = (0x1p-60L > 64 * ar_eps() ? 0x1p-60L : 64 * ar_eps()) * node[AR_NODES] + 4 * ar_eps() * target;
+     * long double as it runs here): stopping only on a bracket below an ulp took some 60
+     * bisections after Newton had converged, each a quadrature (and under valgrind, whose long
+     * double is a double, all 200). The bracket's ends are known without one: a target on a node
+     * (a joint's, say) needs none. */
+    const long double ftol = (0x1p-60L > 64 * ar_eps() ? 0x1p-60L : 64 * ar_eps()) * node[AR_NODES];
     long double a = (long double)jl / AR_NODES, b = (long double)jh / AR_NODES;
-    const long double fa = c->prefix[lo] + node[jl] - target, fb = c->prefix[lo] + node[jh] - target;
+    const long double fa = node[jl] - rem, fb = node[jh] - rem;
     if (fabsl(fa) <= ftol) return (long double)lo + a;
     if (fabsl(fb) <= ftol) return (long double)lo + b;
     long double t = a + (b - a) * (-fa / (fb - fa));
     if (!(t > a && t < b)) t = (a + b) / 2;
     for (int it = 0; it < 200 && b - a > 0x1p-66L; it++) {
-        const long double f = c->prefix[lo] + ar_seg_length(c, lo, t) - target;
+        const long double f = ar_seg_length(c, lo, t) - rem;
         if (fabsl(f) <= ftol) break;
         if (f < 0) a = t;
         else b = t;
