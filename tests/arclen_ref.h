@@ -180,7 +180,7 @@ static long double ar_eps(void)
  * with the piece, so that the pieces' differences add up to at most the first tol) or to their own
  * rounding, which no halving lowers: 128 epsilons of K (the 15 positive terms and the speeds'
  * roundings) plus the cancellation in C' = 3 a_3 t^2 + 2 a_2 t + a_1 near a zero of the speed,
- * about eps (3 |a_3| + 2 |a_2| + |a_1|) a speed whatever the speed. Without that floor a piece
+ * about eps (3 |a_3| + 2 |a_2| + |a_1|) in each speed, however small. Without that floor a piece
  * whose rules differed by a few epsilons of rounding halved down to the depth limit, 2^48 pieces.
  * Both tol and the floor shrink as the piece does; on a piece holding a kink of the speed (a zero
  * of C' that the breaks place only to rounding) |K - G| is about h^2 |C''|, so its ratio to them
