@@ -22,9 +22,14 @@ TMK_AARCH64_SCALAR_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" \
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
   "${TMK_SAN_OPT[@]}" -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
-# Every test, at a quarter of its random cases (TMK_AARCH64_ASAN_SCALE): the run above checks NEON's
-# values at full count, and what the sanitizers look for needs the code paths, not the case count
-# (emulated and instrumented, the full count was half this stage's time).
+# Every test but the per-ISA programs run with --isa scalar, at a quarter of its random cases
+# (TMK_AARCH64_ASAN_SCALE): the run above checks NEON's values at full count, and what the
+# sanitizers look for needs the code paths, not the case count (emulated and instrumented, the full
+# count was half this stage's time). The scalar kernels are the C that 20-sanitize instruments on
+# x86 at full count, and the plain run above runs them here; under ASan and qemu they were 240 of
+# this stage's 1080 s of CPU (2026-12-17, Zen 3). TMK_AARCH64_ASAN_SCALAR=1 puts them back.
+a64_asan_tests=$(meson test -C build/test-aarch64-asan --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p')
+[ "${TMK_AARCH64_ASAN_SCALAR:-0}" = 1 ] || a64_asan_tests=$(printf '%s\n' $a64_asan_tests | grep -vE '^(check|curves|arclen|curve_obj|stream)-scalar$')
 TMK_TEST_SCALE="${TMK_AARCH64_ASAN_SCALE:-0.25}" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
-  meson_test build/test-aarch64-asan --timeout-multiplier 4 || rc=1
+  meson_test build/test-aarch64-asan --timeout-multiplier 4 $a64_asan_tests || rc=1
 [ "$rc" -eq 0 ]
