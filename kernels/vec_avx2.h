@@ -133,19 +133,28 @@ static inline void vf_fetch4(const float *base, const size_t off[8], vf k[4])
 }
 /* Arc-length grid cells (kernel_abi.h's tmk_arclen_cell_f32: 32-bit words p, c1) by gathers:
  * lane i's cell g_i, off[i] = ((p & ~bit 31) + (s_i >= c1)) * w; returns whether a lane's p has
- * bit 31 (a cell to search). The caller keeps 2 g < 2^31 (gather indices are int32). */
+ * bit 31 (a cell to search). Each cell is gathered whole as one 64-bit element (two gathers of 4,
+ * not two of 8 32-bit words: a gather costs about a load per element) and used in place: s_i is
+ * copied next to its c1, and the offsets come out of the 64-bit lanes the cells arrived in. The
+ * caller keeps g < 2^31 (gather indices are int32). */
 #define VF_HAS_CELLS 1
+static inline int vf_cells_half(const void *cells, __m128i gi, __m256 sd, __m256i wv, size_t *off)
+{
+    const __m256i pc = _mm256_i32gather_epi64((const long long *)cells, gi, 8); /* [p c1] per lane */
+    const __m256i ge = _mm256_castps_si256(_mm256_cmp_ps(sd, _mm256_castsi256_ps(pc), _CMP_GE_OQ));
+    /* p without its bit 31 (the low word), plus 1 where s >= c1 (the high word's all-ones mask) */
+    const __m256i q = _mm256_add_epi64(_mm256_and_si256(pc, _mm256_set1_epi64x(0x7fffffff)), _mm256_srli_epi64(ge, 63));
+    _mm256_storeu_si256((__m256i *)(void *)off, _mm256_mul_epu32(q, wv));
+    return _mm256_movemask_ps(_mm256_castsi256_ps(pc)) & 0x55;
+}
 static inline int vf_cells(const void *cells, vf g, vf s, size_t w, size_t off[8])
 {
-    const __m256i gi = _mm256_slli_epi32(_mm256_cvttps_epi32(g), 1);
-    const __m256i p = _mm256_i32gather_epi32((const int *)cells, gi, 4);
-    const __m256 c1 = _mm256_i32gather_ps((const float *)cells + 1, gi, 4);
-    const __m256i m1 = _mm256_castps_si256(_mm256_cmp_ps(s, c1, _CMP_GE_OQ));
-    const __m256i q = _mm256_sub_epi32(_mm256_and_si256(p, _mm256_set1_epi32(0x7fffffff)), m1);
-    const __m256i wv = _mm256_set1_epi64x((long long)w);
-    _mm256_storeu_si256((__m256i *)(void *)off, _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_castsi256_si128(q)), wv));
-    _mm256_storeu_si256((__m256i *)(void *)(off + 4), _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_extracti128_si256(q, 1)), wv));
-    return _mm256_movemask_ps(_mm256_castsi256_ps(p));
+    const __m256i gi = _mm256_cvttps_epi32(g), wv = _mm256_set1_epi64x((long long)w);
+    /* s_i in the high word of 64-bit lane i (the low word's comparison is not used) */
+    const __m256 slo = _mm256_permutevar8x32_ps(s, _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
+    const __m256 shi = _mm256_permutevar8x32_ps(s, _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7));
+    return vf_cells_half(cells, _mm256_castsi256_si128(gi), slo, wv, off)
+         | vf_cells_half(cells, _mm256_extracti128_si256(gi, 1), shi, wv, off + 4);
 }
 static inline vd vd_iota(void) { return _mm256_setr_pd(0, 1, 2, 3); }
 static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[4])
