@@ -23,6 +23,11 @@ harness_lib = static_library('tmk_test_harness', 'harness.c', c_args: test_args,
   dependencies: tmk_dep.partial_dependency(includes: true, compile_args: true))
 harness_dep = declare_dependency(link_with: harness_lib, include_directories: tests_inc, dependencies: m_dep)
 
+# meson starts tests by priority, highest first: the per-ISA programs before the short ones, the
+# longest first among them (curve_obj, check, curves, arclen), and first of all the ISA they take
+# longest on, so that no long program starts last while the other core idles: scalar natively (the
+# other ISAs are faster), neon under qemu-aarch64 (40-aarch64 runs scalar at a quarter of its cases).
+long_isa = host_machine.cpu_family() == 'aarch64' ? 'neon' : 'scalar'
 # check.c drives check_prec.c, built once for float and once for double.
 check_prec = []
 foreach p : ['0', '1']
@@ -33,21 +38,21 @@ check_exe = executable('check', 'check.c', c_args: test_args, link_with: check_p
   dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('check-' + isa, check_exe, args: ['--isa', isa], env: test_env, timeout: 300,
-    suite: 'check', priority: isa == 'scalar' ? 10 : 5)
+    suite: 'check', priority: (isa == long_isa ? 10 : 5) + 2)
 endforeach
 
 # The float64 entry points and whole splines (f32 and f64), per ISA like check.
 curves_exe = executable('curves', 'curves.c', dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('curves-' + isa, curves_exe, args: ['--isa', isa], env: test_env, timeout: 300,
-    suite: 'curves', priority: isa == 'scalar' ? 10 : 5)
+    suite: 'curves', priority: (isa == long_isa ? 10 : 5) + 1)
 endforeach
 
 # Arc length and constant-speed sampling, per ISA like check, against a long double quadrature.
 arclen_exe = executable('arclen', 'arclen.c', dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('arclen-' + isa, arclen_exe, args: ['--isa', isa], env: test_env, timeout: 300,
-    suite: 'arclen', priority: isa == 'scalar' ? 10 : 5)
+    suite: 'arclen', priority: (isa == long_isa ? 10 : 5) + 1)
 endforeach
 
 # The fused ISAs against the body run over libm's fmaf/fma (vec_model.h), bit for bit: on AArch64
@@ -108,7 +113,7 @@ test('curve_ref', curve_ref_exe, env: test_env, suite: 'curve')
 curve_obj_exe = executable('curve_obj', 'curve_obj.c', dependencies: [tmk_testing_dep, harness_dep])
 foreach isa : test_isas
   test('curve_obj-' + isa, curve_obj_exe, args: ['--isa', isa], env: test_env, timeout: 300,
-    suite: 'curve', priority: isa == 'scalar' ? 10 : 5)
+    suite: 'curve', priority: (isa == long_isa ? 10 : 5) + 3)
 endforeach
 # Curve bad inputs (tmk.h's order, the overlap rule) are errors' cases and rows (errors_curve.c).
 
