@@ -174,7 +174,16 @@ static double tail_error(const ctx *cx, const double *ck, int M, double h, doubl
     return r < 0.8 ? 0.5 * h * E * (r / (1.0 - r) + 0.05) : INFINITY;
 }
 
-static double round_to(int f32, double x) { return f32 ? (double)(float)x : x; }
+/* x as the f32 table stores it. Through a volatile float: GCC 12.2's SLP vectorizer at -O3 drops
+ * the double -> float -> double round trip from some lanes of such a loop (seen here: q[m] =
+ * (double)(float)f[m] for m < 6 left q[4] and q[5] unrounded), and the f32 checks must see the
+ * floats the kernels will read. (The tables were the same with and without it on 4320 curves.) */
+static double round_to(int f32, double x)
+{
+    if (!f32) return x;
+    volatile float f = (float)x;
+    return f;
+}
 
 /* The arc length over the piece as c_0 + ... + c_dp x^dp, (h/2) times the antiderivative
  * vanishing at x = -1 of the speed's Chebyshev series (f64: all 21 coefficients; f32: the first
