@@ -1,4 +1,4 @@
-# 40-aarch64 -- the whole suite cross-built for AArch64 (scalar and neon) and run under qemu-aarch64, then under ASan+UBSan.
+# 40-aarch64 -- the whole suite cross-built for AArch64 (scalar and neon) and run under qemu-aarch64, then its NEON programs under ASan+UBSan.
 # meson runs every test through the cross file's exe_wrapper (qemu-aarch64 -L /usr/aarch64-linux-gnu).
 # The sanitizer run happens even when the plain one failed: its findings often explain the failure.
 need_pkgs "${TMK_AARCH64_PKGS[@]}"
@@ -22,14 +22,15 @@ TMK_AARCH64_SCALAR_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" \
 setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
   "${TMK_SAN_OPT[@]}" -Db_sanitize=address,undefined -Db_lundef=false
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
-# Every test but the per-ISA programs run with --isa scalar, at a quarter of its random cases
-# (TMK_AARCH64_ASAN_SCALE): the run above checks NEON's values at full count, and what the
-# sanitizers look for needs the code paths, not the case count (emulated and instrumented, the full
-# count was half this stage's time). The scalar kernels are the C that 20-sanitize instruments on
-# x86 at full count, and the plain run above runs them here; under ASan and qemu they were 240 of
-# this stage's 1080 s of CPU (2026-12-17, Zen 3). TMK_AARCH64_ASAN_SCALAR=1 puts them back.
+# The programs that drive the NEON kernels (the -neon ones), at a quarter of their random cases
+# (TMK_AARCH64_ASAN_SCALE): what ASan and UBSan can find only here is in the NEON code, and they
+# need its paths, not the case count (the run above checks NEON's values at full count). The rest
+# is the same C on every ISA (the scalar kernels, errors, bad-inputs-table, embed, reach...), which
+# 20-sanitize instruments natively at full count and the run above runs on AArch64; under ASan and
+# qemu it was 300 of this stage's 1080 s of CPU (2026-12-17, Zen 3). TMK_AARCH64_ASAN_ALL=1 runs
+# every test here.
 a64_asan_tests=$(meson test -C build/test-aarch64-asan --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p')
-[ "${TMK_AARCH64_ASAN_SCALAR:-0}" = 1 ] || a64_asan_tests=$(printf '%s\n' $a64_asan_tests | grep -vE '^(check|curves|arclen|curve_obj|stream)-scalar$')
+[ "${TMK_AARCH64_ASAN_ALL:-0}" = 1 ] || a64_asan_tests=$(printf '%s\n' $a64_asan_tests | grep -E -- '-neon$')
 TMK_TEST_SCALE="${TMK_AARCH64_ASAN_SCALE:-0.25}" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
   meson_test build/test-aarch64-asan --timeout-multiplier 4 $a64_asan_tests || rc=1
 [ "$rc" -eq 0 ]
