@@ -19,7 +19,7 @@ find "$cov" -name '*.gcda' -delete
 rc=0
 # At a quarter of the random cases (TMK_COVERAGE_SCALE): coverage needs the paths, and the fixed
 # cases, ends and bad inputs hold them; at 0.25 the same lines and branches are covered as at full
-# count (99.8 % and 96.0 %, the same 3 lines and 42 branches missed; 2026-12-17, Zen 3) in about half the time (30 s, not 58).
+# count (99.8 % and 96.0 %, the same 3 lines and 42 branches missed; 2026-12-17, Zen 3) with the tests taking about half as long.
 TMK_TEST_SCALE="${TMK_COVERAGE_SCALE:-0.25}" meson_test "$cov" --timeout-multiplier 3 || rc=1
 if [ "$(uname -m)" = x86_64 ]; then
   need_pkgs qemu-user
