@@ -517,21 +517,58 @@ void th_canary_fill(void *buf, size_t bytes)
     memcpy(p + i, &w, bytes - i);
 }
 
+/* Whether byte i of a filled region still holds its canary (th_canary_fill's word i / 4). */
+static int canary_byte_ok(const unsigned char *p, size_t i)
+{
+    const uint32_t w = TH_CANARY_WORD ^ (uint32_t)(i / 4);
+    unsigned char c;
+    memcpy(&c, (const unsigned char *)&w + i % 4, 1);
+    return p[i] == c;
+}
+
+/* The first byte of p[i, end) that lost its canary, or end: whole words where they fit (the byte
+ * loop with a division per byte was a fifth of the checking programs' time, more under qemu and
+ * valgrind), bytes at the ends and in a word that differs. */
+static size_t canary_run(const unsigned char *p, size_t i, size_t end)
+{
+    for (; i < end && i % 4; i++)
+        if (!canary_byte_ok(p, i)) return i;
+    for (; i + 4 <= end; i += 4) {
+        const uint32_t w = TH_CANARY_WORD ^ (uint32_t)(i / 4);
+        if (memcmp(p + i, &w, 4) != 0) break;
+    }
+    for (; i < end; i++)
+        if (!canary_byte_ok(p, i)) return i;
+    return end;
+}
+
 /* The first byte of buf[0, bytes) outside the outputs that lost its canary: outputs are [lo, hi),
- * or with mask the elements whose mask byte is nonzero. bytes when there is none. */
+ * or with mask the elements whose mask byte is nonzero. bytes when there is none. The runs of
+ * canary bytes between outputs are checked in turn, lowest first. */
 static size_t canary_lost(const unsigned char *p, size_t bytes, size_t lo, size_t hi, const unsigned char *mask,
                           size_t elem)
 {
-    for (size_t i = 0; i < bytes; i++) {
-        if (!mask && i >= lo && i < hi) {
-            i = hi - 1;
-            continue;
+    size_t i = 0;
+    while (i < bytes) {
+        size_t end;
+        if (!mask) {
+            if (i >= lo && i < hi) {
+                i = hi;
+                continue;
+            }
+            end = i < lo && lo < bytes ? lo : bytes;
+        } else {
+            size_t e = i / elem;
+            if (mask[e]) {
+                i = (e + 1) * elem;
+                continue;
+            }
+            while ((e + 1) * elem < bytes && !mask[e + 1]) e++;
+            end = (e + 1) * elem < bytes ? (e + 1) * elem : bytes;
         }
-        if (mask && mask[i / elem]) continue;
-        const uint32_t w = TH_CANARY_WORD ^ (uint32_t)(i / 4);
-        unsigned char c;
-        memcpy(&c, (const unsigned char *)&w + i % 4, 1);
-        if (p[i] != c) return i;
+        const size_t j = canary_run(p, i, end);
+        if (j < end) return j;
+        i = end;
     }
     return bytes;
 }
