@@ -126,8 +126,10 @@ native_build() {
 # -O1 with line tables (-g1), not debugoptimized's -O2 -g: ASan and UBSan instrument every access
 # and operation of the inlined kernel bodies, which made these compiles the largest share of the
 # test command's CPU time, and -O1 -g1 halves them. What the sanitizers check is the same at -O1
-# (it is the level ASan's documentation recommends), the tests' run time barely moves, and every
-# report's stack trace keeps its file:line (only variables and types are gone from the debug info).
+# (it is the level ASan's documentation recommends), and every report's stack trace keeps its
+# file:line (only variables and types are gone from the debug info). The tests run slower at -O1
+# (20-sanitize's, summed: 99 s against 55 s at -O2) but the build takes half as long (about 38 s
+# of wall against 80 s), so the stage is about 20 s shorter (Zen 3, 2026-12-17).
 # (b_ndebug=false: assertions stay on, as in debugoptimized; -g1 comes only from c_args.)
 TMK_SAN_OPT=(-Doptimization=1 -Ddebug=false -Db_ndebug=false -Dc_args=-g1)
 
