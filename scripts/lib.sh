@@ -129,7 +129,8 @@ native_build() {
 # (it is the level ASan's documentation recommends), and every report's stack trace keeps its
 # file:line (only variables and types are gone from the debug info). The tests run slower at -O1
 # (20-sanitize's, summed: 99 s against 55 s at -O2) but the build takes half as long (about 38 s
-# of wall against 80 s), so the stage is about 20 s shorter (Zen 3, 2026-12-17).
+# of wall, the stage's 88 s less its tests, against 80 s measured at -O2): the stage is about 20 s
+# shorter (Zen 3, 2026-12-17).
 # (b_ndebug=false: assertions stay on, as in debugoptimized; -g1 comes only from c_args.)
 TMK_SAN_OPT=(-Doptimization=1 -Ddebug=false -Db_ndebug=false -Dc_args=-g1)
 
