@@ -29,6 +29,8 @@ typedef struct ar_curve {
     long double *up;                        /* 2^e: so sqrt(sum of squares) cannot overflow or underflow */
     long double *vm;                        /* sum over d of 3 |a_3| + 2 |a_2| + |a_1|: C''s size (ar_gk) */
     long double (*node)[AR_NODES + 1];      /* node[s][j]: the length of segment s from 0 to j / AR_NODES */
+    long double (*brk)[2 * TMK_CURVE_MAX_DIM]; /* brk[s][0 .. nbrk[s]): where segment s's speed may kink */
+    int *nbrk;
     long double *prefix;                    /* nseg + 1 exact lengths from u = 0 to each joint */
     long double mag;                        /* the sum of |a[s][r][d]| */
 } ar_curve;
@@ -217,7 +219,8 @@ static long double ar_gk(const ar_curve *c, size_t s, long double lo, long doubl
 
 /* Where the speed may have a kink in segment s: the real roots in (0, 1) of each coordinate's
  * derivative (the speed is smooth but where they all vanish at once, so among these). Sorted;
- * returns the count (at most 2 dim). */
+ * returns the count (at most 2 dim). Once a segment, at ar_build: every quadrature of the segment
+ * splits at them. */
 static int ar_breaks(const ar_curve *c, size_t s, long double *b)
 {
     int n = 0;
@@ -254,8 +257,9 @@ static long double ar_tol(long double seg) { return 0x1p-67L * seg + 0x1p-16000L
  * (or to the rules' rounding: ar_gk). */
 static long double ar_integral(const ar_curve *c, size_t s, long double lo, long double hi, long double tol)
 {
-    long double b[2 * TMK_CURVE_MAX_DIM], sum = 0, from = lo;
-    const int nb = ar_breaks(c, s, b);
+    const long double *b = c->brk[s];
+    const int nb = c->nbrk[s];
+    long double sum = 0, from = lo;
     for (int i = 0; i <= nb; i++) {
         const long double to = i < nb && b[i] < hi ? b[i] : hi;
         if (to > from) sum += ar_gk(c, s, from, to, tol, 0);
@@ -408,8 +412,10 @@ static int ar_build(ar_curve *c, const tmk_curve_spec *sp, const float *pf, cons
     c->up = malloc(c->nseg * sizeof *c->up);
     c->vm = malloc(c->nseg * sizeof *c->vm);
     c->node = malloc(c->nseg * sizeof *c->node);
+    c->brk = malloc(c->nseg * sizeof *c->brk);
+    c->nbrk = malloc(c->nseg * sizeof *c->nbrk);
     c->prefix = malloc((c->nseg + 1) * sizeof *c->prefix);
-    if (!pts || !c->a || !c->d || !c->up || !c->vm || !c->node || !c->prefix) abort();
+    if (!pts || !c->a || !c->d || !c->up || !c->vm || !c->node || !c->brk || !c->nbrk || !c->prefix) abort();
     for (size_t i = 0; i < n; i++)
         for (size_t d = 0; d < sp->dim; d++) pts[i * sp->dim + d] = pf ? pf[i * stride + d] : pd[i * stride + d];
     c->prefix[0] = 0;
@@ -418,6 +424,7 @@ static int ar_build(ar_curve *c, const tmk_curve_spec *sp, const float *pf, cons
         for (int r = 0; r < 4; r++)
             for (size_t d = 0; d < sp->dim; d++) c->mag += fabsl(c->a[s][r][d]);
         ar_derivative(c, s);
+        c->nbrk[s] = ar_breaks(c, s, c->brk[s]);
         /* The lengths at the nodes: tolerance from a first 15-point estimate of the segment's. */
         const long double tol = ar_tol(ar_gk(c, s, 0, 1, INFINITY, 0));
         c->node[s][0] = 0;
@@ -437,6 +444,8 @@ static void ar_free(ar_curve *c)
     free(c->up);
     free(c->vm);
     free(c->node);
+    free(c->brk);
+    free(c->nbrk);
     free(c->prefix);
 }
 
