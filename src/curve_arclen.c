@@ -599,7 +599,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     al->length = length;
     al->bytes = sizeof *al + nfirst * sizeof(uint32_t) + ng32 * sizeof *g32 + ng64 * sizeof *g64 +
                 (np + 1) * (W32 * sizeof(float) + W64 * sizeof(double));
-    const float l32 = (float)(length * cx->unit32), u32 = (float)cx->unit32, ui32 = (float)(1.0 / cx->unit32);
+    const float l32 = (float)(length * cx->unit32), u32 = (float)cx->unit32, ui32 = (float)cx->unit32_inv;
     al->t32 = (tmk_arclen_f32){al->rows32, al->first, g32, np, ng32, l32,
                                l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f, u32, ui32,
                                tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
