@@ -1,4 +1,4 @@
-# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check, curves, curve_obj and arclen (once per ISA), basis, errors (+ its bad-input table, curve cases included), isa_env, fused_model, contract, curve_ref, stream (once per ISA), reach.
+# tests/meson.build -- the test programs, all on one harness (harness.c) and one oracle (contract.h): check (once per ISA), curves, curve_obj and arclen (once per fusedness group), basis, errors (+ its bad-input table, curve cases included), isa_env, fused_model, contract, curve_ref, stream (once per ISA), reach.
 # The ISAs this host CPU family can have; each gets its own check test, which skips (exit 77) when
 # this machine cannot run it.
 test_cpu = host_machine.cpu_family()
@@ -28,6 +28,25 @@ harness_dep = declare_dependency(link_with: harness_lib, include_directories: te
 # longest on, so that no long program starts last while the other core idles: scalar natively (the
 # other ISAs are faster), neon under qemu-aarch64 (40-aarch64 runs scalar at a quarter of its cases).
 long_isa = host_machine.cpu_family() == 'aarch64' ? 'neon' : 'scalar'
+# curves, arclen and curve_obj run the named ISA and then every other available ISA of its
+# fusedness group (tmk.h: scalar = sse2, avx2 = avx512 = neon), each in full, and compare their
+# bits. A test per ISA would run each group once per member: curve_obj --isa sse2 did exactly
+# what curve_obj --isa scalar did, in the other order (in 20-sanitize, 30 s of its 99 s of
+# tests). So these programs get one test per group, named after the group's first ISA built
+# here (the others run inside it, and skip with it where the CPU cannot run the group).
+built_isas = is_variable('isa_flags') ? isa_flags.keys() : test_isas
+group_isas = []
+foreach fused : [false, true]
+  lead = ''
+  foreach isa : test_isas
+    if lead == '' and ((isa in ['avx2', 'avx512', 'neon']) == fused) and isa in built_isas
+      lead = isa
+    endif
+  endforeach
+  if lead != ''
+    group_isas += lead
+  endif
+endforeach
 # check.c drives check_prec.c, built once for float and once for double.
 check_prec = []
 foreach p : ['0', '1']
@@ -41,16 +60,16 @@ foreach isa : test_isas
     suite: 'check', priority: (isa == long_isa ? 10 : 5) + 2)
 endforeach
 
-# The float64 entry points and whole splines (f32 and f64), per ISA like check.
+# The float64 entry points and whole splines (f32 and f64), one test per fusedness group (above).
 curves_exe = executable('curves', 'curves.c', dependencies: [tmk_testing_dep, harness_dep])
-foreach isa : test_isas
+foreach isa : group_isas
   test('curves-' + isa, curves_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curves', priority: (isa == long_isa ? 10 : 5) + 1)
 endforeach
 
-# Arc length and constant-speed sampling, per ISA like check, against a long double quadrature.
+# Arc length and constant-speed sampling against a long double quadrature, one test per fusedness group.
 arclen_exe = executable('arclen', 'arclen.c', dependencies: [tmk_testing_dep, harness_dep])
-foreach isa : test_isas
+foreach isa : group_isas
   test('arclen-' + isa, arclen_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'arclen', priority: (isa == long_isa ? 10 : 5) + 1)
 endforeach
@@ -109,9 +128,9 @@ test('contract', contract_test_exe, env: test_env)
 # Curves (tmk_curve): the long double model tests/curve_ref.h against other constructions.
 curve_ref_exe = executable('curve_ref_test', 'curve_ref_test.c', dependencies: [tmk_testing_dep, harness_dep])
 test('curve_ref', curve_ref_exe, env: test_env, suite: 'curve')
-# Curve objects against that model, per ISA like check.
+# Curve objects against that model, one test per fusedness group.
 curve_obj_exe = executable('curve_obj', 'curve_obj.c', dependencies: [tmk_testing_dep, harness_dep])
-foreach isa : test_isas
+foreach isa : group_isas
   test('curve_obj-' + isa, curve_obj_exe, args: ['--isa', isa], env: test_env, timeout: 300,
     suite: 'curve', priority: (isa == long_isa ? 10 : 5) + 3)
 endforeach

@@ -18,14 +18,13 @@ rc=$?
 exit "$rc"
 WRAP
 chmod +x "$mc_wrap"  # (add --track-origins=yes above to trace an uninitialised value)
-# curves, curve_obj and arclen run every ISA of the named one's fusedness group (scalar and sse2 on
-# x86), the same calls on each: their -scalar test runs the sse2 kernels as its -sse2 test does,
-# so memcheck sees nothing new in the -sse2 ones (10-native runs both at full count) and they are
-# left out here. arclen-scalar and arclen-avx2 take 6 s and 4.5 s here (Zen 3, 2026-12-17): their
+# curves, curve_obj and arclen have one test per fusedness group (tests/meson.build), which runs
+# the group's ISAs (scalar and sse2, avx2 alone here) with the same calls on each. arclen-scalar and
+# arclen-avx2 take 6 s and 4.5 s here (Zen 3, 2026-12-17): their
 # reference (tests/arclen_ref.h) scales the speed so that valgrind's double-range long double
 # cannot overflow it (at 2^900 it did, and its quadrature halved a NaN to 2^48 pieces: arclen was
 # left out until then), and f64 values go unjudged here as in curves.
 mc_tests=$(meson test -C "$mc_dir" --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p' \
-  | grep -vE '(-avx512|^embed-.*|^(curves|curve_obj|arclen)-sse2)$')
+  | grep -vE '(-avx512|^embed-.*)$')
 TMK_TEST_SCALE="${TMK_MEMCHECK_SCALE:-0.05}" meson_test "$mc_dir" --no-rebuild --wrapper "$mc_wrap" \
   --logbase memcheck --timeout-multiplier 4 $mc_tests
