@@ -1,5 +1,5 @@
 # 40-aarch64 -- the whole suite cross-built for AArch64 (scalar and neon) and run under qemu-aarch64, then its NEON programs under ASan+UBSan.
-# meson runs every test through the cross file's exe_wrapper (qemu-aarch64 -L /usr/aarch64-linux-gnu).
+# meson runs every test through the cross file's exe_wrapper (qemu-aarch64 -cpu cortex-a72 -L /usr/aarch64-linux-gnu).
 # The sanitizer run happens even when the plain one failed: its findings often explain the failure.
 need_pkgs "${TMK_AARCH64_PKGS[@]}"
 rc=0
@@ -19,8 +19,9 @@ WRAP
 chmod +x "$a64_wrap"
 TMK_AARCH64_SCALAR_SCALE="${TMK_AARCH64_SCALAR_SCALE:-0.25}" \
   meson_test build/test-aarch64 --timeout-multiplier 4 --wrapper "$a64_wrap" --logbase testlog || rc=1
-setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
-  "${TMK_SAN_OPT[@]}" -Db_sanitize=address,undefined -Db_lundef=false
+a64_asan=build/test-aarch64-asan
+setup_build "$a64_asan" --cross-file cross/aarch64-linux-gnu.ini --werror -Dbench=disabled \
+  "${TMK_SAN_OPT[@]}" -Db_sanitize=address,undefined -Db_lundef=false -- build.ninja
 # LeakSanitizer needs ptrace, which qemu-user does not emulate: leaks are checked by 20-sanitize natively.
 # The programs that drive the NEON kernels (the -neon ones), at a quarter of their random cases
 # (TMK_AARCH64_ASAN_SCALE): what ASan and UBSan can find only here is in the NEON code, and they
@@ -29,8 +30,18 @@ setup_build build/test-aarch64-asan --cross-file cross/aarch64-linux-gnu.ini --w
 # 20-sanitize instruments natively at full count and the run above runs on AArch64; under ASan and
 # qemu it was 300 of this stage's 1080 s of CPU (2026-12-17, Zen 3). TMK_AARCH64_ASAN_ALL=1 runs
 # every test here.
-a64_asan_tests=$(meson test -C build/test-aarch64-asan --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p')
+# Only the programs those tests run are built (with every test, fused_model.c alone took 12 of the
+# build's 68 s of CPU).
+a64_asan_tests=$(meson test -C "$a64_asan" --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p')
 [ "${TMK_AARCH64_ASAN_ALL:-0}" = 1 ] || a64_asan_tests=$(printf '%s\n' $a64_asan_tests | grep -E -- '-neon$')
+mapfile -t a64_asan_exes < <(meson introspect --tests "$a64_asan" | /usr/bin/python3 -c '
+import json, os, sys
+names, root = set(sys.argv[1].split()), os.path.realpath(sys.argv[2])
+for t in json.load(sys.stdin):
+    if t["name"] in names: print(os.path.relpath(os.path.realpath(t["cmd"][0]), root))' "$a64_asan_tests" "$a64_asan" | sort -u)
+[ "${#a64_asan_exes[@]}" -gt 0 ] || { echo "40-aarch64: no test programs for the ASan run"; exit 1; }
+[ "${TMK_AARCH64_ASAN_ALL:-0}" = 1 ] && a64_asan_exes=()  # everything
+ninja_build "$a64_asan" "${a64_asan_exes[@]}"
 TMK_TEST_SCALE="${TMK_AARCH64_ASAN_SCALE:-0.25}" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
-  meson_test build/test-aarch64-asan --timeout-multiplier 4 $a64_asan_tests || rc=1
+  meson_test "$a64_asan" --no-rebuild --timeout-multiplier 4 $a64_asan_tests || rc=1
 [ "$rc" -eq 0 ]
