@@ -10,8 +10,15 @@ tally() { echo "$1 $2" >> "$TMK_TALLY_FILE"; }
 tally_sum() { awk '{p+=$1; f+=$2} END {printf "%d %d\n", p, f}' "$TMK_TALLY_FILE"; }
 
 # need_pkgs PKG... -- apt-get install the packages that are not installed yet (apt-get update first).
+# While test.sh's background install (prefetch_pkgs) runs, it waits for that to end first.
 need_pkgs() {
   local missing=() p
+  if [ -n "${TMK_PREFETCH_PID:-}" ] && kill -0 "$TMK_PREFETCH_PID" 2>/dev/null; then
+    local w0
+    w0=$(date +%s)
+    while kill -0 "$TMK_PREFETCH_PID" 2>/dev/null; do sleep 1; done
+    echo "== waited $(( $(date +%s) - w0 )) s for the background install (${TMK_PREFETCH_LOG:-})"
+  fi
   for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
   done
@@ -23,6 +30,25 @@ need_pkgs() {
   local lock=(-o DPkg::Lock::Timeout=600)
   $sudo apt-get "${lock[@]}" update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get "${lock[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# What the later stages of the whole test command install (each stage still asks for its own with
+# need_pkgs; a package missing here is then installed by its stage, only later). On a fresh machine
+# these downloads and installs took about a minute of the run (2026-12-17), apt's time, not the CPU's:
+# test.sh installs them in the background while 10-native and 20-sanitize compile and run.
+TMK_LATER_PKGS=(qemu-user gcc-aarch64-linux-gnu g++-aarch64-linux-gnu binutils-aarch64-linux-gnu
+  libc6-dev-arm64-cross llvm-19 python3-dev python3-venv python3-pip python3-numpy python3-scipy
+  python3-pytest python3-mesonpy python3-dask python3-distributed clang libclang-rt-14-dev valgrind
+  cmake make gcovr binutils libc6-dev python3)
+
+# prefetch_pkgs LOG -- start installing TMK_LATER_PKGS in the background (output to LOG); sets
+# TMK_PREFETCH_PID, which need_pkgs waits for.
+prefetch_pkgs() {
+  TMK_PREFETCH_LOG=$1
+  mkdir -p "$(dirname "$TMK_PREFETCH_LOG")"
+  ( t0=$(date +%s); need_pkgs "${TMK_LATER_PKGS[@]}" && echo "done in $(( $(date +%s) - t0 )) s" ) \
+    > "$TMK_PREFETCH_LOG" 2>&1 &
+  TMK_PREFETCH_PID=$!
 }
 
 # meson_test DIR [ARGS...] -- run meson test in DIR and add its counts to the tallies.

@@ -18,6 +18,8 @@ cd "$TMK_ROOT"
 t_start=$(date +%s)
 
 need_pkgs gcc g++ meson ninja-build pkg-config
+# The whole command: the later stages' packages install in the background meanwhile.
+[ -z "${TMK_STAGES:-}" ] && prefetch_pkgs build/test-prefetch.log
 
 TMK_STAGE_FAILED=""
 ran=""
@@ -31,6 +33,10 @@ done
 for name in ${TMK_STAGES:-}; do
   [[ "$ran " == *" $name "* ]] || { echo "no stage scripts/test.d/$name.sh"; TMK_STAGE_FAILED="${TMK_STAGE_FAILED} $name"; tally 0 1; }
 done
+if [ -n "${TMK_PREFETCH_PID:-}" ]; then
+  wait "$TMK_PREFETCH_PID" 2>/dev/null || true
+  echo "background install: $(tail -1 "$TMK_PREFETCH_LOG")"
+fi
 read -r TMK_PASSED TMK_FAILED < <(tally_sum)
 rm -f "$TMK_TALLY_FILE"
 
