@@ -295,6 +295,70 @@ TC_INLINE long double tc_ratio(long double got, const tc_expect *x)
 
 
 /* ---- Curves (tmk_curve_eval) ---------------------------------------------------------------- */
+/* tc_curve and tc_curve_basis in parts, for a caller that checks many parameters of one segment
+ * (under emulation long double is software, and most of that work does not depend on tau): what
+ * depends on tau alone (tc_curve_tau_of), on the segment and order alone (tc_curve_prep,
+ * tc_curve_basis_prep with tc_curve_basis_deriv's M^(o), tc_curve_basis_weights), and the value at
+ * tau (tc_curve_at). The parts do the arithmetic of the whole in the same order, so the
+ * expectation is the same to the bit (tests/contract_test.c checks it); tc_curve and
+ * tc_curve_basis are their composition. */
+
+/* tau, its powers pw[k] = tau^k (formed by repeated products, as both bounds form them) and
+ * where it lies. */
+typedef struct tc_curve_tau {
+    long double tau, pw[4];
+    int in, nan; /* tau in [0, 1]; tau NaN */
+} tc_curve_tau;
+
+TC_INLINE tc_curve_tau tc_curve_tau_of(long double tau)
+{
+    tc_curve_tau t;
+    t.tau = tau;
+    t.pw[0] = 1.0L, t.pw[1] = tau, t.pw[2] = tau * tau, t.pw[3] = t.pw[2] * tau;
+    t.in = tau >= 0.0L && tau <= 1.0L;
+    t.nan = tau != tau;
+    return t;
+}
+
+/* One segment's coordinate at one order, all but tau: the exact value is sum_k c[k] w[k] over k <
+ * n (w: tau's powers for the built-in kinds, the basis weights for the basis kind); bound and
+ * slack; applies: the coefficients (knots) are finite. */
+typedef struct tc_curve_seg {
+    long double c[4], bound, slack;
+    int n, applies;
+} tc_curve_seg;
+
+/* tc_curve's part from the coefficients a[r] of tau^r: c[k] = (k+o)!/k! a_(k+o), the bound of
+ * S = sum_r r^o |a_r|. */
+TC_INLINE tc_curve_seg tc_curve_prep(tc_prec prec, int order, const long double a[4])
+{
+    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-44L;
+    tc_curve_seg s;
+    long double S = 0.0L;
+    s.applies = 1, s.n = 4 - order;
+    for (int r = 0; r < 4; r++) {
+        long double f = 1.0L, w = 1.0L; /* r! / (r - order)!, r^order */
+        for (int q = 0; q < order; q++) f *= (long double)(r - q), w *= (long double)r;
+        if (!isfinite(a[r])) s.applies = 0;
+        S += w * fabsl(a[r]);
+        s.c[r < order ? 3 - r : r - order] = r < order ? 0.0L : f * a[r]; /* c[n..3] unused, 0 */
+    }
+    s.bound = eps * S;
+    s.slack = tc_ld_slack() * S;
+    return s;
+}
+
+/* The expectation at t of segment part s, w its weights at t (t->pw for the built-in kinds). */
+TC_INLINE tc_expect tc_curve_at(const tc_curve_seg *s, const long double *w, const tc_curve_tau *t)
+{
+    tc_expect x;
+    long double v = 0.0L;
+    for (int k = 0; k < s->n; k++) v += s->c[k] * w[k];
+    x.exact = v, x.bound = s->bound, x.slack = s->slack;
+    x.applies = s->applies && t->in, x.nan = t->nan;
+    return x;
+}
+
 /* A segment of a built-in kind at tau in [0, 1], order o (0 value, 1 d/du, 2 d2/du2), from the
  * exact power-basis coefficients a[r] of tau^r (r = 0..3, computed by the caller from the points
  * in long double): |err| <= eps_c sum_r r^o |a_r|, eps_c 2^-19 (f32) or 2^-44 (f64). NaN tau
@@ -303,24 +367,60 @@ TC_INLINE long double tc_ratio(long double got, const tc_expect *x)
  * collinear keys is a straight line), so d2/du2's bound keeps the first derivative's terms. */
 TC_INLINE tc_expect tc_curve(tc_prec prec, int order, const long double a[4], long double tau)
 {
-    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-44L;
-    tc_expect x;
-    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
-    long double S = 0.0L, v = 0.0L, p = 1.0L;
-    for (int r = 0; r < 4; r++) {
-        long double f = 1.0L, w = 1.0L; /* r! / (r - order)!, r^order */
-        for (int q = 0; q < order; q++) f *= (long double)(r - q), w *= (long double)r;
-        if (!isfinite(a[r])) x.applies = 0;
-        S += w * fabsl(a[r]);
-        if (r < order) continue;
-        v += f * a[r] * p;
-        p *= tau;
+    const tc_curve_tau t = tc_curve_tau_of(tau);
+    const tc_curve_seg s = tc_curve_prep(prec, order, a);
+    return tc_curve_at(&s, t.pw, &t);
+}
+
+/* One basis at one order: M^(o) (tmk_basis_derivative applied o times), its column sums
+ * am[j] = sum_r |M^(o)_rj| and eps_b. */
+typedef struct tc_curve_dbasis {
+    long double M[4][4], am[4], eps;
+} tc_curve_dbasis;
+
+TC_INLINE tc_curve_dbasis tc_curve_basis_deriv(tc_prec prec, int order, const tmk_basis *m)
+{
+    tc_curve_dbasis b;
+    b.eps = prec == TC_F32 ? 0x1p-19L : 0x1p-47L;
+    for (int r = 0; r < 4; r++)
+        for (int j = 0; j < 4; j++) b.M[r][j] = (long double)m->m[r][j];
+    for (int o = 0; o < order; o++) /* d/dt: row r of t^(3-r) moves down, times its power */
+        for (int j = 0; j < 4; j++) {
+            for (int r = 3; r >= 1; r--) b.M[r][j] = (long double)(4 - r) * b.M[r - 1][j];
+            b.M[0][j] = 0.0L;
+        }
+    for (int j = 0; j < 4; j++) {
+        b.am[j] = 0.0L;
+        for (int r = 0; r < 4; r++) b.am[j] += fabsl(b.M[r][j]);
     }
-    if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
-    x.exact = v;
-    x.bound = eps * S;
-    x.slack = tc_ld_slack() * S;
-    return x;
+    return b;
+}
+
+/* The basis weights at t: w[j] = sum_r t^(3-r) M^(o)_rj. */
+TC_INLINE void tc_curve_basis_weights(const tc_curve_dbasis *b, const tc_curve_tau *t, long double w[4])
+{
+    const long double pw[4] = {t->pw[3], t->pw[2], t->pw[1], 1.0L};
+    for (int j = 0; j < 4; j++) {
+        w[j] = 0.0L;
+        for (int r = 0; r < 4; r++) w[j] += pw[r] * b->M[r][j];
+    }
+}
+
+/* tc_curve_basis's part from the segment's four points k: c = k, the bound of
+ * S = sum_j |k_j| am[j]. */
+TC_INLINE tc_curve_seg tc_curve_basis_prep(const tc_curve_dbasis *b, const long double k[4])
+{
+    tc_curve_seg s;
+    long double S = 0.0L;
+    s.applies = 1, s.n = 4;
+    for (int j = 0; j < 4; j++) {
+        if (!isfinite(k[j])) s.applies = 0;
+        S += fabsl(k[j]) * b->am[j];
+        s.c[j] = k[j];
+    }
+    s.bound = b->eps * S;
+    s.slack = tc_ld_slack() * S;
+    return s;
 }
 
 /* A segment of the basis kind (TMK_CURVE_BASIS) at tau in [0, 1], order o: tmk.h's segment form
@@ -330,34 +430,12 @@ TC_INLINE tc_expect tc_curve(tc_prec prec, int order, const long double a[4], lo
 TC_INLINE tc_expect tc_curve_basis(tc_prec prec, int order, const tmk_basis *m, const long double k[4],
                                    long double tau)
 {
-    const long double eps = prec == TC_F32 ? 0x1p-19L : 0x1p-47L;
-    long double M[4][4];
-    for (int r = 0; r < 4; r++)
-        for (int j = 0; j < 4; j++) M[r][j] = (long double)m->m[r][j];
-    for (int o = 0; o < order; o++) /* d/dt: row r of t^(3-r) moves down, times its power */
-        for (int j = 0; j < 4; j++) {
-            for (int r = 3; r >= 1; r--) M[r][j] = (long double)(4 - r) * M[r - 1][j];
-            M[0][j] = 0.0L;
-        }
-    tc_expect x;
-    x.exact = 0.0L, x.bound = 0.0L, x.slack = 0.0L, x.applies = 1, x.nan = tau != tau;
-    const long double pw[4] = {tau * tau * tau, tau * tau, tau, 1.0L};
-    long double v = 0.0L, S = 0.0L;
-    for (int j = 0; j < 4; j++) {
-        long double w = 0.0L, am = 0.0L;
-        for (int r = 0; r < 4; r++) {
-            w += pw[r] * M[r][j];
-            am += fabsl(M[r][j]);
-        }
-        if (!isfinite(k[j])) x.applies = 0;
-        v += w * k[j];
-        S += fabsl(k[j]) * am;
-    }
-    if (!(tau >= 0.0L && tau <= 1.0L)) x.applies = 0;
-    x.exact = v;
-    x.bound = eps * S;
-    x.slack = tc_ld_slack() * S;
-    return x;
+    const tc_curve_tau t = tc_curve_tau_of(tau);
+    const tc_curve_dbasis b = tc_curve_basis_deriv(prec, order, m);
+    const tc_curve_seg s = tc_curve_basis_prep(&b, k);
+    long double w[4];
+    tc_curve_basis_weights(&b, &t, w);
+    return tc_curve_at(&s, w, &t);
 }
 
 

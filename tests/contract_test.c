@@ -236,6 +236,68 @@ static void table_error(void)
 CT_CURVE(float, f32, TC_F32)
 CT_CURVE(double, f64, TC_F64)
 
+static int same_x(const tc_expect *a, const tc_expect *b)
+{
+    return same_ld(a->exact, b->exact) && signbit(a->exact) == signbit(b->exact) && same_ld(a->bound, b->bound) &&
+           same_ld(a->slack, b->slack) && a->applies == b->applies && a->nan == b->nan;
+}
+
+/* The curve bounds in parts as a caller that checks many parameters uses them (each segment's
+ * part made once and kept across every tau, a tau's powers across orders and coordinates, the
+ * basis weights across coordinates) give exactly tc_curve's and tc_curve_basis's expectation,
+ * called afresh, on varied coefficients (zeros, -0, huge, tiny, Inf, NaN) and tau (inside,
+ * ends, -0, outside, NaN, Inf): the split cannot drift from the bound. */
+static void curve_parts(uint64_t seed)
+{
+    enum { NC = 6, NT = 40 };
+    th_rng r;
+    th_rng_seed(&r, seed ^ 0x9a7c5ULL);
+    long double a[NC][4];
+    static const long double odd[] = {0.0L, -0.0L, 0x1p-900L, -0x1p900L, INFINITY, NAN};
+    for (int d = 0; d < NC; d++)
+        for (int k = 0; k < 4; k++)
+            a[d][k] = th_below(&r, 6) == 0 ? odd[th_below(&r, 6)]
+                                           : ldexpl((long double)th_unit64(&r) - 0.5L, (int)th_below(&r, 120) - 60);
+    for (int k = 0; k < 4; k++) a[0][k] = ldexpl((long double)th_unit64(&r) - 0.5L, 3); /* one all finite */
+    long double taus[NT];
+    static const long double tspec[] = {0.0L, -0.0L, 1.0L, 0x1p-149L, -0x1p-60L, 1.5L, NAN, INFINITY, -INFINITY};
+    for (int i = 0; i < NT; i++) taus[i] = i < 9 ? tspec[i] : (long double)th_unit64(&r) * (i % 7 ? 1.0L : 3.0L);
+    tmk_basis rb;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) rb.m[i][j] = th_below(&r, 4) ? ldexp(th_unit64(&r) - 0.5, 3) : 0.0;
+    const tmk_basis bases[2] = {tmk_basis_bezier(), rb};
+    for (int p = 0; p < 2; p++) {
+        const tc_prec prec = (tc_prec)p;
+        tc_curve_seg seg[3][NC], bseg[2][3][NC];
+        tc_curve_dbasis db[2][3];
+        for (int o = 0; o < 3; o++)
+            for (int b = 0; b < 2; b++) db[b][o] = tc_curve_basis_deriv(prec, o, &bases[b]);
+        for (int o = 0; o < 3; o++)
+            for (int d = 0; d < NC; d++) {
+                seg[o][d] = tc_curve_prep(prec, o, a[d]);
+                for (int b = 0; b < 2; b++) bseg[b][o][d] = tc_curve_basis_prep(&db[b][o], a[d]);
+            }
+        int bad = 0;
+        for (int i = 0; i < NT; i++) {
+            const tc_curve_tau t = tc_curve_tau_of(taus[i]);
+            for (int o = 0; o < 3; o++) {
+                long double w[2][4];
+                for (int b = 0; b < 2; b++) tc_curve_basis_weights(&db[b][o], &t, w[b]);
+                for (int d = 0; d < NC; d++) {
+                    const tc_expect x = tc_curve_at(&seg[o][d], t.pw, &t), y = tc_curve(prec, o, a[d], taus[i]);
+                    bad += !same_x(&x, &y);
+                    for (int b = 0; b < 2; b++) {
+                        const tc_expect xb = tc_curve_at(&bseg[b][o][d], w[b], &t);
+                        const tc_expect yb = tc_curve_basis(prec, o, &bases[b], a[d], taus[i]);
+                        bad += !same_x(&xb, &yb);
+                    }
+                }
+            }
+        }
+        expect(bad == 0, "the curve bounds in parts give tc_curve's and tc_curve_basis's expectation", prec, TC_CURVE);
+    }
+}
+
 
 /* Arc length: the curve (3t, 3t^2) as a Bezier segment on (0,0) (1,0) (2,1) (3,3), whose arc
  * length 3 (t sqrt(1 + 4t^2) / 2 + asinh(2t) / 4) and speed 3 sqrt(1 + 4t^2) are known in closed
@@ -326,6 +388,7 @@ int main(int argc, char **argv)
     }
     arclen_f32();
     arclen_f64();
+    curve_parts(seed);
     for (int p = 0; p < TC_NPATHS; p++)
         for (int q = 0; q < 2; q++)
             if (tc_ld_resolves((tc_prec)q) && !(p == TC_ARCLEN_LENGTH && q == TC_F32))
