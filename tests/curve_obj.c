@@ -181,17 +181,61 @@ static size_t make_params(th_rng *r, size_t nseg, size_t n, double *u, double *l
 /* Output layouts: separate arrays (out_stride dim, or padded), orders interleaved in one array
  * of structs (out[o] = out[0] + o dim), and interleaved in reverse order with padding. */
 enum { L_SEPARATE, L_SEPARATE_PADDED, L_INTERLEAVED, L_INTERLEAVED_REVERSED, L_COUNT };
+/* What the expectations of one curve share across parameters (contract.h's curve bounds in
+ * parts; long double is software on AArch64, and most of the work does not depend on tau): per
+ * segment and eval precision, tc_curve_prep's (tc_curve_basis_prep's) part of every order and
+ * coordinate, made when a parameter first falls in the segment; M^(o) per precision and order. */
+typedef struct parts {
+    const cr_curve *m;
+    tc_curve_seg *seg; /* [((s * 2 + p) * 3 + o) * dim + d] */
+    unsigned char *ready; /* [s * 2 + p] */
+    tc_curve_dbasis db[2][3];
+} parts;
+static parts parts_new(const cr_curve *m)
+{
+    parts pc = {0};
+    pc.m = m, pc.seg = th_calloc(m->nseg * 6 * m->dim, sizeof(tc_curve_seg)), pc.ready = th_calloc(m->nseg * 2, 1);
+    if (m->kind == TMK_CURVE_BASIS)
+        for (int p = 0; p < 2; p++)
+            for (int o = 0; o < 3; o++) pc.db[p][o] = tc_curve_basis_deriv((tc_prec)p, o, &m->basis);
+    return pc;
+}
+/* Segment s's parts in precision p, 3 orders x dim. */
+static const tc_curve_seg *parts_of(parts *pc, tc_prec p, size_t s)
+{
+    const cr_curve *m = pc->m;
+    tc_curve_seg *g = &pc->seg[(s * 2 + (size_t)p) * 3 * m->dim];
+    if (pc->ready[s * 2 + (size_t)p]) return g;
+    for (int o = 0; o < 3; o++)
+        for (size_t d = 0; d < m->dim; d++) {
+            if (m->kind == TMK_CURVE_BASIS) {
+                const long double k[4] = {m->P[s][0][d], m->P[s][1][d], m->P[s][2][d], m->P[s][3][d]};
+                g[(size_t)o * m->dim + d] = tc_curve_basis_prep(&pc->db[p][o], k);
+            } else {
+                g[(size_t)o * m->dim + d] = tc_curve_prep(p, o, m->a[s][d]);
+            }
+        }
+    pc->ready[s * 2 + (size_t)p] = 1;
+    return g;
+}
+static void parts_free(parts *pc)
+{
+    free(pc->seg);
+    free(pc->ready);
+}
+
 /* The expectations of parameters [0, ready) of one array, 3 orders x dim each, and each
- * parameter's segment and tau (for the reports). */
+ * parameter's segment and tau (for the reports); parts: the curve's. */
 typedef struct xcache {
     tc_expect *x;
     size_t *seg;
     long double *tau;
     size_t ready;
+    parts *parts;
 } xcache;
 static xcache xcache_new(size_t n, size_t dim)
 {
-    xcache xc = {th_calloc(n * 3 * dim, sizeof(tc_expect)), th_calloc(n, sizeof(size_t)), th_calloc(n, sizeof(long double)), 0};
+    xcache xc = {th_calloc(n * 3 * dim, sizeof(tc_expect)), th_calloc(n, sizeof(size_t)), th_calloc(n, sizeof(long double)), 0, NULL};
     return xc;
 }
 static void xcache_free(xcache *xc)
@@ -232,6 +276,8 @@ static void run_conf(const config *c, uint64_t seed, size_t nmain, int all_lengt
     xcache xu = xcache_new(nu, c->spec.dim), xl = xcache_new(68, c->spec.dim);
     for (int cp = 0; cp < 2; cp++) {
         if (!cv[cp]) continue;
+        parts pc = parts_new(&m[cp]);
+        xu.parts = xl.parts = &pc;
         for (int ep = wide ? 1 : 0; ep < 2; ep++) {
             xu.ready = xl.ready = 0;
             char key[192];
@@ -250,6 +296,7 @@ static void run_conf(const config *c, uint64_t seed, size_t nmain, int all_lengt
                 ncalls++;
             }
         }
+        parts_free(&pc);
         tmk_curve_destroy(cv[cp]);
         cr_free(&m[cp]);
     }

@@ -30,8 +30,10 @@ static tmk_curve *F(create)(const config *cf, const double *src, cr_curve *model
     return c;
 }
 
-/* What parameters usrc[ready .. n) must give, every order and coordinate, into xc (the same
- * expectations serve every call on the same parameters: long double is software on AArch64). */
+/* What parameters usrc[ready .. n) must give, every order and coordinate, into xc: tc_curve
+ * (tc_curve_basis) from its parts, the segment's kept in xc->parts, tau's powers (the basis
+ * weights) shared by the coordinates. The same expectations serve every call on the same
+ * parameters: long double is software on AArch64. */
 static void F(expect)(const cr_curve *m, const double *usrc, size_t n, xcache *xc)
 {
     for (size_t i = xc->ready; i < n; i++) {
@@ -39,16 +41,15 @@ static void F(expect)(const cr_curve *m, const double *usrc, size_t n, xcache *x
         const size_t s = tc_spline_segment(m->nseg, (long double)(R)usrc[i], &tau);
         xc->seg[i] = s;
         xc->tau[i] = tau;
-        for (int o = 0; o < 3; o++)
-            for (size_t d = 0; d < m->dim; d++) {
-                tc_expect *x = &xc->x[(i * 3 + (size_t)o) * m->dim + d];
-                if (m->kind == TMK_CURVE_BASIS) {
-                    const long double k[4] = {m->P[s][0][d], m->P[s][1][d], m->P[s][2][d], m->P[s][3][d]};
-                    *x = tc_curve_basis(R_PREC, o, &m->basis, k, tau);
-                } else {
-                    *x = tc_curve(R_PREC, o, m->a[s][d], tau);
-                }
-            }
+        const tc_curve_tau t = tc_curve_tau_of(tau);
+        const tc_curve_seg *g = parts_of(xc->parts, R_PREC, s);
+        for (int o = 0; o < 3; o++) {
+            long double w[4];
+            if (m->kind == TMK_CURVE_BASIS) tc_curve_basis_weights(&xc->parts->db[R_PREC][o], &t, w);
+            const long double *wt = m->kind == TMK_CURVE_BASIS ? w : t.pw;
+            for (size_t d = 0; d < m->dim; d++)
+                xc->x[(i * 3 + (size_t)o) * m->dim + d] = tc_curve_at(&g[(size_t)o * m->dim + d], wt, &t);
+        }
     }
     if (n > xc->ready) xc->ready = n;
 }
