@@ -180,6 +180,17 @@ static int resolves(tc_prec p)
     return known[p];
 }
 
+/* e < scale * bound in long double, known from their roundings to double alone (ed, bd: 2^-53
+ * relative where normal) where e is clearly below: the margin 2^-40 covers those roundings, the
+ * product's and long double's own (2^-53 at the least, valgrind's), the floor 2^-1000 keeps every
+ * rounding relative, and NaN or Inf anywhere answers 0. th_value_at's shortcut past soft-float
+ * work (AArch64's long double), never a verdict of its own: 0 sends it to the long double test. */
+static int surely_below(double ed, double bd, double scale)
+{
+    const double t = scale * bd * (1.0 - 0x1p-40);
+    return bd >= DBL_MIN && t >= 0x1p-1000 && t <= DBL_MAX && ed < t;
+}
+
 int th_value_at(const char *file, int line, th_stat *st, tc_prec p, long double got, const tc_expect *x,
                 const char *fmt, ...)
 {
@@ -197,11 +208,15 @@ int th_value_at(const char *file, int line, th_stat *st, tc_prec p, long double 
         return 1;
     } else {
         checks++;
-        ok = tc_ok(got, x);
+        /* Where long double is software its every operation counts: e below the bound (so below
+         * bound + slack, slack >= 0) passes tc_ok, and e below worst x bound cannot be a new worst,
+         * both seen in double where that is certain; tc_ok and the long double test otherwise. */
+        const long double e = fabsl(got - x->exact);
+        const double ed = (double)e, bd = (double)x->bound;
+        ok = (surely_below(ed, bd, 1.0) && x->slack >= 0.0L) || tc_ok(got, x);
         if (ok) {
-            /* The ratio (a division, slow where long double is software) only when it can be a
-             * new worst. */
-            if (st && (st->held++, fabsl(got - x->exact) > (long double)st->worst * x->bound)) {
+            /* The ratio (a division) only when it can be a new worst. */
+            if (st && (st->held++, !surely_below(ed, bd, st->worst) && e > (long double)st->worst * x->bound)) {
                 const double r = (double)tc_ratio(got, x);
                 if (r > st->worst) st->worst = r;
             }
