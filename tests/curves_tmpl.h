@@ -57,6 +57,41 @@ static RK F(kn)(const F(dcase) *d, int c, size_t off)
     return k;
 }
 
+/* What contract.h requires of every sample of one dcase under one basis and table: worked out once
+ * (it is long double, software on AArch64) and shared by both direct_suite calls, specialisation off
+ * and on. Per t one tc_points_ex over the D_NCH channels, then the reference and the table (at the
+ * clamped t), channel 0. */
+typedef struct F(dexp) {
+    tc_expect *dir[D_NCH], *ref, *tab;
+} F(dexp);
+
+static void F(dexp_init)(F(dexp) *x, const tmk_basis *m, const F(dcase) *d, const tmk_lut *lut)
+{
+    const size_t n = d->n;
+    const double E = tmk_lut_weight_error(lut);
+    for (int c = 0; c < D_NCH; c++) x->dir[c] = th_calloc(n, sizeof(tc_expect));
+    x->ref = th_calloc(n, sizeof(tc_expect));
+    x->tab = th_calloc(n, sizeof(tc_expect));
+    for (size_t i = 0; i < n; i++) {
+        long double k[D_NCH][4];
+        tc_expect y[D_NCH];
+        for (int c = 0; c < D_NCH; c++)
+            for (int j = 0; j < 4; j++) k[c][j] = d->k[c][j][i];
+        const long double t = d->t[i];
+        tc_points_ex(R_PREC, TC_DIRECT, m, t, D_NCH, (const long double(*)[4])k, NULL, 0, y);
+        for (int c = 0; c < D_NCH; c++) x->dir[c][i] = y[c];
+        x->ref[i] = tc_point(R_PREC, TC_REFERENCE, m, t, k[0], 0);
+        x->tab[i] = tc_point(R_PREC, TC_TABLE, m, tc_table_t(t), k[0], E);
+    }
+}
+
+static void F(dexp_free)(F(dexp) *x)
+{
+    for (int c = 0; c < D_NCH; c++) free(x->dir[c]);
+    free(x->ref);
+    free(x->tab);
+}
+
 /* Channel c's sample i of d on path (at the table's clamped t for the table) against the contract. */
 static tc_expect F(expect)(const tmk_basis *m, const F(dcase) *d, int c, size_t i, tc_path path, double E)
 {
@@ -65,10 +100,11 @@ static tc_expect F(expect)(const tmk_basis *m, const F(dcase) *d, int c, size_t 
     return tc_point(R_PREC, path, m, t, k, E);
 }
 
-/* Every strategy on the active ISA, checked against the contract, recorded for the other ISAs of
- * this fusedness group; returns the direct results (channel 0) in dir0. */
-static void F(direct_suite)(const tmk_basis *m, const F(dcase) *d, tmk_lut *lut, int spec, const char *key,
-                            R *dir0, th_stat *st)
+/* Every strategy on the active ISA, checked against the contract (x, from dexp_init for m, d and
+ * lut), recorded for the other ISAs of this fusedness group; returns the direct results (channel 0)
+ * in dir0. */
+static void F(direct_suite)(const tmk_basis *m, const F(dcase) *d, const F(dexp) *x, tmk_lut *lut, int spec,
+                            const char *key, R *dir0, th_stat *st)
 {
     const size_t n = d->n;
     R *o = th_calloc(n, sizeof(R)), *dir[D_NCH], *bat[D_NCH];
@@ -78,16 +114,13 @@ static void F(direct_suite)(const tmk_basis *m, const F(dcase) *d, tmk_lut *lut,
     }
     char what[160];
     TH_OK(API(eval_reference)(m, d->t, F(kn)(d, 0, 0), o, n));
-    for (size_t i = 0; i < n; i++) {
-        const tc_expect x = F(expect)(m, d, 0, i, TC_REFERENCE, 0);
-        TH_VALUE(st, R_PREC, o[i], &x, "%s reference [%zu] t=%a", key, i, (double)d->t[i]);
-    }
+    for (size_t i = 0; i < n; i++)
+        TH_VALUE(st, R_PREC, o[i], &x->ref[i], "%s reference [%zu] t=%a", key, i, (double)d->t[i]);
     for (int c = 0; c < D_NCH; c++) {
         TH_OK(API(eval)(m, d->t, F(kn)(d, c, 0), dir[c], n));
-        for (size_t i = 0; i < n; i++) {
-            const tc_expect x = F(expect)(m, d, c, i, TC_DIRECT, 0);
-            TH_VALUE(st, R_PREC, dir[c][i], &x, "%s direct ch%d spec=%d [%zu] t=%a", key, c, spec, i, (double)d->t[i]);
-        }
+        for (size_t i = 0; i < n; i++)
+            TH_VALUE(st, R_PREC, dir[c][i], &x->dir[c][i], "%s direct ch%d spec=%d [%zu] t=%a", key, c, spec, i,
+                     (double)d->t[i]);
     }
     snprintf(what, sizeof what, "%s direct spec=%d", key, spec);
     th_group_record(what, dir[0], n * sizeof(R));
@@ -117,11 +150,7 @@ static void F(direct_suite)(const tmk_basis *m, const F(dcase) *d, tmk_lut *lut,
         if (gen[c] != dir[c]) free(gen[c]);
     /* table: t clamped */
     TH_OK(API(eval_lut)(lut, d->t, F(kn)(d, 0, 0), o, n));
-    const double E = tmk_lut_weight_error(lut);
-    for (size_t i = 0; i < n; i++) {
-        const tc_expect x = F(expect)(m, d, 0, i, TC_TABLE, E);
-        TH_VALUE(st, R_PREC, o[i], &x, "%s table [%zu] t=%a", key, i, (double)d->t[i]);
-    }
+    for (size_t i = 0; i < n; i++) TH_VALUE(st, R_PREC, o[i], &x->tab[i], "%s table [%zu] t=%a", key, i, (double)d->t[i]);
     snprintf(what, sizeof what, "%s table", key);
     th_group_record(what, o, n * sizeof(R));
     memcpy(dir0, dir[0], n * sizeof(R));
@@ -252,12 +281,15 @@ static void F(near_miss)(const tmk_basis *base, const char *name, th_rng *r, th_
         TH_OK(tmk_lut_create(&m, 1000, &lut));
         char key[120];
         snprintf(key, sizeof key, "%s entry %d one ulp off", name, e);
+        F(dexp) xs;
+        F(dexp_init)(&xs, &m, &d, lut);
         const int before = tmk_specialize(0);
-        F(direct_suite)(&m, &d, lut, 0, key, w[0], st);
+        F(direct_suite)(&m, &d, &xs, lut, 0, key, w[0], st);
         tmk_specialize(1);
-        F(direct_suite)(&m, &d, lut, 1, key, w[1], st);
+        F(direct_suite)(&m, &d, &xs, lut, 1, key, w[1], st);
         tmk_specialize(before);
         TH_SAME(w[1], w[0], d.n, "%s: the specialised call vs the general kernel", key);
+        F(dexp_free)(&xs);
         tmk_lut_destroy(lut);
     }
     free(w[0]);
@@ -275,10 +307,13 @@ static void F(direct_block)(const tmk_basis *m, const char *name, tmk_lut *lut, 
     R *w[2] = {th_calloc(nd, sizeof(R)), th_calloc(nd, sizeof(R))};
     char key[80];
     snprintf(key, sizeof key, R_STR " %.40s p%d", name, spec);
+    F(dexp) x;
+    F(dexp_init)(&x, m, &d, lut);
     tmk_specialize(0);
-    F(direct_suite)(m, &d, lut, 0, key, w[0], st);
+    F(direct_suite)(m, &d, &x, lut, 0, key, w[0], st);
     tmk_specialize(1);
-    F(direct_suite)(m, &d, lut, 1, key, w[1], st);
+    F(direct_suite)(m, &d, &x, lut, 1, key, w[1], st);
+    F(dexp_free)(&x);
     tmk_specialize(spec);
     /* tmk.h: the quadratic and linear kinds equal the general kernel; the others restructure the
      * formula, so some of these samples must round differently (else the kind's kernel never ran). */
@@ -453,13 +488,24 @@ static void F(sample_suite)(const tmk_basis *m, const char *name, int spec, size
     char what[160];
     snprintf(what, sizeof what, R_STR " %.40s p%d sample step=%zu nseg=%zu per_segment=%zu", name, spec, step, nseg, per);
     TH_OK(API(spline_sample)(m, step, pts, npoints, per, o, nout));
+    /* The contract at every output first: t = j/per_segment is every segment's, so one tc_points_ex
+     * per j over the nseg segments' knots (the per-t part is most of its long double work). */
+    tc_expect *x = th_calloc(nout, sizeof(tc_expect)), *y = th_calloc(nseg, sizeof(tc_expect));
+    long double(*k)[4] = th_calloc(nseg, sizeof *k);
+    for (size_t s = 0; s < nseg; s++)
+        for (int q = 0; q < 4; q++) k[s][q] = pts[s * step + (size_t)q];
+    for (size_t j = 0; j < per; j++) {
+        tc_points_ex(R_PREC, TC_SPLINE_SAMPLE, m, tc_sample_t(j, per), nseg, (const long double(*)[4])k, NULL, 0, y);
+        for (size_t s = 0; s < nseg; s++) x[s * per + j] = y[s];
+    }
+    x[nout - 1] = tc_point(R_PREC, TC_SPLINE_SAMPLE, m, tc_sample_t(per, per), k[nseg - 1], 0);
     for (size_t i = 0; i < nout; i++) {
         const size_t s = i == nout - 1 ? nseg - 1 : i / per, j = i == nout - 1 ? per : i % per;
-        long double k[4];
-        for (int q = 0; q < 4; q++) k[q] = pts[s * step + (size_t)q];
-        const tc_expect x = tc_point(R_PREC, TC_SPLINE_SAMPLE, m, tc_sample_t(j, per), k, 0);
-        if (!TH_VALUE(st, R_PREC, o[i], &x, "%s: out[%zu] (segment %zu, j=%zu)", what, i, s, j)) break;
+        if (!TH_VALUE(st, R_PREC, o[i], &x[i], "%s: out[%zu] (segment %zu, j=%zu)", what, i, s, j)) break;
     }
+    free(x);
+    free(y);
+    free(k);
     TH_CANARY(o, (nout + 8) * sizeof(R), 0, nout * sizeof(R), sizeof(R), "%s", what);
     th_group_record(what, o, nout * sizeof(R));
     free(pts);
