@@ -2,7 +2,7 @@
 /*
  * The speed is the square root of a quartic in tau, smooth except where it vanishes (a kink,
  * |tau - tau0|, in one coordinate; a cusp). Each segment is cut where the speed has a minimum or
- * maximum (splits_of), and on each piece the 10-point Gauss-Legendre rule on an interval is
+ * maximum or a coordinate's derivative vanishes (splits_of), and on each piece the 10-point Gauss-Legendre rule on an interval is
  * compared with its two halves, and the interval halved (at least twice) until they agree to
  * 2^-66 of the segment's speed scale (sum_d sum_r r |a_dr|). The segment lengths are summed with Neumaier's compensation, so the prefix lengths
  * are within a few long double roundings of exact, far below tests/contract.h's slack.
@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include "curve.h"
+#include "speed_kinks.h"
 
 #define AM_GL 10
 
@@ -69,16 +70,18 @@ static long double adapt(const long double (*a)[4], size_t dim, long double lo, 
 }
 
 /* Where speed^2's derivative, 2 sum_d C'_d C''_d (a cubic), changes sign in (0, 1): the speed's
- * minima (its zeros among them, where |C'| has a kink in one coordinate or a cusp) and maxima.
- * Between them the speed is monotone, and |C'| is smooth but perhaps at the ends, where the
- * halving below then goes deep; across such a kink the rule's two estimates can agree by
- * accident, so the quadrature never spans one. */
+ * minima and maxima; between them the speed is monotone. And the roots of each coordinate's C'
+ * (tests/speed_kinks.h), among which are the speed's zeros, where |C'| has a kink in one
+ * coordinate or a cusp: across such a kink the rule's two estimates can agree by accident, so the
+ * quadrature never spans one. (The sign changes alone missed kinks closer together than the 1/256
+ * they are sampled at: a B-spline of dim 1 with points from 1e-40 to 921 came out 1e-11 short.)
+ * Sorted. */
 static int splits_of(const long double (*a)[4], size_t dim, long double out[AM_SPLITS])
 {
     enum { NS = 256 };
     int n = 0;
     long double prev = 0.0L, tp = 0.0L;
-    for (int i = 0; i <= NS && n < AM_SPLITS; i++) {
+    for (int i = 0; i <= NS && n < AM_EXTREMA; i++) {
         const long double t = (long double)i / NS;
         long double g = 0.0L;
         for (size_t d = 0; d < dim; d++)
@@ -97,6 +100,8 @@ static int splits_of(const long double (*a)[4], size_t dim, long double out[AM_S
         }
         if (g != 0.0L) prev = g, tp = t;
     }
+    for (size_t d = 0; d < dim; d++) n += tk_roots01(3.0L * a[d][3], 2.0L * a[d][2], a[d][1], out + n);
+    tk_sort(out, n);
     return n;
 }
 

@@ -93,13 +93,14 @@ tmk_curve *cc_run_create(const fz_case *c, const fz_prec *cp, cc_create_fn creat
  * each joint, the total, mag (the sum of |a| over segments, coordinates and powers: contract.h's
  * scale of the quadrature's own rounding); applies: tmk_curve_eval's conditions hold for orders 0
  * and 1 on every segment (the arc-length bounds assume them). */
-#define AM_SPLITS 3
+#define AM_EXTREMA 3 /* the speed's minima and maxima a segment splits_of looks for */
+#define AM_SPLITS (AM_EXTREMA + 2 * CM_DIM) /* and each coordinate's roots of C' */
 typedef struct am_curve {
     size_t nseg, dim;
     long double (*a)[CM_DIM][4];
     long double *scale, (*bound)[3][CM_DIM];
     long double *prefix, length, mag;
-    long double (*split)[AM_SPLITS]; /* per segment, where its speed has a minimum or maximum */
+    long double (*split)[AM_SPLITS]; /* per segment, where its speed has a minimum or maximum or may kink */
     int *nsplit;
     int applies;
 } am_curve;

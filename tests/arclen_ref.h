@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "contract.h"
+#include "speed_kinks.h"
 #include "tmk.h"
 
 /* Fixed nodes per segment (tau = j / AR_NODES, a power of two so that they are exact). 16 makes a
@@ -224,28 +225,8 @@ static long double ar_gk(const ar_curve *c, size_t s, long double lo, long doubl
 static int ar_breaks(const ar_curve *c, size_t s, long double *b)
 {
     int n = 0;
-    for (size_t d = 0; d < c->dim; d++) {
-        const long double A = 3 * c->a[s][3][d], B = 2 * c->a[s][2][d], C = c->a[s][1][d];
-        long double r[2];
-        int k = 0;
-        if (A == 0) {
-            if (B != 0) r[k++] = -C / B;
-        } else {
-            const long double disc = B * B - 4 * A * C;
-            if (disc >= 0) {
-                const long double q = -0.5L * (B + (B < 0 ? -sqrtl(disc) : sqrtl(disc)));
-                r[k++] = q / A;
-                if (q != 0) r[k++] = C / q;
-            }
-        }
-        for (int i = 0; i < k; i++)
-            if (r[i] > 0 && r[i] < 1) b[n++] = r[i];
-    }
-    for (int i = 1; i < n; i++)
-        for (int j = i; j > 0 && b[j - 1] > b[j]; j--) {
-            const long double t = b[j];
-            b[j] = b[j - 1], b[j - 1] = t;
-        }
+    for (size_t d = 0; d < c->dim; d++) n += tk_roots01(3 * c->a[s][3][d], 2 * c->a[s][2][d], c->a[s][1][d], b + n);
+    tk_sort(b, n);
     return n;
 }
 
