@@ -32,21 +32,21 @@ need_pkgs() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get "${lock[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-# What the later stages of the whole test command install (each stage still asks for its own with
-# need_pkgs; a package missing here is then installed by its stage, only later). On a fresh machine
-# these downloads and installs took about a minute of the run (2026-12-17), apt's time, not the CPU's:
-# test.sh installs them in the background while 10-native and 20-sanitize compile and run.
-TMK_LATER_PKGS=(qemu-user gcc-aarch64-linux-gnu g++-aarch64-linux-gnu binutils-aarch64-linux-gnu
-  libc6-dev-arm64-cross llvm-19 python3-dev python3-venv python3-pip python3-numpy python3-scipy
-  python3-pytest python3-mesonpy python3-dask python3-distributed clang libclang-rt-14-dev valgrind
-  cmake make gcovr binutils libc6-dev python3)
+# What the later stages of the whole test command install besides TMK_AARCH64_PKGS (below) and
+# python/venv.sh's TMK_PYTHON_PKGS: the packages those stages name themselves (each stage still asks
+# for its own with need_pkgs; a package missing here is then installed by its stage, only later). On
+# a fresh machine these downloads and installs took about a minute of the run (2026-12-17), apt's
+# time, not the CPU's: test.sh installs them in the background while 10-native and 20-sanitize run.
+TMK_LATER_PKGS=(binutils-aarch64-linux-gnu llvm-19 clang libclang-rt-14-dev valgrind cmake make gcovr
+  binutils libc6-dev python3)
 
-# prefetch_pkgs LOG -- start installing TMK_LATER_PKGS in the background (output to LOG); sets
-# TMK_PREFETCH_PID, which need_pkgs waits for.
+# prefetch_pkgs LOG -- start installing the later stages' packages in the background (output to LOG);
+# sets TMK_PREFETCH_PID, which need_pkgs waits for. python/venv.sh must be sourced.
 prefetch_pkgs() {
   TMK_PREFETCH_LOG=$1
   mkdir -p "$(dirname "$TMK_PREFETCH_LOG")"
-  ( t0=$(date +%s); need_pkgs "${TMK_LATER_PKGS[@]}" && echo "done in $(( $(date +%s) - t0 )) s" ) \
+  local pkgs=("${TMK_AARCH64_PKGS[@]}" "${TMK_PYTHON_PKGS[@]}" "${TMK_LATER_PKGS[@]}")
+  ( t0=$(date +%s); need_pkgs "${pkgs[@]}" && echo "done in $(( $(date +%s) - t0 )) s" ) \
     > "$TMK_PREFETCH_LOG" 2>&1 &
   TMK_PREFETCH_PID=$!
 }

@@ -19,7 +19,10 @@ t_start=$(date +%s)
 
 need_pkgs gcc g++ meson ninja-build pkg-config
 # The whole command: the later stages' packages install in the background meanwhile.
-[ -z "${TMK_STAGES:-}" ] && prefetch_pkgs build/test-prefetch.log
+if [ -z "${TMK_STAGES:-}" ]; then
+  . python/venv.sh  # (TMK_PYTHON_PKGS)
+  prefetch_pkgs build/test-prefetch.log
+fi
 
 TMK_STAGE_FAILED=""
 ran=""
