@@ -33,14 +33,16 @@ setup_build "$a64_asan" --cross-file cross/aarch64-linux-gnu.ini --werror -Dbenc
 # Only the programs those tests run are built (with every test, fused_model.c alone took 12 of the
 # build's 68 s of CPU).
 a64_asan_tests=$(meson test -C "$a64_asan" --list 2>/dev/null | sed -n 's/^tmk\(:[a-z0-9_-]*\)\? \/ //p')
-[ "${TMK_AARCH64_ASAN_ALL:-0}" = 1 ] || a64_asan_tests=$(printf '%s\n' $a64_asan_tests | grep -E -- '-neon$')
-mapfile -t a64_asan_exes < <(meson introspect --tests "$a64_asan" | /usr/bin/python3 -c '
+a64_asan_exes=()  # (none named: everything)
+if [ "${TMK_AARCH64_ASAN_ALL:-0}" != 1 ]; then
+  a64_asan_tests=$(printf '%s\n' $a64_asan_tests | grep -E -- '-neon$')
+  mapfile -t a64_asan_exes < <(meson introspect --tests "$a64_asan" | /usr/bin/python3 -c '
 import json, os, sys
 names, root = set(sys.argv[1].split()), os.path.realpath(sys.argv[2])
 for t in json.load(sys.stdin):
     if t["name"] in names: print(os.path.relpath(os.path.realpath(t["cmd"][0]), root))' "$a64_asan_tests" "$a64_asan" | sort -u)
-[ "${#a64_asan_exes[@]}" -gt 0 ] || { echo "40-aarch64: no test programs for the ASan run"; exit 1; }
-[ "${TMK_AARCH64_ASAN_ALL:-0}" = 1 ] && a64_asan_exes=()  # everything
+  [ "${#a64_asan_exes[@]}" -gt 0 ] || { echo "40-aarch64: no test programs for the ASan run"; exit 1; }
+fi
 ninja_build "$a64_asan" "${a64_asan_exes[@]}"
 TMK_TEST_SCALE="${TMK_AARCH64_ASAN_SCALE:-0.25}" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
   meson_test "$a64_asan" --no-rebuild --timeout-multiplier 4 $a64_asan_tests || rc=1
