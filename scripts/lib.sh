@@ -2,7 +2,6 @@
 # Sourced, not run. Works as root on a minimal Debian 12 (apt only).
 
 TMK_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-TMK_STAGE_TIMES=""
 # Stages run in subshells, so counts go to a file: one "passed failed" line per tally.
 : "${TMK_TALLY_FILE:=$(mktemp)}"
 export TMK_TALLY_FILE
@@ -91,8 +90,10 @@ child_cpu() {
 }
 
 # stage FILE -- source one stage script under a timer; a failing stage is reported, not fatal.
+# Appends "NAME STATUS WALL CPU" to TMK_STAGE_RESULTS (test.sh runs stages side by side, each in
+# its own subshell, so results go through a file as the tallies do).
 stage() {
-  local f=$1 name t0 t1 c0 c1
+  local f=$1 name t0 t1 c0 c1 rc=0
   name=$(basename "$f" .sh)
   echo
   echo "=== stage $name"
@@ -101,15 +102,24 @@ stage() {
   # Not under "if": bash ignores set -e in a tested context, even inside a subshell.
   ( set -e; . "$f" )
   if [ $? -ne 0 ]; then
+    rc=1
     echo "=== stage $name FAILED"
-    TMK_STAGE_FAILED="${TMK_STAGE_FAILED:-} $name"
     tally 0 1   # the stage itself (a build error, a missing tool) counts as a failure
   fi
   t1=$(date +%s)
   child_cpu; c1=$TMK_CPU
   # Wall time, and CPU time, which other load on the machine disturbs much less.
-  TMK_STAGE_TIMES="$TMK_STAGE_TIMES$(printf '%-24s %4ds  (cpu %4ds)' "$name" $((t1 - t0)) $((c1 - c0)))\n"
+  echo "$name $rc $((t1 - t0)) $((c1 - c0))" >> "$TMK_STAGE_RESULTS"
+  return "$rc"
 }
+
+# stage_after FILE -- the stages FILE's stage must follow (its "# after:" line): they build or
+# install what it uses (build/test-native, the install, build/test-aarch64).
+stage_after() { sed -n 's/^# after: *\([0-9a-z -]*\).*/\1/p' "$1"; }
+
+# stage_needs_pkgs FILE -- FILE installs packages of its own (need_pkgs): with the background
+# install still running, it would wait for that.
+stage_needs_pkgs() { grep -q '^[^#]*need_pkgs' "$1"; }
 
 # ninja's parallel jobs: one a core (ninja's default is cores + 2, more compilers at once than cores
 # on a machine that other builds share); TMK_JOBS overrides.

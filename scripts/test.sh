@@ -1,15 +1,17 @@
 #!/bin/bash
 # test.sh -- the README test command: installs what is missing, builds every configuration, runs every test.
-# Stages live in scripts/test.d/NN-name.sh and run in order; TMK_STAGES="10-native 20-sanitize"
-# runs only those, --quick only the native and sanitizer stages (the edit-test loop). Ends with one
-# "N passed, N failed" line; exits non-zero when anything failed.
+# Stages live in scripts/test.d/NN-name.sh; TMK_STAGES="10-native 20-sanitize" runs only those,
+# --quick only the native and sanitizer stages (the edit-test loop). Two stages run at a time
+# (TMK_STAGE_SLOTS, default 2; 1 runs them one after another in order, output as it comes), each
+# stage's output shown whole when it ends. Ends with one "N passed, N failed" line; exits non-zero
+# when anything failed.
 set -uo pipefail
 # Named, so that stages added later stay out of the quick run.
 quick_stages="10-native 20-sanitize"
 for arg in "$@"; do
   case $arg in
     --quick) TMK_STAGES=$quick_stages ;;
-    -h|--help) sed -n '2,5s/^# \{0,1\}//p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7s/^# \{0,1\}//p' "$0"; exit 0 ;;
     *) echo "usage: bash scripts/test.sh [--quick]   (TMK_STAGES=\"NN-name ...\" picks stages)" >&2; exit 2 ;;
   esac
 done
@@ -24,18 +26,76 @@ if [ -z "${TMK_STAGES:-}" ]; then
   prefetch_pkgs build/test-prefetch.log
 fi
 
-TMK_STAGE_FAILED=""
-ran=""
+TMK_STAGE_RESULTS=$(mktemp)
+stage_failed=""
+files=() names=()
 for f in scripts/test.d/*.sh; do
   name=$(basename "$f" .sh)
   if [ -n "${TMK_STAGES:-}" ] && ! [[ " $TMK_STAGES " == *" $name "* ]]; then continue; fi
-  stage "$f"
-  ran="$ran $name"
+  files+=("$f") names+=("$name")
 done
 # A stage named but not found (a typo, a stage renamed) would otherwise pass by running nothing.
 for name in ${TMK_STAGES:-}; do
-  [[ "$ran " == *" $name "* ]] || { echo "no stage scripts/test.d/$name.sh"; TMK_STAGE_FAILED="${TMK_STAGE_FAILED} $name"; tally 0 1; }
+  [[ " ${names[*]} " == *" $name "* ]] || { echo "no stage scripts/test.d/$name.sh"; stage_failed="$stage_failed $name"; tally 0 1; }
 done
+
+: "${TMK_STAGE_SLOTS:=2}"
+if [ "$TMK_STAGE_SLOTS" -le 1 ]; then
+  for f in "${files[@]}"; do stage "$f"; done
+else
+  # Side by side: the machine's cores stay busy where one stage alone leaves one idle (its link
+  # steps, its last long test, pip, the fuzzers' replay; about a tenth of the test command's time
+  # one after another on 2 cores, 2026-12-17). A stage starts when the stages of its "# after:"
+  # line have ended (those of them that run) and a slot is free: the longest ones first, so that
+  # none of them is left to run alone at the end (TMK_STAGE_FIRST; then file order), and while
+  # the background install runs, the stages that do not wait for it.
+  first=${TMK_STAGE_FIRST:-"40-aarch64 10-native 60-fuzz 20-sanitize 62-memcheck"}
+  order=()
+  for name in $first; do [[ " ${names[*]} " == *" $name "* ]] && order+=("$name"); done
+  for name in "${names[@]}"; do [[ " ${order[*]} " == *" $name "* ]] || order+=("$name"); done
+  mkdir -p build/stage-logs
+  declare -A pid_of=() done_=()
+  running=0 prefetching=${TMK_PREFETCH_PID:-}
+  # eligible NAME -- NAME may start now: the stages it follows have ended or do not run.
+  eligible() {
+    local dep
+    for dep in $(stage_after "scripts/test.d/$1.sh"); do
+      [[ " ${names[*]} " == *" $dep "* ]] && [ -z "${done_[$dep]:-}" ] && return 1
+    done
+    return 0
+  }
+  while :; do
+    while [ "$running" -lt "$TMK_STAGE_SLOTS" ]; do
+      pick="" wait_pkgs=""
+      for name in "${order[@]}"; do
+        [ -n "${pid_of[$name]:-}" ] || [ -n "${done_[$name]:-}" ] && continue
+        eligible "$name" || continue
+        if [ -n "$prefetching" ] && stage_needs_pkgs "scripts/test.d/$name.sh"; then
+          [ -n "$wait_pkgs" ] || wait_pkgs=$name
+          continue
+        fi
+        pick=$name; break
+      done
+      # Nothing else to run: a stage that waits for the background install starts anyway.
+      [ -n "$pick" ] || pick=$wait_pkgs
+      [ -n "$pick" ] || break
+      stage "scripts/test.d/$pick.sh" > "build/stage-logs/$pick.log" 2>&1 &
+      pid_of[$pick]=$!
+      running=$((running + 1))
+    done
+    [ "$running" -gt 0 ] || break
+    wait -n -p ended
+    for name in "${names[@]}"; do
+      if [ "${pid_of[$name]:-}" = "$ended" ]; then
+        cat "build/stage-logs/$name.log"
+        done_[$name]=1
+        unset "pid_of[$name]"
+        running=$((running - 1))
+      fi
+    done
+    [ "$ended" = "$prefetching" ] && prefetching=""
+  done
+fi
 if [ -n "${TMK_PREFETCH_PID:-}" ]; then
   wait "$TMK_PREFETCH_PID" 2>/dev/null || true
   echo "background install: $(tail -1 "$TMK_PREFETCH_LOG")"
@@ -44,10 +104,15 @@ read -r TMK_PASSED TMK_FAILED < <(tally_sum)
 rm -f "$TMK_TALLY_FILE"
 
 echo
-echo "=== stage times"
-printf "%b" "$TMK_STAGE_TIMES"
+echo "=== stage times (wall, and CPU, which other load on the machine disturbs much less)"
+for name in "${names[@]}"; do
+  read -r _ rc wall cpu < <(grep "^$name " "$TMK_STAGE_RESULTS" || echo "$name 1 0 0")
+  printf '%-24s %4ds  (cpu %4ds)\n' "$name" "$wall" "$cpu"
+  [ "$rc" -eq 0 ] || stage_failed="$stage_failed $name"
+done
+rm -f "$TMK_STAGE_RESULTS"
 child_cpu
 printf '%-24s %4ds  (cpu %4ds)\n' "total" $(( $(date +%s) - t_start )) "$TMK_CPU"
-[ -n "$TMK_STAGE_FAILED" ] && echo "failed stages:$TMK_STAGE_FAILED"
+[ -n "$stage_failed" ] && echo "failed stages:$stage_failed"
 echo "tmk: $TMK_PASSED passed, $TMK_FAILED failed"
-[ "$TMK_FAILED" -eq 0 ] && [ -z "$TMK_STAGE_FAILED" ]
+[ "$TMK_FAILED" -eq 0 ] && [ -z "$stage_failed" ]

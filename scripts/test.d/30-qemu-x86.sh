@@ -1,4 +1,5 @@
 # 30-qemu-x86 -- the dispatcher's real CPU detection under qemu-x86_64 CPU models, and the suite on an AVX2-only CPU.
+# after: 10-native (its programs, or its libtmk.so: lib.sh native_build)
 # x86-64 hosts only. tests/isa_probe prints the ISA tmk picked: Nehalem must give sse2, Haswell
 # avx2, Haswell without one of AVX2's prerequisites sse2 (lib.sh's TMK_QEMU_PICKS), this machine
 # what /proc/cpuinfo implies; TMK_ISA forces or (unknown/unavailable) refuses.

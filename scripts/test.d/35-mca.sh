@@ -1,4 +1,5 @@
 # 35-mca -- the kernels' codegen held to a model: llvm-mca 19's cycles per sample of every kernel loop against scripts/mca-baseline.txt.
+# after: 10-native 40-aarch64 (their kernel objects: 40-aarch64 builds build/test-aarch64 whole)
 # Fails when a loop models more than 10 % slower than the table (a spill, a register copy, a load
 # that no longer folds) or can no longer be found; names loops more than 10 % faster. After a kernel
 # change that should stand, `bash scripts/mca.sh --update` rewrites the table (commit it with the

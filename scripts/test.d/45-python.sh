@@ -1,4 +1,5 @@
 # 45-python -- the Python module: pip install into a fresh venv (Debian packages only, offline), then its pytest suite against the C library (ctypes) and the README's Python example.
+# after: 10-native (its programs, or its libtmk.so: lib.sh native_build)
 . python/venv.sh
 t0=$(date +%s)
 need_pkgs "${TMK_PYTHON_PKGS[@]}"

@@ -1,4 +1,5 @@
 # 62-memcheck -- the main suite (tests/meson.build, 10-native's release build) under valgrind memcheck, AVX2 and below, at a reduced case count.
+# after: 10-native (its programs, or its libtmk.so: lib.sh native_build)
 # valgrind 3.19 cannot decode AVX-512; it also hides AVX-512 from cpuid, so tmk never picks it
 # there and the *-avx512 tests are simply not run. valgrind computes x87 long double in 64 bits:
 # tests/curves.c then stops comparing f64 values with its long double references (too few bits

@@ -1,4 +1,5 @@
 # 63-embed -- tmk as users embed it: soname and version; a meson subproject, CMake find_package and a C++17 program, each built and run in a temporary directory.
+# after: 50-install (lib.sh install_tmk: one install, made by the first of the two)
 # (The pkg-config C consumer and the exports are 50-install's; both stages use lib.sh's install_tmk.)
 need_pkgs gcc g++ cmake make binutils  # cmake's default generator needs make
 failed=
