@@ -65,6 +65,11 @@ else
     return 0
   }
   while :; do
+    # An install that has ended (at once when nothing was missing) no longer holds back the stages
+    # that need packages, though wait -n has not reported it yet (bash reaps it on its own).
+    if [ -n "$prefetching" ] && { ! [ -e "/proc/$prefetching" ] || grep -q '^[0-9]* (.*) Z' "/proc/$prefetching/stat" 2>/dev/null; }; then
+      prefetching=""
+    fi
     while [ "$running" -lt "$TMK_STAGE_SLOTS" ]; do
       pick="" wait_pkgs=""
       for name in "${order[@]}"; do
