@@ -43,7 +43,9 @@ else
   per=$(( (runs + 1) / 2 + nseeds + 1 ))
   fuzz_mode="seeds $seed and $((seed + 1)), $(( (runs + 1) / 2 )) inputs each after the $nseeds seeds"
   fuzz_jobs=(1 2)
+  # Side by side when TMK_JOBS allows (test.sh gives a stage one job while another stage runs).
   fuzz_job 1 -seed="$seed" -runs="$per" -max_total_time=600 &
+  [ "$TMK_JOBS" -ge 2 ] || wait
   fuzz_job 2 -seed="$((seed + 1))" -runs="$per" -max_total_time=600 &
   wait
 fi
