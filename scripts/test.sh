@@ -1,10 +1,10 @@
 #!/bin/bash
 # test.sh -- the README test command: installs what is missing, builds every configuration, runs every test.
 # Stages live in scripts/test.d/NN-name.sh; TMK_STAGES="10-native 20-sanitize" runs only those,
-# --quick only the native and sanitizer stages (the edit-test loop). Two stages run at a time
-# (TMK_STAGE_SLOTS, default 2; 1 runs them one after another in order, output as it comes), each
-# stage's output shown whole when it ends. Ends with one "N passed, N failed" line; exits non-zero
-# when anything failed.
+# --quick only the native and sanitizer stages (the edit-test loop). The whole command runs two
+# stages at a time, each on its share of the cores, its output shown whole when it ends;
+# TMK_STAGE_SLOTS=1 (the default with TMK_STAGES or --quick) runs them in order, output as it
+# comes. Ends with one "N passed, N failed" line; exits non-zero when anything failed.
 set -uo pipefail
 # Named, so that stages added later stay out of the quick run.
 quick_stages="10-native 20-sanitize"
@@ -39,13 +39,17 @@ for name in ${TMK_STAGES:-}; do
   [[ " ${names[*]} " == *" $name "* ]] || { echo "no stage scripts/test.d/$name.sh"; stage_failed="$stage_failed $name"; tally 0 1; }
 done
 
-: "${TMK_STAGE_SLOTS:=2}"
+# A subset runs in order: it is the edit-test loop, where output as it comes helps and where two
+# stages side by side end later than one after another (--quick: 20-sanitize on one core alone
+# takes longer than both stages on two).
+if [ -n "${TMK_STAGES:-}" ]; then : "${TMK_STAGE_SLOTS:=1}"; else : "${TMK_STAGE_SLOTS:=2}"; fi
 if [ "$TMK_STAGE_SLOTS" -le 1 ]; then
   for f in "${files[@]}"; do stage "$f"; done
 else
-  # Side by side: the machine's cores stay busy where one stage alone leaves one idle (its link
-  # steps, its last long test, pip, the fuzzers' replay; about a tenth of the test command's time
-  # one after another on 2 cores, 2026-12-17). A stage starts when the stages of its "# after:"
+  # Side by side, each stage on its share of the cores: one stage on all of them leaves cores idle
+  # (its link steps, its last long test, pip, the fuzzers' replay) and its parallel jobs slow each
+  # other down. On a 2-core Zen 3 VM in the same hour: 879 s wall and 1679 s CPU, against 1106 s
+  # and 2002 s one after another (2026-12-17). A stage starts when the stages of its "# after:"
   # line have ended (those of them that run) and a slot is free: the longest ones first, so that
   # none of them is left to run alone at the end (TMK_STAGE_FIRST; then file order), and while
   # the background install runs, the stages that do not wait for it.
