@@ -88,17 +88,17 @@ else
       # Nothing else to run: a stage that waits for the background install starts anyway.
       [ -n "$pick" ] || pick=$wait_pkgs
       [ -n "$pick" ] || break
-      # Its share of the cores: more compilers and tests at once than cores made every stage
-      # slower (CPU 2270 s against 2002 s one after another, 2026-12-17). All of them when nothing
-      # else runs now or can start until it ends.
-      jobs_=$(( $(nproc) / TMK_STAGE_SLOTS )); [ "$jobs_" -ge 1 ] || jobs_=1
+      # Its share of TMK_JOBS (lib.sh: the cores): more compilers and tests at once than cores made
+      # every stage slower (CPU 2270 s against 2002 s one after another, 2026-12-17). All of them
+      # when nothing else runs now or can start until it ends.
+      jobs_=$(( TMK_JOBS / TMK_STAGE_SLOTS )); [ "$jobs_" -ge 1 ] || jobs_=1
       if [ "$running" -eq 0 ]; then
         alone=1
         for name in "${order[@]}"; do
           [ "$name" = "$pick" ] || [ -n "${done_[$name]:-}" ] && continue
           eligible "$name" && { alone=0; break; }
         done
-        [ "$alone" -eq 0 ] || jobs_=$(nproc)
+        [ "$alone" -eq 0 ] || jobs_=$TMK_JOBS
       fi
       TMK_JOBS=$jobs_ MESON_TESTTHREADS=$jobs_ stage "scripts/test.d/$pick.sh" > "build/stage-logs/$pick.log" 2>&1 &
       pid_of[$pick]=$!
