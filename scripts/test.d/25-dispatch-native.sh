@@ -1,6 +1,6 @@
 # 25-dispatch-native -- -Ddispatch=native: built for AVX2+FMA by the compiler flags, no detection; the
-# after: 10-native (its programs, or its libtmk.so: lib.sh native_build)
 # suite must find exactly scalar and avx2 built and available, TMK_ISA choosing between them.
+# after: 10-native (its programs, or its libtmk.so: lib.sh native_build)
 if [ "$(uname -m)" = x86_64 ] && grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo; then
   setup_build build/test-dispatch-native --werror -Dbench=disabled -Ddispatch=native \
     "-Dc_args=-mavx2 -mfma"
