@@ -12,10 +12,10 @@ tally_sum() { awk '{p+=$1; f+=$2} END {printf "%d %d\n", p, f}' "$TMK_TALLY_FILE
 # While test.sh's background install (prefetch_pkgs) runs, it waits for that to end first.
 need_pkgs() {
   local missing=() p
-  if [ -n "${TMK_PREFETCH_PID:-}" ] && kill -0 "$TMK_PREFETCH_PID" 2>/dev/null; then
+  if prefetch_running; then
     local w0
     w0=$(date +%s)
-    while kill -0 "$TMK_PREFETCH_PID" 2>/dev/null; do sleep 1; done
+    while prefetch_running; do sleep 1; done
     echo "== waited $(( $(date +%s) - w0 )) s for the background install (${TMK_PREFETCH_LOG:-})"
   fi
   for p in "$@"; do
@@ -38,6 +38,13 @@ need_pkgs() {
 # time, not the CPU's: test.sh installs them in the background while 10-native and 20-sanitize run.
 TMK_LATER_PKGS=(binutils-aarch64-linux-gnu llvm-19 clang libclang-rt-14-dev valgrind cmake make gcovr
   binutils libc6-dev python3)
+
+# prefetch_running -- test.sh's background install (TMK_PREFETCH_PID) has not ended. (Ended, it is
+# a zombie until test.sh waits for it, and kill -0 still reaches it.)
+prefetch_running() {
+  [ -n "${TMK_PREFETCH_PID:-}" ] && kill -0 "$TMK_PREFETCH_PID" 2>/dev/null &&
+    ! grep -q '^[0-9]* (.*) Z' "/proc/$TMK_PREFETCH_PID/stat" 2>/dev/null
+}
 
 # prefetch_pkgs LOG -- start installing the later stages' packages in the background (output to LOG);
 # sets TMK_PREFETCH_PID, which need_pkgs waits for. python/venv.sh must be sourced.

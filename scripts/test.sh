@@ -59,7 +59,7 @@ else
   for name in "${names[@]}"; do [[ " ${order[*]} " == *" $name "* ]] || order+=("$name"); done
   mkdir -p build/stage-logs
   declare -A pid_of=() done_=()
-  running=0 prefetching=${TMK_PREFETCH_PID:-}
+  running=0
   # eligible NAME -- NAME may start now: the stages it follows have ended or do not run.
   eligible() {
     local dep
@@ -69,37 +69,24 @@ else
     return 0
   }
   while :; do
-    # An install that has ended (at once when nothing was missing) no longer holds back the stages
-    # that need packages, though wait -n has not reported it yet (bash reaps it on its own).
-    if [ -n "$prefetching" ] && { ! [ -e "/proc/$prefetching" ] || grep -q '^[0-9]* (.*) Z' "/proc/$prefetching/stat" 2>/dev/null; }; then
-      prefetching=""
-    fi
     while [ "$running" -lt "$TMK_STAGE_SLOTS" ]; do
-      pick="" wait_pkgs=""
+      ready=()
       for name in "${order[@]}"; do
         [ -n "${pid_of[$name]:-}" ] || [ -n "${done_[$name]:-}" ] && continue
-        eligible "$name" || continue
-        if [ -n "$prefetching" ] && stage_needs_pkgs "scripts/test.d/$name.sh"; then
-          [ -n "$wait_pkgs" ] || wait_pkgs=$name
-          continue
-        fi
-        pick=$name; break
+        eligible "$name" && ready+=("$name")
       done
-      # Nothing else to run: a stage that waits for the background install starts anyway.
-      [ -n "$pick" ] || pick=$wait_pkgs
-      [ -n "$pick" ] || break
+      [ "${#ready[@]}" -gt 0 ] || break
+      # While the background install runs, a stage that does not wait for it; if none can start,
+      # one that waits for it starts anyway.
+      pick=${ready[0]}
+      if prefetch_running; then
+        for name in "${ready[@]}"; do stage_needs_pkgs "scripts/test.d/$name.sh" || { pick=$name; break; }; done
+      fi
       # Its share of TMK_JOBS (lib.sh: the cores): more compilers and tests at once than cores made
       # every stage slower (CPU 2270 s against 2002 s one after another, 2026-12-17). All of them
       # when nothing else runs now or can start until it ends.
       jobs_=$(( TMK_JOBS / TMK_STAGE_SLOTS )); [ "$jobs_" -ge 1 ] || jobs_=1
-      if [ "$running" -eq 0 ]; then
-        alone=1
-        for name in "${order[@]}"; do
-          [ "$name" = "$pick" ] || [ -n "${done_[$name]:-}" ] && continue
-          eligible "$name" && { alone=0; break; }
-        done
-        [ "$alone" -eq 0 ] || jobs_=$TMK_JOBS
-      fi
+      [ "$running" -eq 0 ] && [ "${#ready[@]}" -eq 1 ] && jobs_=$TMK_JOBS
       TMK_JOBS=$jobs_ MESON_TESTTHREADS=$jobs_ stage "scripts/test.d/$pick.sh" > "build/stage-logs/$pick.log" 2>&1 &
       pid_of[$pick]=$!
       running=$((running + 1))
@@ -114,7 +101,6 @@ else
         running=$((running - 1))
       fi
     done
-    [ "$ended" = "$prefetching" ] && prefetching=""
   done
 fi
 if [ -n "${TMK_PREFETCH_PID:-}" ]; then
