@@ -82,7 +82,7 @@ ref_lib = static_library('tmk_reference', 'src/reference.c',
 
 # The arc-length tables' build takes 21 square roots a piece of non-negative sums: without errno
 # (which they never set) they vectorize.
-arclen_lib = static_library('tmk_arclen', 'src/curve_arclen.c',
+arclen_lib = static_library('tmk_arclen', 'src/curve_arclen.c', 'src/curve_arclen_api.c',
   c_args: cc.get_supported_arguments('-fno-math-errno') + have_args + native_args,
   include_directories: kernels_inc,
   gnu_symbol_visibility: 'hidden')

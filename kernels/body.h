@@ -11,7 +11,9 @@
  *   vf_stream_fence, vf_load1 (vf_loadu for a value that feeds one instruction), and optionally
  *   VF_BATCH_UNROLL and vf_trunc_offsets_shared (vf_trunc_offsets for offsets that every channel
  *   of a batched spline call reuses; VF_HAS_TRUNC_SHARED says the header has it);
- * and the same for double with vd_ / VD_ prefixes (VD_LANES, VD_HAS_STREAM, ...). The body also
+ * and the same for double with vd_ / VD_ prefixes (VD_LANES, VD_HAS_STREAM, ...), and for the
+ * arc-length builder (body_arclen_build.h) vd_sqrt (correctly rounded) and vd_put4 (vd_fetch4's
+ * inverse: lane i stores its four values at base[off[i] + 0..3]). The body also
  * compiles as C++, so that the benchmark harness can instantiate it with a counting number type
  * (defining TMK_BODY_NO_TABLE, and the vd_ ops only if it wants the double kernels). Tails run the
  * same vector code on a partial vector, so a result never depends on where in the array its
@@ -70,10 +72,12 @@
 #ifndef VD_LANES
 #error "a kernel table needs the double ops (vd_*) too"
 #endif
+#include "body_arclen_build.h"
 const tmk_kernels TMK_XCAT(tmk_kernels_, TMK_SUFFIX) = {
     VF_ISA,
     VF_FUSED,
     &TMK_XCAT(tmk_part_f32_, TMK_SUFFIX),
     &TMK_XCAT(tmk_part_f64_, TMK_SUFFIX),
+    TMK_XCAT(tmk_arclen_stage_, TMK_SUFFIX),
 };
 #endif

@@ -128,6 +128,41 @@ TMK_ARCLEN_TAB(double, tmk_arclen_cell_f64, tmk_arclen_f64);
     void name(const TAB *TMK_RESTRICT tab, const S *TMK_RESTRICT coeffs, size_t dim, size_t nout, \
               int nderiv, S *const *out, size_t out_stride)
 
+/* The arc-length builder's dense steps (src/curve_arclen.c decides, the kernels compute), on the
+ * 21 Chebyshev-Lobatto nodes of a piece [a, a + h] of a segment whose derivative is C' = vscale
+ * ((e2 t + e1) t + e0): stage 0, the speed at the even nodes and the coarse (10th-degree)
+ * coefficients; stage 1, the odd nodes, the fine (20th-degree) coefficients by parity and the
+ * length; stage 2, the arc length at the nodes and its polynomials before the scaling by h/2. Each
+ * lane does one piece's operations in the scalar order, products and sums rounded apart (no FMA),
+ * so that the tables do not depend on the ISA. Matrices by columns, padded to even lengths. */
+#define TMK_ARCLEN_NODES 21 /* and the sizes below: NC = 11 even, MC = 10 odd coefficients */
+typedef struct tmk_arclen_mats {
+    double tev[12], tod[12];  /* the even and the odd nodes in [0, 1], padded */
+    double dct_c[11][12];     /* coarse coefficients from the even speeds */
+    double dct_e[11][12];     /* fine even coefficients from v_j + v_{20-j} (j < 10) and v_10 */
+    double dct_o[10][10];     /* fine odd ones from v_j - v_{20-j} */
+    double int_e[11][12];     /* the integrals from -1 to node j <= 10 of the even and the odd */
+    double int_o[10][12];     /*   parts, from the fine coefficients */
+    double conv_e[11][12];    /* the antiderivative's odd powers from the even coefficients */
+    double conv_o[10][10];    /*   and its even powers (above 0) from the odd ones */
+    double conv0[21];         /* its constant term from all 21 */
+    double conv32[7][8];      /* float's: powers 0..7 from the first 7 coarse coefficients */
+    double wint[22];          /* 1 / (1 - k^2) for even k <= 20, else 0: half the integral of T_k */
+} tmk_arclen_mats;
+/* One try, its inputs and each stage's outputs; the arrays are padded to multiples of four (the
+ * kernels move them four at a time, vd_fetch4 and vd_put4). */
+typedef struct tmk_arclen_piece {
+    const double *e;           /* in: e2[0..dim), e1[0..dim), e0[0..dim) */
+    double in[4];              /* in: a, h, vscale (and a spare) */
+    double ve[12], cc[12];     /* stage 0: the even speeds, the coarse coefficients */
+    double v[24], ce[12], co[12], len[4]; /* stage 1: all 21 speeds, the fine ones by parity, the length */
+    double y[24], p64[24], p32[8]; /* stage 2: 2 L(x_j) / len - 1 at the nodes, the polynomials */
+} tmk_arclen_piece;
+/* The stages of pieces[idx[i]], i < n. */
+#define TMK_ARCLEN_STAGE_SIG(name)                                                              \
+    void name(const tmk_arclen_mats *TMK_RESTRICT m, size_t dim, int stage,                    \
+              tmk_arclen_piece *pieces, const size_t *idx, size_t n)
+
 /* Kernel kinds, listed once: X(ENUM, kernel, name) for each, in tmk_kind order (tmk.h spells the
  * public enum out; the assertions below keep the two in step). kernel names the kind's loops in
  * kernels/ (tmk_direct_<kernel>_f32_<isa>), name is tmk_kind_name's string. */
@@ -176,6 +211,7 @@ typedef struct tmk_kernels {
     int fused;
     const tmk_kernels_f32_part *f32;
     const tmk_kernels_f64_part *f64;
+    TMK_ARCLEN_STAGE_SIG((*arclen_stage));
 } tmk_kernels;
 
 /* Table layout, shared by every ISA because a table outlives ISA selection: row i is

@@ -87,6 +87,7 @@ static inline vd vd_add(vd a, vd b) { return _mm256_add_pd(a, b); }
 static inline vd vd_sub(vd a, vd b) { return _mm256_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm256_mul_pd(a, b); }
 static inline vd vd_div(vd a, vd b) { return _mm256_div_pd(a, b); }
+static inline vd vd_sqrt(vd a) { return _mm256_sqrt_pd(a); }
 static inline vd vd_fma(vd a, vd b, vd c) { return _mm256_fmadd_pd(a, b, c); }
 static inline vd vd_fnma(vd a, vd b, vd c) { return _mm256_fnmadd_pd(a, b, c); }
 static inline vd vd_max_sel(vd a, vd b) { return _mm256_max_pd(a, b); }
@@ -187,6 +188,15 @@ static inline void vd_fetch4(const double *base, const size_t off[4], vd k[4])
     k[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
     k[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
     k[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+static inline void vd_put4(double *base, const size_t off[4], const vd k[4])
+{
+    const __m256d t0 = _mm256_unpacklo_pd(k[0], k[1]), t1 = _mm256_unpackhi_pd(k[0], k[1]);
+    const __m256d t2 = _mm256_unpacklo_pd(k[2], k[3]), t3 = _mm256_unpackhi_pd(k[2], k[3]);
+    _mm256_storeu_pd(base + off[0], _mm256_permute2f128_pd(t0, t2, 0x20));
+    _mm256_storeu_pd(base + off[1], _mm256_permute2f128_pd(t1, t3, 0x20));
+    _mm256_storeu_pd(base + off[2], _mm256_permute2f128_pd(t0, t2, 0x31));
+    _mm256_storeu_pd(base + off[3], _mm256_permute2f128_pd(t1, t3, 0x31));
 }
 
 #endif

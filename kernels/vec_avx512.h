@@ -139,6 +139,7 @@ static inline vd vd_add(vd a, vd b) { return _mm512_add_pd(a, b); }
 static inline vd vd_sub(vd a, vd b) { return _mm512_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm512_mul_pd(a, b); }
 static inline vd vd_div(vd a, vd b) { return _mm512_div_pd(a, b); }
+static inline vd vd_sqrt(vd a) { return _mm512_sqrt_pd(a); }
 static inline vd vd_fma(vd a, vd b, vd c) { return _mm512_fmadd_pd(a, b, c); }
 static inline vd vd_fnma(vd a, vd b, vd c) { return _mm512_fnmadd_pd(a, b, c); }
 static inline vd vd_max_sel(vd a, vd b) { return _mm512_max_pd(a, b); }
@@ -233,6 +234,13 @@ static inline void vd_fetch4(const double *base, const size_t off[8], vd k[4])
     k[1] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(2, 0, 2, 0));
     k[2] = _mm512_shuffle_f64x2(t0, t2, _MM_SHUFFLE(3, 1, 3, 1));
     k[3] = _mm512_shuffle_f64x2(t1, t3, _MM_SHUFFLE(3, 1, 3, 1));
+}
+static inline void vd_put4(double *base, const size_t off[8], const vd k[4])
+{
+    double t[4][8]; /* (through memory: this machine's tests cannot run AVX-512) */
+    for (int j = 0; j < 4; j++) _mm512_storeu_pd(t[j], k[j]);
+    for (int l = 0; l < 8; l++)
+        for (int j = 0; j < 4; j++) base[off[l] + j] = t[j][l];
 }
 
 #endif

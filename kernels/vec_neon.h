@@ -156,6 +156,7 @@ static inline vd vd_add(vd a, vd b) { return vaddq_f64(a, b); }
 static inline vd vd_sub(vd a, vd b) { return vsubq_f64(a, b); }
 static inline vd vd_mul(vd a, vd b) { return vmulq_f64(a, b); }
 static inline vd vd_div(vd a, vd b) { return vdivq_f64(a, b); }
+static inline vd vd_sqrt(vd a) { return vsqrtq_f64(a); }
 static inline vd vd_fma(vd a, vd b, vd c) { return vfmaq_f64(c, a, b); }
 static inline vd vd_fnma(vd a, vd b, vd c) { return vfmsq_f64(c, a, b); }
 static inline vd vd_max_sel(vd a, vd b)
@@ -231,6 +232,13 @@ static inline void vd_fetch4(const double *base, const size_t off[2], vd k[4])
     k[1] = vzip2q_f64(a.val[0], b.val[0]);
     k[2] = vzip1q_f64(a.val[1], b.val[1]);
     k[3] = vzip2q_f64(a.val[1], b.val[1]);
+}
+static inline void vd_put4(double *base, const size_t off[2], const vd k[4])
+{
+    for (int h = 0; h < 2; h++) {
+        vst1q_f64(base + off[0] + 2 * h, vzip1q_f64(k[2 * h], k[2 * h + 1]));
+        vst1q_f64(base + off[1] + 2 * h, vzip2q_f64(k[2 * h], k[2 * h + 1]));
+    }
 }
 
 #include "vec_quad128.h"

@@ -50,6 +50,7 @@ static inline vd vd_add(vd a, vd b) { return a + b; }
 static inline vd vd_sub(vd a, vd b) { return a - b; }
 static inline vd vd_mul(vd a, vd b) { return a * b; }
 static inline vd vd_div(vd a, vd b) { return a / b; }
+static inline vd vd_sqrt(vd a) { return __builtin_sqrt(a); }
 static inline vd vd_fma(vd a, vd b, vd c) { return a * b + c; }
 static inline vd vd_fnma(vd a, vd b, vd c) { return c - a * b; }
 static inline vd vd_max_sel(vd a, vd b) { return a > b ? a : b; }
@@ -84,6 +85,10 @@ static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[1])
 static inline void vd_fetch4(const double *base, const size_t off[1], vd k[4])
 {
     for (int j = 0; j < 4; j++) k[j] = base[off[0] + j];
+}
+static inline void vd_put4(double *base, const size_t off[1], const vd k[4])
+{
+    for (int j = 0; j < 4; j++) base[off[0] + j] = k[j];
 }
 
 /* Quads for the curve kernels (four coordinates of one point: qf float, qd double): plain arrays,

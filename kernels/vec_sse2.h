@@ -93,6 +93,7 @@ static inline vd vd_add(vd a, vd b) { return _mm_add_pd(a, b); }
 static inline vd vd_sub(vd a, vd b) { return _mm_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm_mul_pd(a, b); }
 static inline vd vd_div(vd a, vd b) { return _mm_div_pd(a, b); }
+static inline vd vd_sqrt(vd a) { return _mm_sqrt_pd(a); }
 static inline vd vd_fma(vd a, vd b, vd c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
 static inline vd vd_fnma(vd a, vd b, vd c) { return _mm_sub_pd(c, _mm_mul_pd(a, b)); }
 static inline vd vd_max_sel(vd a, vd b) { return _mm_max_pd(a, b); }
@@ -147,6 +148,13 @@ static inline void vd_fetch4(const double *base, const size_t off[2], vd k[4])
         __m128d a = _mm_loadu_pd(base + off[0] + 2 * h), b = _mm_loadu_pd(base + off[1] + 2 * h);
         k[2 * h] = _mm_unpacklo_pd(a, b);
         k[2 * h + 1] = _mm_unpackhi_pd(a, b);
+    }
+}
+static inline void vd_put4(double *base, const size_t off[2], const vd k[4])
+{
+    for (int h = 0; h < 2; h++) {
+        _mm_storeu_pd(base + off[0] + 2 * h, _mm_unpacklo_pd(k[2 * h], k[2 * h + 1]));
+        _mm_storeu_pd(base + off[1] + 2 * h, _mm_unpackhi_pd(k[2 * h], k[2 * h + 1]));
     }
 }
 

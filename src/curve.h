@@ -32,8 +32,21 @@ int tmk_points_meet_points(const tmk_points_span *a, const tmk_points_span *b);
 tmk_status tmk_curve_check_out(const tmk_curve *curve, const void *in, size_t esz, size_t n,
                                int nderiv, void *const *out, size_t out_stride);
 
+/* The arc-length tables (kernel_abi.h's layout), built by curve_arclen.c. */
+struct tmk_arclen {
+    double length;
+    size_t bytes;
+    float *rows32;
+    double *rows64;
+    tmk_arclen_cell_f32 *grid32;
+    tmk_arclen_cell_f64 *grid64;
+    tmk_arclen_f32 t32;
+    tmk_arclen_f64 t64;
+    uint32_t first[]; /* nseg + 1, shared: both tables have the same pieces */
+};
+
 /* curve_arclen.c: builds curve->arclen from the double coefficients (TMK_OK, or TMK_ERR_NOMEM with
- * nothing allocated), and frees it. */
+ * nothing allocated); curve_arclen_api.c: frees it. */
 tmk_status tmk_curve_arclen_build(tmk_curve *curve);
 void tmk_curve_arclen_free(tmk_curve *curve);
 

@@ -1,4 +1,4 @@
-/* curve_arclen.c -- arc-length tables, built at create by adaptive Clenshaw-Curtis on the speed, and the arc-length entry points. */
+/* curve_arclen.c -- the arc-length tables, built at create by adaptive Clenshaw-Curtis on the speed (curve_arclen_api.c has the entry points). */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -35,19 +35,15 @@
  * tmk.h's bounds are relative to the length. The speed is computed from C' scaled by a power of
  * two, so that curves of any size within double's range (2^-970 or 2^900) get their tables.
  * The grids (kernel_abi.h) let u at length find a piece with one load.
+ * Order of work. The trees of CHUNK segments grow a level at a time, so that each step of the
+ * arithmetic runs over every try of the level that reaches it, one try a vector lane: the active
+ * ISA's arclen_stage (kernel_abi.h) computes the speeds, the coefficients, the length and the raw
+ * polynomials, in the scalar order without FMA, so the tables are the same bits on every ISA and
+ * the same as one try at a time; the tests below (coarse_ok, fine_ok, keep) stay here. A tree's
+ * kept pieces are the same whatever the order its tries run in (but for a segment past the
+ * budget), and they are emitted in u order.
  */
 
-struct tmk_arclen {
-    double length;
-    size_t bytes;
-    float *rows32;
-    double *rows64;
-    tmk_arclen_cell_f32 *grid32;
-    tmk_arclen_cell_f64 *grid64;
-    tmk_arclen_f32 t32;
-    tmk_arclen_f64 t64;
-    uint32_t first[]; /* nseg + 1, shared: both tables have the same pieces */
-};
 
 enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 7, MAXCK = 16 };
 enum { BUDGET = 4096, MAXDEPTH = 40 };
@@ -67,84 +63,41 @@ static const struct tshape {
     {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64, {0, 4, 8, 12, 16, 20}, 7, {1, 2, 6, 10, 14, 18, 19}},
 };
 
+/* A segment's scale and tolerances (segment()). */
+typedef struct seginfo {
+    double vnoise;             /* the speed's rounding in this segment, with a margin */
+    double vscale;             /* 2^k: C' is held as 2^-k C', so its squares neither underflow nor overflow */
+    double tol_l[2], tol_u[2], cabs[2];
+    size_t tries;
+} seginfo;
+
 typedef struct ctx {
-    size_t dim, seg, tries, n, cap; /* pieces so far and room for them */
-    double vnoise;                  /* the speed's rounding in this segment, with a margin */
-    double vscale;                  /* 2^k: C' is held as 2^-k C', so its squares neither underflow nor overflow */
+    size_t dim, n, cap;             /* pieces so far and room for them */
     double lo;                      /* the curve's length from below (three chords a segment) */
     double unit32, unit32_inv;      /* the f32 table's unit (kernel_abi.h): 2^k, lo 2^k in [1, 2) for lo < 1 */
     float *r32;
     double *r64;
     int nomem;
     double sum, comp; /* Neumaier: the length up to the next piece is sum + comp */
-    double tol_l[2], tol_u[2], cabs[2];
-    double e2[TMK_CURVE_MAX_DIM], e1[TMK_CURVE_MAX_DIM], e0[TMK_CURVE_MAX_DIM]; /* C' = vscale ((e2 t + e1) t + e0) */
     double xn[NV];              /* the nodes in x: -cos(pi j / 20) */
     double gap[MV], gapmin[MV]; /* xn[j + 1] - xn[j], and the smaller gap next to node j (j >= 1) */
-    double tev[NCP], tod[NCP];  /* the even and odd nodes in [0, 1], padded */
     /* The 21-node matrices split by parity (the nodes are symmetric, x_{20-j} = -x_j), by columns:
      * even k from v_j + v_{20-j} (j < 10) and v_10, odd k from v_j - v_{20-j}; the integrals of
      * the even and the odd T_k(-x) over [-1, x_j] for j <= 10; the antiderivatives' odd powers
-     * from even k, even powers from odd k. */
-    /* (16-byte aligned, with columns of an even number of rows: matvec's SSE2 multiplies read them
-     * from memory directly) */
-    _Alignas(16) double dct_e[NC][NCP];
-    _Alignas(16) double dct_o[MC][MC];
-    _Alignas(16) double int_e[NC][NCP];
-    _Alignas(16) double int_o[MC][NCP];
-    _Alignas(16) double conv_e[NC][NCP];
-    _Alignas(16) double conv_o[MC][MC];
-    _Alignas(16) double dct_c[NC][NCP];
-    double conv0[NV];
-    _Alignas(16) double conv32[TMK_ARCLEN_DP_f32][TMK_ARCLEN_DP_f32 + 1]; /* [k][i]: x^i in the antiderivative
-                                of T_k(-x) that vanishes at -1, k < DP (f32's truncation) */
-    double wint[NP];            /* 1 / (1 - k^2) for even k, else 0: half the integral of T_k */
+     * from even k, even powers from odd k (kernel_abi.h's tmk_arclen_mats). */
+    tmk_arclen_mats m;
+    TMK_ARCLEN_STAGE_SIG((*stage));
     double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
 } ctx;
 
 static double dmin(double a, double b) { return b < a ? b : a; }
 static double dmax(double a, double b) { return b > a ? b : a; }
 
-/* The speed at a + h t_j for the NCP nodes t. GCC's vectors hold the nodes in pairs (SSE2 on
- * x86-64): GCC would vectorize the plain loops over the coordinates instead, adding lanes one by
- * one. Either way each lane's operations are the same. */
-static void speeds(const ctx *cx, double a, double h, const double *restrict t, double *restrict v)
-{
-#if defined(__GNUC__)
-    typedef double v2d __attribute__((vector_size(16)));
-    enum { NH = NCP / 2 };
-    v2d tt[NH], q[NH];
-    for (int j = 0; j < NH; j++) {
-        const v2d tj = {t[2 * j], t[2 * j + 1]};
-        tt[j] = a + h * tj, q[j] = (v2d){0.0, 0.0};
-    }
-    for (size_t d = 0; d < cx->dim; d++) {
-        const v2d e2 = {cx->e2[d], cx->e2[d]}, e1 = {cx->e1[d], cx->e1[d]}, e0 = {cx->e0[d], cx->e0[d]};
-        for (int j = 0; j < NH; j++) {
-            const v2d g = (e2 * tt[j] + e1) * tt[j] + e0;
-            q[j] += g * g;
-        }
-    }
-    for (int j = 0; j < NH; j++) v[2 * j] = sqrt(q[j][0]) * cx->vscale, v[2 * j + 1] = sqrt(q[j][1]) * cx->vscale;
-#else
-    double tt[NCP], q[NCP] = {0};
-    for (int j = 0; j < NCP; j++) tt[j] = a + h * t[j];
-    for (size_t d = 0; d < cx->dim; d++) {
-        const double e2 = cx->e2[d], e1 = cx->e1[d], e0 = cx->e0[d];
-        for (int j = 0; j < NCP; j++) {
-            const double g = (e2 * tt[j] + e1) * tt[j] + e0;
-            q[j] += g * g;
-        }
-    }
-    for (int j = 0; j < NCP; j++) v[j] = sqrt(q[j]) * cx->vscale;
-#endif
-}
-
 /* The integral over x in [-1, 1] of sum_{k<=M} c_k T_k, halved (the piece's length over h). */
 static double half_integral(const ctx *cx, const double *c, int M)
 {
     double s = 0.0;
-    for (int k = 0; k <= M; k++) s += c[k] * cx->wint[k];
+    for (int k = 0; k <= M; k++) s += c[k] * cx->m.wint[k];
     return s;
 }
 
@@ -164,10 +117,10 @@ static double cheb_integral_bound(const ctx *cx, const double *d, int M)
  * oscillation of degree M), with a margin of 2 or more. A tail down at the rounding of the
  * coefficients or of the speed itself (vnoise: C' in the power basis cancels near its zeros)
  * counts as converged, with that as its error. */
-static double tail_error(const ctx *cx, const double *ck, int M, double h, double *ratio)
+static double tail_error(const seginfo *sg, const double *ck, int M, double h, double *ratio)
 {
     const double E = dmax(fabs(ck[M]), fabs(ck[M - 1])), E2 = dmax(fabs(ck[M - 4]), fabs(ck[M - 5]));
-    const double noise = dmax(0x1p-46 * (fabs(ck[0]) + fabs(ck[1])), cx->vnoise);
+    const double noise = dmax(0x1p-46 * (fabs(ck[0]) + fabs(ck[1])), sg->vnoise);
     const double r = E2 > 0.0 ? sqrt(sqrt(E / E2)) : 0.0;
     *ratio = E <= noise ? 0.0 : r;
     if (E <= noise) return h * noise;
@@ -187,28 +140,14 @@ static double round_to(int f32, double x)
 
 /* The arc length over the piece as c_0 + ... + c_dp x^dp, (h/2) times the antiderivative
  * vanishing at x = -1 of the speed's Chebyshev series (f64: all 21 coefficients; f32: the first
- * DP), rounded as stored. Returns sum |c_j|. */
-static double arc_poly(const ctx *cx, int f32, const double *ck, double h, double *c)
+ * DP; raw: the stage's p64 or p32), rounded as stored. Returns sum |c_j|. */
+static double arc_poly(const ctx *cx, int f32, const double *raw, double h, double *c)
 {
     double sabs = 0.0;
     const int dp = f32 ? TMK_ARCLEN_DP_f32 : TMK_ARCLEN_DP_f64;
-    if (f32) {
-        matvec(&cx->conv32[0][0], ck, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DP_f32 + 1, c);
-    } else {
-        double ce[NCP], co[MC], oe[NCP], oo[MC];
-        for (int kk = 0; kk < NC; kk++) ce[kk] = ck[2 * kk];
-        for (int kk = 0; kk < MC; kk++) co[kk] = ck[2 * kk + 1];
-        matvec(&cx->conv_e[0][0], ce, NC, NCP, oe);
-        matvec(&cx->conv_o[0][0], co, MC, MC, oo);
-        double c0 = 0.0;
-        for (int k = 0; k < NV; k++) c0 += cx->conv0[k] * ck[k];
-        c[0] = c0;
-        for (int ii = 0; ii < NC; ii++) c[2 * ii + 1] = oe[ii];
-        for (int ii = 0; ii < MC; ii++) c[2 * ii + 2] = oo[ii];
-    }
     const double un = f32 ? cx->unit32 : 1.0, ui = f32 ? cx->unit32_inv : 1.0; /* (/ un, exactly) */
     for (int i = 0; i <= dp; i++) {
-        c[i] = round_to(f32, 0.5 * h * c[i] * un);
+        c[i] = round_to(f32, 0.5 * h * raw[i] * un);
         sabs += fabs(c[i]) * ui;
     }
     return sabs;
@@ -226,8 +165,8 @@ struct fit {
  * B bounding |dv/dx| and vlo the speed from below next to it (from its neighbours, with margins),
  * K = B / (2 vlo): a Newton step maps an error dx <= the node spacing to K dx^2 when K dx <= 1/2,
  * and the last one leaves at most (h/4) B dx^2 of arc length. */
-static int inverse(const ctx *cx, int i, const double *en, const double *v, double h, double *q,
-                   struct fit *fit)
+static int inverse(const ctx *cx, const seginfo *sg, int i, const double *en, const double *v, double h,
+                   double *q, struct fit *fit)
 {
     const struct tshape *sh = &shape[i];
     if (!fit->sh || fit->sh->dq != sh->dq || memcmp(fit->sh->qn, sh->qn, sizeof sh->qn)) {
@@ -245,7 +184,7 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
             double x0 = horner(q, sh->dq, en[j]);
             x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
             const double dx = fabs(x0 - cx->xn[j]), vhi = 1.5 * dmax(v[j], dmax(v[j - 1], v[j + 1]));
-            ok &= (dx <= cx->gapmin[j]) & (0.5 * h * vhi * dx <= 0.25 * cx->tol_u[i]);
+            ok &= (dx <= cx->gapmin[j]) & (0.5 * h * vhi * dx <= 0.25 * sg->tol_u[i]);
         }
         return ok;
     }
@@ -259,7 +198,7 @@ static int inverse(const ctx *cx, int i, const double *en, const double *v, doub
         const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
         if (!(vlo > 0.0 && dx <= gmin && B * dx <= vlo)) return 0;
         for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
-        if (!(h * B * dx * dx <= cx->tol_u[i])) return 0;
+        if (!(h * B * dx * dx <= sg->tol_u[i])) return 0;
     }
     return 1;
 }
@@ -285,7 +224,7 @@ static int grow(ctx *cx)
     do {                                                                                           \
         const int nw_ = TMK_ARCLEN_NEWTON_##SFX, oq_ = TMK_ARCLEN_OFF_Q(SFX);                      \
         const int op_ = TMK_ARCLEN_OFF_P(SFX), oa_ = TMK_ARCLEN_OFF_A(SFX);                        \
-        const double mid_ = (double)cx->seg + a + 0.5 * h, un_ = UNIT;                             \
+        const double mid_ = (double)seg + a + 0.5 * h, un_ = UNIT;                             \
         for (size_t i_ = (size_t)oa_ + 2; i_ < TMK_ARCLEN_WIDTH(SFX); i_++) (r)[i_] = (T)0;         \
         (r)[0] = (T)(cum * un_), (r)[1] = (T)(len > 0.0 ? 2.0 / (len * un_) : 0.0);                \
         if (nw_) (r)[2] = (T)(0.5 * h), (r)[3] = (T)mid_;                                          \
@@ -296,7 +235,8 @@ static int grow(ctx *cx)
     } while (0)
 
 /* Appends the piece [a, a + h] of length len to both tables. */
-static void emit(ctx *cx, double a, double h, double c[2][NP], double q[2][MAXDQ + 1], double len)
+static void emit(ctx *cx, size_t seg, double a, double h, const double c[2][NP], const double q[2][MAXDQ + 1],
+                 double len)
 {
     if (!grow(cx)) return;
     const double cum = cx->sum + cx->comp;
@@ -310,74 +250,80 @@ static void emit(ctx *cx, double a, double h, double c[2][NP], double q[2][MAXDQ
 
 enum { FAIL = 0, POLY, LINEAR };
 
-/* The piece [a, a + h] (depth levels down): both tables' polynomials, or a linear piece for a
- * table where the whole length is within its bound or the work is forced to end; 0 when a table
- * needs it halved (nothing appended). */
-static int try_piece(ctx *cx, double a, double h, int depth, double *ve)
+/* A try: the piece [a, a + h] of segment seg, depth levels down. */
+typedef struct item {
+    size_t seg;
+    int depth, forced, st[2];
+    double a, h, len;
+} item;
+
+/* A kept piece, until the pieces of its segments are emitted in order. */
+typedef struct rec {
+    size_t seg;
+    double a, h, len;
+    double c[2][NP], q[2][MAXDQ + 1];
+} rec;
+
+/* Stage 0's verdict: a piece whose coarse tail predicts an error 16 times the tolerance is halved
+ * at once. */
+static int coarse_ok(const ctx *cx, const seginfo *sg, const item *it, const tmk_arclen_piece *tv)
 {
-    const int forced = depth >= MAXDEPTH || ++cx->tries > BUDGET;
-    double v[NV], vo[NCP], cc[NCP], r;
-    speeds(cx, a, h, cx->tev, ve);
-    matvec(&cx->dct_c[0][0], ve, NC, NCP, cc);
-    /* The coarse coefficients alone: a piece whose tail predicts an error 16 times the tolerance
-     * is halved at once. */
-    const double ec = tail_error(cx, cc, MC, h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
-    if (!forced && h * half_integral(cx, cc, MC) > 0.25 * cx->tol_l[1] &&
-        (ec > 16.0 * cx->tol_l[0] || ec * r10 > 16.0 * cx->tol_l[1]))
-        return 0;
-    speeds(cx, a, h, cx->tod, vo);
-    double cf[NP], dif[NP + 1], vs[NCP], va[MC], ce[NCP], co[MC];
-    for (int j = 0; j < MC; j++) v[2 * j] = ve[j], v[2 * j + 1] = vo[j];
-    v[MV] = ve[MC];
-    for (int j = 0; j < MC; j++) vs[j] = v[j] + v[MV - j], va[j] = v[j] - v[MV - j];
-    vs[MC] = v[MC];
-    matvec(&cx->dct_e[0][0], vs, NC, NCP, ce);
-    matvec(&cx->dct_o[0][0], va, MC, MC, co);
-    for (int kk = 0; kk < NC; kk++) cf[2 * kk] = ce[kk];
-    for (int kk = 0; kk < MC; kk++) cf[2 * kk + 1] = co[kk];
+    double r;
+    const double h = it->h, ec = tail_error(sg, tv->cc, MC, h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
+    return it->forced || !(h * half_integral(cx, tv->cc, MC) > 0.25 * sg->tol_l[1] &&
+                           (ec > 16.0 * sg->tol_l[0] || ec * r10 > 16.0 * sg->tol_l[1]));
+}
+
+/* Stage 1's: the length, and for each table a polynomial, a linear piece (the whole length within
+ * its bound, or the work forced to end) or FAIL (halve). */
+static int fine_ok(const ctx *cx, const seginfo *sg, item *it, const tmk_arclen_piece *tv)
+{
+    double cf[NP], dif[NP + 1], r;
+    const double h = it->h;
+    for (int kk = 0; kk < NC; kk++) cf[2 * kk] = tv->ce[kk];
+    for (int kk = 0; kk < MC; kk++) cf[2 * kk + 1] = tv->co[kk];
     cf[NV] = 0.0;
-    const double len = h * half_integral(cx, cf, MV);
-    const double e64 = tail_error(cx, cf, MV, h, &r);
-    int st[2];
+    const double len = tv->len[0]; /* (h * half_integral(cx, cf, MV), by the kernel) */
+    const double e64 = tail_error(sg, cf, MV, h, &r);
+    int *st = it->st;
+    it->len = len;
     /* f64 first: where its tail fails (the usual failure) f32's bound is not needed */
-    st[1] = !(len > 0.25 * cx->tol_l[1]) || !isfinite(len) ? LINEAR : e64 <= cx->tol_l[1] || forced ? POLY : FAIL;
+    st[1] = !(len > 0.25 * sg->tol_l[1]) || !isfinite(len) ? LINEAR : e64 <= sg->tol_l[1] || it->forced ? POLY : FAIL;
     if (st[1] == FAIL) return 0;
-    for (int k = 0; k < TMK_ARCLEN_DP_f32; k++) dif[k] = cf[k] - cc[k];
+    for (int k = 0; k < TMK_ARCLEN_DP_f32; k++) dif[k] = cf[k] - tv->cc[k];
     for (int k = TMK_ARCLEN_DP_f32; k < NV; k++) dif[k] = cf[k];
     dif[NV] = dif[NV + 1] = 0.0;
     const double e32 = h * cheb_integral_bound(cx, dif, MV) + e64;
     /* (float cannot hold a piece's length past 2^120: the f32 table of such a curve is linear, as
      * the f32 calls cannot express its lengths anyway) */
-    st[0] = !(len > 0.25 * cx->tol_l[0]) || !isfinite(len) || !(len <= 0x1p120) ? LINEAR : e32 <= cx->tol_l[0] || forced ? POLY : FAIL;
-    if (st[0] == FAIL) return 0;
-    double c[2][NP], q[2][MAXDQ + 1] = {{0}}, y[NP]; /* (q: a forced piece may skip its fit) */
-    if (st[0] == POLY || st[1] == POLY) {
-        /* 2 L(x_j) / len - 1 at the nodes, the right half by symmetry: the integral to x_{20-j}
-         * is the whole less the integral to x_j of the reflected speed (the odd part negated). */
-        double ie[NCP], io[NCP];
-        matvec(&cx->int_e[0][0], ce, NC, NCP, ie);
-        matvec(&cx->int_o[0][0], co, MC, NCP, io);
-        const double sc = h / len;
-        for (int j = 0; j <= MC; j++) {
-            y[j] = (ie[j] + io[j]) * sc - 1.0;
-            y[MV - j] = 1.0 - (ie[j] - io[j]) * sc;
-        }
+    st[0] = !(len > 0.25 * sg->tol_l[0]) || !isfinite(len) || !(len <= 0x1p120) ? LINEAR : e32 <= sg->tol_l[0] || it->forced ? POLY : FAIL;
+    return st[0] != FAIL;
+}
+
+/* The polynomial tables' sums and inverses (tv: the stage outputs, NULL where neither table
+ * takes a polynomial: no stage 2), then the kept piece into out; 0 when a table needs the piece halved. */
+static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arclen_piece *tv, rec *out)
+{
+    const double h = it->h, len = it->len;
+    out->seg = it->seg, out->a = it->a, out->h = h, out->len = len;
+    memset(out->q, 0, sizeof out->q); /* (a forced piece may skip its fit) */
+    if (tv) {
+        const double *y = tv->y; /* 2 L(x_j) / len - 1 at the nodes */
         struct fit fit = {NULL, {0}};
         for (int i = 0; i < 2; i++) {
-            if (st[i] != POLY) continue;
-            const int ok = arc_poly(cx, shape[i].f32, i ? cf : cc, h, c[i]) <= cx->cabs[i] &&
-                           inverse(cx, i, y, v, h, q[i], &fit);
-            if (!ok && !forced) return 0;
+            if (it->st[i] != POLY) continue;
+            const int ok = arc_poly(cx, shape[i].f32, i ? tv->p64 : tv->p32, h, out->c[i]) <= sg->cabs[i] &&
+                           inverse(cx, sg, i, y, tv->v, h, out->q[i], &fit);
+            if (!ok && !it->forced) return 0;
         }
     }
     for (int i = 0; i < 2; i++)
-        if (st[i] == LINEAR) {
-            memset(c[i], 0, sizeof c[i]);
-            memset(q[i], 0, sizeof q[i]);
-            c[i][0] = c[i][1] = round_to(shape[i].f32, 0.5 * len * (shape[i].f32 ? cx->unit32 : 1.0));
-            q[i][1] = 1.0;
+        if (it->st[i] == LINEAR) {
+            memset(out->c[i], 0, sizeof out->c[i]);
+            memset(out->q[i], 0, sizeof out->q[i]);
+            out->c[i][0] = out->c[i][1] = round_to(shape[i].f32, 0.5 * len * (shape[i].f32 ? cx->unit32 : 1.0));
+            out->q[i][1] = 1.0;
         }
-    emit(cx, a, h, c, q, len);
     return 1;
 }
 
@@ -395,16 +341,6 @@ static double split_at(const ctx *cx, const double *ve, double a, double h)
     else if (gr > 4.0 && gr > 4.0 * gl) f = 0.75;
     const double q = h / 64.0;
     return a + q * floor(f * 64.0 + 0.5);
-}
-
-/* The subtree of [a, a + h]: the piece if both tables take it, else its parts. */
-static void node(ctx *cx, double a, double h, int depth)
-{
-    double ve[NCP];
-    if (try_piece(cx, a, h, depth, ve) || cx->nomem) return;
-    const double m = split_at(cx, ve, a, h);
-    node(cx, a, m - a, depth + 1);
-    node(cx, m, a + h - m, depth + 1);
 }
 
 /* A lower bound of the length: three chords a segment (norms scaled, so tiny curves stay > 0).
@@ -441,29 +377,29 @@ static double chord_length(const tmk_curve *c)
  * coordinates at least their sum / 4. So the floor keeps the bounds relative to the length, and
  * the tolerances never fall below the speed's own rounding (vnoise, 2^-49 m) where the chords
  * lost the motion to rounding (points equal up to a basis's rounding: C' is that rounding). */
-static void segment(ctx *cx, const double *k, size_t pad)
+static void segment(const ctx *cx, const double *k, size_t pad, seginfo *sg, double *e)
 {
-    double mag = 0.0, top = 0.0;
+    double mag = 0.0, top = 0.0, *e2 = e, *e1 = e + cx->dim, *e0 = e + 2 * cx->dim;
     for (size_t d = 0; d < cx->dim; d++) {
-        cx->e2[d] = 3.0 * k[d], cx->e1[d] = 2.0 * k[pad + d], cx->e0[d] = k[2 * pad + d];
-        mag += fabs(cx->e2[d]) + fabs(cx->e1[d]) + fabs(cx->e0[d]);
-        top = dmax(top, dmax(fabs(cx->e2[d]), dmax(fabs(cx->e1[d]), fabs(cx->e0[d]))));
+        e2[d] = 3.0 * k[d], e1[d] = 2.0 * k[pad + d], e0[d] = k[2 * pad + d];
+        mag += fabs(e2[d]) + fabs(e1[d]) + fabs(e0[d]);
+        top = dmax(top, dmax(fabs(e2[d]), dmax(fabs(e1[d]), fabs(e0[d]))));
     }
     /* 2^-ilogb(top): scaling by it is exact, and top becomes [1, 2) (so the squares of 16
      * coordinates' 3-term sums stay far from both ends of double's range) */
     const int ex = top > 0.0 && isfinite(top) ? ilogb(top) : 0;
     if (ex > -1000 && ex < 1000) { /* 2^-ex a normal double: its products are exact, as scalbn's */
         const double sc = scalbn(1.0, -ex);
-        for (size_t d = 0; d < cx->dim; d++) cx->e2[d] *= sc, cx->e1[d] *= sc, cx->e0[d] *= sc;
+        for (size_t d = 0; d < 3 * cx->dim; d++) e[d] *= sc;
     } else {
-        for (size_t d = 0; d < cx->dim; d++)
-            cx->e2[d] = scalbn(cx->e2[d], -ex), cx->e1[d] = scalbn(cx->e1[d], -ex), cx->e0[d] = scalbn(cx->e0[d], -ex);
+        for (size_t d = 0; d < 3 * cx->dim; d++) e[d] = scalbn(e[d], -ex);
     }
-    cx->vscale = scalbn(1.0, ex);
-    cx->vnoise = 0x1p-49 * mag;
+    sg->vscale = scalbn(1.0, ex);
+    sg->vnoise = 0x1p-49 * mag;
+    sg->tries = 0;
     const double ref = dmax(cx->lo, 0x1p-8 * mag);
     const double tol[2][3] = {{0x1p-23, 0x1p-18, 0x1p-4}, {0x1p-41, 0x1p-37, 0x1p6}}; /* tol_l, tol_u, cabs */
-    for (int i = 0; i < 2; i++) cx->tol_l[i] = tol[i][0] * ref, cx->tol_u[i] = tol[i][1] * ref, cx->cabs[i] = tol[i][2] * ref;
+    for (int i = 0; i < 2; i++) sg->tol_l[i] = tol[i][0] * ref, sg->tol_u[i] = tol[i][1] * ref, sg->cabs[i] = tol[i][2] * ref;
 }
 
 static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
@@ -481,19 +417,19 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
     for (int j = 0; j < MV; j++) cx->gap[j] = cx->xn[j + 1] - cx->xn[j];
     for (int j = 1; j < MV; j++) cx->gapmin[j] = dmin(cx->gap[j - 1], cx->gap[j]);
     for (int j = 0; j < NCP; j++) {
-        cx->tev[j] = 0.5 * (cx->xn[j < NC ? 2 * j : MV] + 1.0);
-        cx->tod[j] = 0.5 * (cx->xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
+        cx->m.tev[j] = 0.5 * (cx->xn[j < NC ? 2 * j : MV] + 1.0);
+        cx->m.tod[j] = 0.5 * (cx->xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
     }
     /* c_k = (2/M) sum''_j f_j cos(pi j k / M), the end terms halved, c_0 and c_M halved again. */
     for (int k = 0; k < NV; k++)
         for (int j = 0; j <= MV / 2; j++) {
             const double w = cs[(j * k) % (2 * MV)] * (2.0 / MV) * (j == 0 ? 0.5 : 1.0) * (k == 0 || k == MV ? 0.5 : 1.0);
-            if (k % 2 == 0) cx->dct_e[j][k / 2] = w;
-            else if (j < MV / 2) cx->dct_o[j][k / 2] = w;
+            if (k % 2 == 0) cx->m.dct_e[j][k / 2] = w;
+            else if (j < MV / 2) cx->m.dct_o[j][k / 2] = w;
         }
     for (int j = 0; j < NC; j++)
         for (int k = 0; k < NC; k++)
-            cx->dct_c[j][k] = cs[(2 * j * k) % (2 * MV)] * (2.0 / MC) * (j == 0 || j == MC ? 0.5 : 1.0) *
+            cx->m.dct_c[j][k] = cs[(2 * j * k) % (2 * MV)] * (2.0 / MC) * (j == 0 || j == MC ? 0.5 : 1.0) *
                               (k == 0 || k == MC ? 0.5 : 1.0);
     /* The integral over [-1, x_j] of T_k(-x) dx = F_k(1) - F_k(cos t_j), F_k the antiderivative of
      * T_k: F_0 = xi, F_1 = xi^2 / 2, F_k = T_{k+1} / (2 (k+1)) - T_{k-1} / (2 (k-1)). */
@@ -504,8 +440,8 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
                              : k == 1 ? 0.5 * (1.0 - ck * ck)
                                       : (1.0 - cs[((k + 1) * j) % (2 * MV)]) / (2.0 * (k + 1)) -
                                             (1.0 - cs[((k - 1) * j) % (2 * MV)]) / (2.0 * (k - 1));
-            if (k % 2 == 0) cx->int_e[k / 2][j] = v;
-            else cx->int_o[k / 2][j] = v;
+            if (k % 2 == 0) cx->m.int_e[k / 2][j] = v;
+            else cx->m.int_o[k / 2][j] = v;
         }
     /* T_k(-x) = (-1)^k T_k(x); T_{k+1} = 2 x T_k - T_{k-1} (integers, exact). Its antiderivative
      * sum_i T[k][i] x^(i+1) / (i+1), less its value at -1. */
@@ -519,18 +455,147 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
             col[i + 1] = ((k & 1) ? -T[k][i] : T[k][i]) / (i + 1);
             c0 += (i & 1) ? -col[i + 1] : col[i + 1]; /* minus the value at -1 */
         }
-        cx->conv0[k] = c0;
+        cx->m.conv0[k] = c0;
         for (int ii = 0; ii < NCP; ii++) { /* T_k(-x) has powers of k's parity: the antiderivative the other */
-            if (k % 2 == 0 && 2 * ii + 1 < NP) cx->conv_e[k / 2][ii] = col[2 * ii + 1];
-            if (k % 2 == 1 && ii < MC) cx->conv_o[k / 2][ii] = col[2 * ii + 2];
+            if (k % 2 == 0 && 2 * ii + 1 < NP) cx->m.conv_e[k / 2][ii] = col[2 * ii + 1];
+            if (k % 2 == 1 && ii < MC) cx->m.conv_o[k / 2][ii] = col[2 * ii + 2];
         }
         if (k < TMK_ARCLEN_DP_f32) {
-            memcpy(cx->conv32[k], col, sizeof cx->conv32[k]); /* (degree k + 1 <= DP) */
-            cx->conv32[k][0] = c0;
+            memcpy(cx->m.conv32[k], col, sizeof cx->m.conv32[k]); /* (degree k + 1 <= DP) */
+            cx->m.conv32[k][0] = c0;
         }
     }
-    for (int k = 0; k < NP; k++) cx->wint[k] = (k & 1) || k > MV ? 0.0 : 1.0 / (1.0 - (double)k * k);
+    for (int k = 0; k < NP; k++) cx->m.wint[k] = (k & 1) || k > MV ? 0.0 : 1.0 / (1.0 - (double)k * k);
     for (int k = 1; k <= NP; k++) cx->rk[k] = 1.0 / k;
+}
+
+/* The level loop's arrays, for CHUNK segments at a time: the tries of this level and the next
+ * (pieces pc and pn beside them), the stage calls' lists, the kept pieces. */
+enum { CHUNK = 32 };
+typedef struct work {
+    item *cur, *next;
+    tmk_arclen_piece *pc, *pn;
+    size_t ncur, nnext, capi, *idx;
+    rec *recs;
+    size_t nrec, caprec, *order;
+    seginfo sg[CHUNK];
+    double e[CHUNK][3 * TMK_CURVE_MAX_DIM];
+} work;
+
+static int room_items(work *w, size_t n)
+{
+    if (n <= w->capi) return 1;
+    const size_t cap = 2 * w->capi > n ? 2 * w->capi : n;
+    item *cur = realloc(w->cur, cap * sizeof *cur); /* (the level's tries; the rest holds nothing yet) */
+    if (cur) w->cur = cur;
+    tmk_arclen_piece *pc = cur ? realloc(w->pc, cap * sizeof *pc) : NULL;
+    if (pc) w->pc = pc;
+    if (!pc) return 0;
+    free(w->next), free(w->pn), free(w->idx);
+    w->next = malloc(cap * sizeof *w->next), w->pn = malloc(cap * sizeof *w->pn), w->idx = malloc(cap * sizeof *w->idx);
+    w->capi = 0;
+    if (!w->next || !w->pn || !w->idx) return 0;
+    w->capi = cap;
+    return 1;
+}
+
+static rec *new_rec(work *w)
+{
+    if (w->nrec == w->caprec) {
+        const size_t cap = w->caprec ? 2 * w->caprec : 256;
+        rec *r = realloc(w->recs, cap * sizeof *r);
+        size_t *o = r ? realloc(w->order, cap * sizeof *o) : NULL;
+        if (r) w->recs = r;
+        if (o) w->order = o;
+        if (!o) return NULL;
+        w->caprec = cap;
+    }
+    return &w->recs[w->nrec];
+}
+
+/* A try of [a, a + h] in segment seg (chunk slot g) at depth, into the next level (room made by
+ * the caller). */
+static void add(work *w, size_t seg, size_t g, int depth, double a, double h)
+{
+    item *it = &w->next[w->nnext];
+    tmk_arclen_piece *p = &w->pn[w->nnext++];
+    it->seg = seg, it->depth = depth, it->a = a, it->h = h;
+    p->e = w->e[g], p->in[0] = a, p->in[1] = h, p->in[2] = w->sg[g].vscale, p->in[3] = 0.0;
+}
+
+/* The two halves of a try that failed (ve: its even speeds). */
+static void split(const ctx *cx, work *w, const item *it, const double *ve, size_t s0)
+{
+    const double a = it->a, h = it->h, m = split_at(cx, ve, a, h);
+    add(w, it->seg, it->seg - s0, it->depth + 1, a, m - a);
+    add(w, it->seg, it->seg - s0, it->depth + 1, m, a + h - m);
+}
+
+/* Segments s0 .. s1 - 1 (s1 - s0 <= CHUNK): their trees a level at a time, each stage over every
+ * try of the level that reaches it (the kernels' lanes), then the kept pieces in u order. */
+static int chunk(ctx *cx, work *w, const tmk_curve *curve, size_t s0, size_t s1, uint32_t *first)
+{
+    w->nrec = w->nnext = 0;
+    if (!room_items(w, s1 - s0)) return 0;
+    for (size_t s = s0; s < s1; s++) {
+        segment(cx, curve->coef_f64 + s * 4 * curve->pad, curve->pad, &w->sg[s - s0], w->e[s - s0]);
+        add(w, s, s - s0, 0, 0.0, 1.0);
+    }
+    for (;;) {
+        item *ti = w->cur;
+        tmk_arclen_piece *tp = w->pc;
+        w->cur = w->next, w->pc = w->pn, w->ncur = w->nnext;
+        w->next = ti, w->pn = tp, w->nnext = 0;
+        if (!w->ncur) break;
+        if (!room_items(w, 2 * w->ncur)) return 0;
+        size_t n1 = 0, n2 = 0;
+        for (size_t i = 0; i < w->ncur; i++) {
+            item *it = &w->cur[i];
+            it->forced = it->depth >= MAXDEPTH || ++w->sg[it->seg - s0].tries > BUDGET;
+            w->idx[i] = i;
+        }
+        cx->stage(&cx->m, cx->dim, 0, w->pc, w->idx, w->ncur);
+        for (size_t i = 0; i < w->ncur; i++) { /* (idx[n1], n1 <= i, is read) */
+            const item *it = &w->cur[i];
+            if (coarse_ok(cx, &w->sg[it->seg - s0], it, &w->pc[i])) w->idx[n1++] = i;
+            else split(cx, w, it, w->pc[i].ve, s0);
+        }
+        cx->stage(&cx->m, cx->dim, 1, w->pc, w->idx, n1);
+        for (size_t k = 0; k < n1; k++) {
+            const size_t i = w->idx[k];
+            item *it = &w->cur[i];
+            rec *r;
+            if (!fine_ok(cx, &w->sg[it->seg - s0], it, &w->pc[i])) split(cx, w, it, w->pc[i].ve, s0);
+            else if (it->st[0] == POLY || it->st[1] == POLY) w->idx[n2++] = i;
+            else if (!(r = new_rec(w))) return 0;
+            else keep(cx, &w->sg[it->seg - s0], it, NULL, r), w->nrec++;
+        }
+        cx->stage(&cx->m, cx->dim, 2, w->pc, w->idx, n2);
+        for (size_t k = 0; k < n2; k++) {
+            const size_t i = w->idx[k];
+            const item *it = &w->cur[i];
+            rec *r = new_rec(w);
+            if (!r) return 0;
+            if (keep(cx, &w->sg[it->seg - s0], it, &w->pc[i], r)) w->nrec++;
+            else split(cx, w, it, w->pc[i].ve, s0);
+        }
+    }
+    /* u order: by segment (counting), then by a (insertion: a few pieces a segment) */
+    size_t start[CHUNK + 1] = {0}, end[CHUNK];
+    for (size_t i = 0; i < w->nrec; i++) start[w->recs[i].seg - s0 + 1]++;
+    for (size_t s = 0; s < s1 - s0; s++) start[s + 1] += start[s], end[s] = start[s];
+    for (size_t i = 0; i < w->nrec; i++) {
+        const size_t g = w->recs[i].seg - s0;
+        size_t j = end[g]++;
+        for (; j > start[g] && w->recs[w->order[j - 1]].a > w->recs[i].a; j--) w->order[j] = w->order[j - 1];
+        w->order[j] = i;
+    }
+    for (size_t i = 0, s = s0; i < w->nrec; i++) {
+        const rec *r = &w->recs[w->order[i]];
+        while (s <= r->seg) first[s++] = (uint32_t)cx->n;
+        emit(cx, r->seg, r->a, r->h, r->c, r->q, r->len);
+    }
+    return !cx->nomem;
 }
 
 /* The grid of a table (rows of width W, element T; np pieces, the rows' cum as stored): cell g's
@@ -550,7 +615,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 
 tmk_status tmk_curve_arclen_build(tmk_curve *curve)
 {
-    const size_t nseg = curve->nseg, pad = curve->pad;
+    const size_t nseg = curve->nseg;
     ctx *cx = calloc(1, sizeof *cx);
     struct tmk_arclen *al = malloc(sizeof *al + (nseg + 1) * sizeof(uint32_t));
     tmk_status st = TMK_ERR_NOMEM;
@@ -560,13 +625,14 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     cx->r32 = malloc(cx->cap * W32 * sizeof(float));
     cx->r64 = malloc(cx->cap * W64 * sizeof(double));
     if (!cx->r32 || !cx->r64) goto fail;
-    for (size_t s = 0; s < nseg && !cx->nomem; s++) {
-        segment(cx, curve->coef_f64 + s * 4 * pad, pad);
-        cx->seg = s, cx->tries = 0;
-        al->first[s] = (uint32_t)cx->n;
-        node(cx, 0.0, 1.0, 0);
-    }
-    if (cx->nomem || !grow(cx)) goto fail;
+    const tmk_kernels *kt = tmk_active_kernels();
+    cx->stage = kt->isa == TMK_ISA_COUNT ? tmk_kernels_scalar.arclen_stage : kt->arclen_stage;
+    work *w = calloc(1, sizeof *w);
+    int ok = w != NULL;
+    for (size_t s = 0; s < nseg && ok; s += CHUNK) ok = chunk(cx, w, curve, s, nseg - s < CHUNK ? nseg : s + CHUNK, al->first);
+    if (w) free(w->cur), free(w->next), free(w->pc), free(w->pn), free(w->idx), free(w->recs), free(w->order);
+    free(w);
+    if (!ok || cx->nomem || !grow(cx)) goto fail;
     const size_t np = cx->n;
     /* The sentinel row after the last piece: a = cum = +inf, so searches stop before it. */
     const size_t a32 = TMK_ARCLEN_OFF_A(f32), a64 = TMK_ARCLEN_OFF_A(f64);
@@ -615,75 +681,3 @@ fail:
     free(al);
     return st;
 }
-
-void tmk_curve_arclen_free(tmk_curve *curve)
-{
-    if (curve->arclen) {
-        free(curve->arclen->rows32), free(curve->arclen->rows64);
-        free(curve->arclen->grid32), free(curve->arclen->grid64);
-    }
-    free(curve->arclen);
-    curve->arclen = NULL;
-}
-
-size_t tmk_curve_arclen_pieces(const tmk_curve *curve) { return curve && curve->arclen ? curve->arclen->t64.npieces : 0; }
-size_t tmk_curve_arclen_bytes(const tmk_curve *curve) { return curve && curve->arclen ? curve->arclen->bytes : 0; }
-const tmk_arclen_f32 *tmk_curve_arclen_f32(const tmk_curve *curve) { return curve->arclen ? &curve->arclen->t32 : NULL; }
-const tmk_arclen_f64 *tmk_curve_arclen_f64(const tmk_curve *curve) { return curve->arclen ? &curve->arclen->t64 : NULL; }
-
-/* ---- entry points ------------------------------------------------------------------------------ */
-
-double tmk_curve_length(const tmk_curve *curve)
-{
-    return curve && curve->arclen ? curve->arclen->length : NAN;
-}
-
-/* The checks of the two array calls after n == 0 and the NULL checks: the flag, the size, and
- * in and out either the same array or apart. */
-static tmk_status arclen_check(const tmk_curve *curve, const void *in, const void *out, size_t n, size_t esz)
-{
-    if (!curve->arclen) return TMK_ERR_INVALID;
-    if (n > PTRDIFF_MAX / esz) return TMK_ERR_SIZE;
-    const uintptr_t a = (uintptr_t)in, b = (uintptr_t)out;
-    if (a != b && a < b + n * esz && b < a + n * esz) return TMK_ERR_OVERLAP;
-    return TMK_OK;
-}
-
-#define ARCLEN_ARRAY(NAME, SFX, S, IN, OUT, KER, TAB)                                            \
-    tmk_status NAME(const tmk_curve *curve, const S *IN, S *OUT, size_t n)                       \
-    {                                                                                            \
-        if (n == 0) return TMK_OK;                                                               \
-        if (!curve || !IN || !OUT) return TMK_ERR_NULL;                                          \
-        const tmk_status st = arclen_check(curve, IN, OUT, n, sizeof(S));                        \
-        if (st != TMK_OK) return st;                                                             \
-        const tmk_kernels *kt = tmk_active_kernels();                                            \
-        if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;                                \
-        kt->SFX->KER(&curve->arclen->TAB, IN, OUT, n);                                           \
-        return TMK_OK;                                                                           \
-    }
-ARCLEN_ARRAY(tmk_curve_length_at_f32, f32, float, u, s, arclen_at, t32)
-ARCLEN_ARRAY(tmk_curve_length_at_f64, f64, double, u, s, arclen_at, t64)
-ARCLEN_ARRAY(tmk_curve_u_at_length_f32, f32, float, s, u, arclen_u, t32)
-ARCLEN_ARRAY(tmk_curve_u_at_length_f64, f64, double, s, u, arclen_u, t64)
-
-/* tmk_curve_eval's checks with nout for n; nout == 1 is TMK_ERR_SIZE at the size step. */
-#define ARCLEN_SAMPLE(SFX, S, TAB)                                                               \
-    tmk_status tmk_curve_sample_by_length_##SFX(const tmk_curve *curve, size_t nout, int nderiv, \
-                                                S *const *out, size_t out_stride)                \
-    {                                                                                            \
-        if (nout == 0) return TMK_OK;                                                            \
-        if (!curve || !out) return TMK_ERR_NULL;                                                 \
-        if (!curve->arclen) return TMK_ERR_INVALID;                                              \
-        const tmk_status st = tmk_curve_check_out(curve, NULL, sizeof(S), nout, nderiv,          \
-                                                  (void *const *)out, out_stride);               \
-        if (st == TMK_ERR_INVALID || st == TMK_ERR_NULL) return st;                              \
-        if (nout == 1) return TMK_ERR_SIZE;                                                      \
-        if (st != TMK_OK) return st;                                                             \
-        const tmk_kernels *kt = tmk_active_kernels();                                            \
-        if (kt->isa == TMK_ISA_COUNT) return TMK_ERR_UNSUPPORTED;                                \
-        kt->SFX->arclen_sample(&curve->arclen->TAB, curve->coef_##SFX, curve->dim, nout, nderiv, \
-                               out, out_stride);                                                 \
-        return TMK_OK;                                                                           \
-    }
-ARCLEN_SAMPLE(f32, float, t32)
-ARCLEN_SAMPLE(f64, double, t64)

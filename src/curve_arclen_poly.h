@@ -1,27 +1,8 @@
-/* curve_arclen_poly.h -- curve_arclen.c's small dense kernels: matrix times vector, Horner, Newton's interpolation. */
+/* curve_arclen_poly.h -- curve_arclen.c's small polynomial helpers: Horner, Newton's interpolation. */
 /* Included by curve_arclen.c alone, after its sizes (MAXDQ): they inline into its translation
  * unit, with its flags. The tables depend on the order of their operations: keep it. */
 #ifndef TMK_CURVE_ARCLEN_POLY_H
 #define TMK_CURVE_ARCLEN_POLY_H
-
-/* out[0..rows) = M v for M stored by columns (ncol columns of rows entries): axpy over the rows,
- * so the sums are independent rather than one latency chain each; inlined, so that the sizes are
- * constants and the sums stay in registers. */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline void matvec(const double *restrict mt, const double *restrict v, int ncol, int rows,
-                          double *restrict out)
-{
-#if defined(__GNUC__)
-    mt = __builtin_assume_aligned(mt, 16); /* (ctx's matrices) */
-#endif
-    for (int k = 0; k < rows; k++) out[k] = 0.0;
-    for (int j = 0; j < ncol; j++) {
-        const double vj = v[j], *col = mt + j * rows;
-        for (int k = 0; k < rows; k++) out[k] += col[k] * vj;
-    }
-}
 
 static double horner(const double *q, int n, double x)
 {
