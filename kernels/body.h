@@ -12,8 +12,9 @@
  *   VF_BATCH_UNROLL and vf_trunc_offsets_shared (vf_trunc_offsets for offsets that every channel
  *   of a batched spline call reuses; VF_HAS_TRUNC_SHARED says the header has it);
  * and the same for double with vd_ / VD_ prefixes (VD_LANES, VD_HAS_STREAM, ...), and for the
- * arc-length builder (body_arclen_build.h) vd_sqrt (correctly rounded) and vd_put4 (vd_fetch4's
- * inverse: lane i stores its four values at base[off[i] + 0..3]). The body also
+ * arc-length builder (body_arclen_build.h) vd_sqrt (correctly rounded), vd_round32 (to float and
+ * back, to nearest) and vd_put4 (vd_fetch4's inverse: lane i stores its four values at
+ * base[off[i] + 0..3]). The body also
  * compiles as C++, so that the benchmark harness can instantiate it with a counting number type
  * (defining TMK_BODY_NO_TABLE, and the vd_ ops only if it wants the double kernels). Tails run the
  * same vector code on a partial vector, so a result never depends on where in the array its

@@ -35,6 +35,34 @@ static inline void B_FN(speeds)(const double *const *e, const vd *in, size_t dim
     for (int j = 0; j < 12; j++) v[j] = vd_mul(vd_sqrt(q[j]), in[2]);
 }
 
+/* |x| as a comparison's operand (the sign of a zero may differ from fabs's, NaN stays NaN). */
+static inline vd B_FN(abs)(vd x) { return vd_max_sel(x, vd_sub(vd_set1(0.0), x)); }
+/* x clamped to [-1, 1] as x < -1 ? -1 : x > 1 ? 1 : x (NaN stays NaN). */
+static inline vd B_FN(clamp1)(vd x) { return vd_min_sel(vd_set1(1.0), vd_max_sel(vd_set1(-1.0), x)); }
+/* ((((q5 x + q4) x + q3) x + q2) x + q1) x + q0 */
+static inline vd B_FN(horner5)(const vd *q, vd x)
+{
+    vd p = q[5];
+    for (int i = 4; i >= 0; i--) p = vd_add(vd_mul(p, x), q[i]);
+    return p;
+}
+
+/* Newton's divided differences through (e_m, x_m), m <= 5, then the monomial coefficients q. */
+static inline void B_FN(interp5)(const vd *e, const double *x, vd *q)
+{
+    vd d[6], r[6][6];
+    for (int l = 1; l <= 5; l++)
+        for (int m = l; m <= 5; m++) r[l][m] = vd_div(vd_set1(1.0), vd_sub(e[m], e[m - l]));
+    for (int m = 0; m <= 5; m++) d[m] = vd_set1(x[m]), q[m] = vd_set1(0.0);
+    for (int l = 1; l <= 5; l++)
+        for (int m = 5; m >= l; m--) d[m] = vd_mul(vd_sub(d[m], d[m - 1]), r[l][m]);
+    q[0] = d[5];
+    for (int m = 4; m >= 0; m--) {
+        for (int i = 5 - m; i >= 1; i--) q[i] = vd_sub(q[i - 1], vd_mul(e[m], q[i]));
+        q[0] = vd_sub(d[m], vd_mul(e[m], q[0]));
+    }
+}
+
 /* out[k] = sum over j of mt[j rows + k] in[j], j in order, from 0. */
 static inline void B_FN(mv)(const double *mt, const vd *in, int ncol, int rows, vd *out)
 {
@@ -83,33 +111,79 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
             B_FN(put)(b, off, B_OFF(co), co, 12);
             B_FN(put)(b, off, B_OFF(len), len, 4);
         } else {
-            vd cc[12], ce[12], co[12], len[4], ie[12], io[12], oe[12], oo[10], y[24], p64[24], p32[8];
+            vd cc[12], ce[12], co[12], len[4], v[24], ie[12], io[12], oe[12], oo[10], y[24], p64[22], p32[8];
             B_FN(get)(b, off, B_OFF(cc), cc, 12);
             B_FN(get)(b, off, B_OFF(ce), ce, 12);
             B_FN(get)(b, off, B_OFF(co), co, 12);
             B_FN(get)(b, off, B_OFF(len), len, 4);
+            B_FN(get)(b, off, B_OFF(v), v, 24);
             /* y: the integral to x_{20-j} is the whole less the integral to x_j of the reflected
              * speed (the odd part negated) */
             B_FN(mv)(&m->int_e[0][0], ce, 11, 12, ie);
             B_FN(mv)(&m->int_o[0][0], co, 10, 12, io);
-            const vd sc = vd_div(in[1], len[0]), one = vd_set1(1.0);
+            const vd sc = vd_div(in[1], len[0]), one = vd_set1(1.0), zero = vd_set1(0.0);
             for (int j = 0; j <= 10; j++) {
                 y[j] = vd_sub(vd_mul(vd_add(ie[j], io[j]), sc), one);
                 y[20 - j] = vd_sub(one, vd_mul(vd_sub(ie[j], io[j]), sc));
             }
-            y[21] = y[22] = y[23] = vd_set1(0.0);
+            y[21] = y[22] = y[23] = zero;
+            /* the polynomials: h/2 times the antiderivative, in the table's unit, and sum |c_j| */
             B_FN(mv)(&m->conv_e[0][0], ce, 11, 12, oe);
             B_FN(mv)(&m->conv_o[0][0], co, 10, 10, oo);
-            vd c0 = vd_set1(0.0);
+            vd c0 = zero;
             for (int k = 0; k < 21; k++) c0 = vd_add(c0, vd_mul(vd_set1(m->conv0[k]), (k & 1) ? co[k / 2] : ce[k / 2]));
             p64[0] = c0;
             for (int j = 0; j < 11; j++) p64[2 * j + 1] = oe[j];
             for (int j = 0; j < 10; j++) p64[2 * j + 2] = oo[j];
-            p64[22] = p64[23] = vd_set1(0.0);
             B_FN(mv)(&m->conv32[0][0], cc, 7, 8, p32);
+            const vd hh = vd_mul(vd_set1(0.5), in[1]), u1 = vd_set1(1.0), un = vd_set1(m->unit32), ui = vd_set1(m->unit32_inv);
+            vd c64[24], c32[8], a64[4] = {zero, zero, zero, zero}, a32[4] = {zero, zero, zero, zero};
+            for (int k = 0; k < 22; k++) {
+                c64[k] = vd_mul(vd_mul(hh, p64[k]), u1);
+                a64[0] = vd_add(a64[0], vd_mul(B_FN(abs)(c64[k]), u1));
+            }
+            c64[22] = c64[23] = zero;
+            for (int k = 0; k < 8; k++) {
+                c32[k] = vd_round32(vd_mul(vd_mul(hh, p32[k]), un));
+                a32[0] = vd_add(a32[0], vd_mul(B_FN(abs)(c32[k]), ui));
+            }
+            /* the inverse through the nodes qn, and its errors at the check nodes */
+            vd e6[6], q64[8], q32[8], dx32[16], w32[16], dx64[8], b64[8], vlo64[8];
+            double x6[6];
+            for (int k = 0; k < 6; k++) e6[k] = y[m->qn[k]], x6[k] = m->xn[m->qn[k]];
+            B_FN(interp5)(e6, x6, q64);
+            for (int k = 0; k < 6; k++) q32[k] = vd_round32(q64[k]);
+            q64[6] = q64[7] = q32[6] = q32[7] = zero;
+            for (int c = 0; c < 15; c++) {
+                const int j = m->ck32[c];
+                const vd x0 = B_FN(clamp1)(B_FN(horner5)(q32, y[j]));
+                const vd vhi = vd_mul(vd_set1(1.5), vd_max_sel(vd_max_sel(v[j + 1], v[j - 1]), v[j]));
+                dx32[c] = B_FN(abs)(vd_sub(x0, vd_set1(m->xn[j])));
+                w32[c] = vd_mul(vd_mul(hh, vhi), dx32[c]);
+            }
+            dx32[15] = w32[15] = zero;
+            for (int c = 0; c < 7; c++) {
+                const int j = m->ck64[c];
+                const vd x0 = B_FN(clamp1)(B_FN(horner5)(q64, y[j]));
+                const vd bl = vd_div(B_FN(abs)(vd_sub(v[j], v[j - 1])), vd_set1(m->gap[j - 1]));
+                const vd br = vd_div(B_FN(abs)(vd_sub(v[j + 1], v[j])), vd_set1(m->gap[j]));
+                dx64[c] = B_FN(abs)(vd_sub(x0, vd_set1(m->xn[j])));
+                b64[c] = vd_mul(vd_set1(1.5), vd_max_sel(br, bl));
+                vlo64[c] = vd_mul(vd_set1(0.75), vd_min_sel(vd_min_sel(v[j + 1], v[j - 1]), v[j]));
+            }
+            dx64[7] = b64[7] = vlo64[7] = zero;
             B_FN(put)(b, off, B_OFF(y), y, 24);
-            B_FN(put)(b, off, B_OFF(p64), p64, 24);
-            B_FN(put)(b, off, B_OFF(p32), p32, 8);
+            B_FN(put)(b, off, B_OFF(c64), c64, 24);
+            B_FN(put)(b, off, B_OFF(c32), c32, 8);
+            B_FN(put)(b, off, B_OFF(abs64), a64, 4);
+            B_FN(put)(b, off, B_OFF(abs32), a32, 4);
+            B_FN(put)(b, off, B_OFF(q64), q64, 8);
+            B_FN(put)(b, off, B_OFF(q32), q32, 8);
+            B_FN(put)(b, off, B_OFF(dx32), dx32, 16);
+            B_FN(put)(b, off, B_OFF(w32), w32, 16);
+            B_FN(put)(b, off, B_OFF(dx64), dx64, 8);
+            B_FN(put)(b, off, B_OFF(b64), b64, 8);
+            B_FN(put)(b, off, B_OFF(vlo64), vlo64, 8);
         }
     }
 }

@@ -132,7 +132,7 @@ TMK_ARCLEN_TAB(double, tmk_arclen_cell_f64, tmk_arclen_f64);
  * 21 Chebyshev-Lobatto nodes of a piece [a, a + h] of a segment whose derivative is C' = vscale
  * ((e2 t + e1) t + e0): stage 0, the speed at the even nodes and the coarse (10th-degree)
  * coefficients; stage 1, the odd nodes, the fine (20th-degree) coefficients by parity and the
- * length; stage 2, the arc length at the nodes and its polynomials before the scaling by h/2. Each
+ * length; stage 2, the arc length at the nodes, its polynomials, the inverse and its errors. Each
  * lane does one piece's operations in the scalar order, products and sums rounded apart (no FMA),
  * so that the tables do not depend on the ISA. Matrices by columns, padded to even lengths. */
 #define TMK_ARCLEN_NODES 21 /* and the sizes below: NC = 11 even, MC = 10 odd coefficients */
@@ -148,6 +148,9 @@ typedef struct tmk_arclen_mats {
     double conv0[21];         /* its constant term from all 21 */
     double conv32[7][8];      /* float's: powers 0..7 from the first 7 coarse coefficients */
     double wint[22];          /* 1 / (1 - k^2) for even k <= 20, else 0: half the integral of T_k */
+    double xn[21], gap[20], gapmin[20]; /* the nodes in x, the gaps x_{j+1} - x_j, min of j's two */
+    double unit32, unit32_inv;          /* the float table's unit (a power of 2) and its inverse */
+    int qn[6], ck32[15], ck64[7];       /* the inverse's nodes; the nodes float's and double's check */
 } tmk_arclen_mats;
 /* One try, its inputs and each stage's outputs; the arrays are padded to multiples of four (the
  * kernels move them four at a time, vd_fetch4 and vd_put4). */
@@ -156,7 +159,13 @@ typedef struct tmk_arclen_piece {
     double in[4];              /* in: a, h, vscale (and a spare) */
     double ve[12], cc[12];     /* stage 0: the even speeds, the coarse coefficients */
     double v[24], ce[12], co[12], len[4]; /* stage 1: all 21 speeds, the fine ones by parity, the length */
-    double y[24], p64[24], p32[8]; /* stage 2: 2 L(x_j) / len - 1 at the nodes, the polynomials */
+    double y[24];              /* stage 2: 2 L(x_j) / len - 1 at the nodes, */
+    double c64[24], c32[8];    /*   the polynomials scaled (c32 also rounded to float), */
+    double abs64[4], abs32[4]; /*   the sums of their |c_j| (c32's over unit32), */
+    double q64[8], q32[8];     /*   the inverse through the nodes qn (q32 rounded to float), */
+    double dx32[16], w32[16];  /*   at the nodes ck32 |x(e_j) - x_j| and h/2 vhi_j that (vhi: 1.5 */
+                               /*   times the largest speed of j and its neighbours), */
+    double dx64[8], b64[8], vlo64[8]; /* and at ck64 the same dx, the slope bound B and vlo */
 } tmk_arclen_piece;
 /* The stages of pieces[idx[i]], i < n. */
 #define TMK_ARCLEN_STAGE_SIG(name)                                                              \

@@ -157,6 +157,7 @@ static inline vd vd_sub(vd a, vd b) { return vsubq_f64(a, b); }
 static inline vd vd_mul(vd a, vd b) { return vmulq_f64(a, b); }
 static inline vd vd_div(vd a, vd b) { return vdivq_f64(a, b); }
 static inline vd vd_sqrt(vd a) { return vsqrtq_f64(a); }
+static inline vd vd_round32(vd a) { return vcvt_f64_f32(vcvt_f32_f64(a)); }
 static inline vd vd_fma(vd a, vd b, vd c) { return vfmaq_f64(c, a, b); }
 static inline vd vd_fnma(vd a, vd b, vd c) { return vfmsq_f64(c, a, b); }
 static inline vd vd_max_sel(vd a, vd b)

@@ -51,6 +51,7 @@ static inline vd vd_sub(vd a, vd b) { return a - b; }
 static inline vd vd_mul(vd a, vd b) { return a * b; }
 static inline vd vd_div(vd a, vd b) { return a / b; }
 static inline vd vd_sqrt(vd a) { return __builtin_sqrt(a); }
+static inline vd vd_round32(vd a) { volatile float f = (float)a; return f; } /* (volatile: see src/curve_arclen.c round_to) */
 static inline vd vd_fma(vd a, vd b, vd c) { return a * b + c; }
 static inline vd vd_fnma(vd a, vd b, vd c) { return c - a * b; }
 static inline vd vd_max_sel(vd a, vd b) { return a > b ? a : b; }

@@ -94,6 +94,7 @@ static inline vd vd_sub(vd a, vd b) { return _mm_sub_pd(a, b); }
 static inline vd vd_mul(vd a, vd b) { return _mm_mul_pd(a, b); }
 static inline vd vd_div(vd a, vd b) { return _mm_div_pd(a, b); }
 static inline vd vd_sqrt(vd a) { return _mm_sqrt_pd(a); }
+static inline vd vd_round32(vd a) { return _mm_cvtps_pd(_mm_cvtpd_ps(a)); }
 static inline vd vd_fma(vd a, vd b, vd c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
 static inline vd vd_fnma(vd a, vd b, vd c) { return _mm_sub_pd(c, _mm_mul_pd(a, b)); }
 static inline vd vd_max_sel(vd a, vd b) { return _mm_max_pd(a, b); }

@@ -45,7 +45,7 @@
  */
 
 
-enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 7, MAXCK = 16 };
+enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 7 };
 enum { BUDGET = 4096, MAXDEPTH = 40 };
 #define PI 3.14159265358979323846
 #define W32 TMK_ARCLEN_WIDTH(f32)
@@ -53,15 +53,18 @@ enum { BUDGET = 4096, MAXDEPTH = 40 };
 _Static_assert(TMK_ARCLEN_DP_f64 == MV + 1 && TMK_ARCLEN_DP_f32 <= MC + 1,
                "P's degree is one more than its speed interpolant's (f32: truncated)");
 _Static_assert(TMK_ARCLEN_DQ_f64 <= MAXDQ && TMK_ARCLEN_DQ_f32 <= MAXDQ, "MAXDQ");
-#include "curve_arclen_poly.h" /* (after MAXDQ) */
 
-/* The two tables' shapes ([0] f32, [1] f64); qn: the nodes (of the NV) the inverse interpolates. */
+/* The two tables' shapes ([0] f32, [1] f64). Both inverses are the one fit through the nodes
+ * {0, 4, 8, 12, 16, 20} (of the NV); f32's is checked at the other nodes but 0 and 20, f64's at
+ * {1, 2, 6, 10, 14, 18, 19} (init_ctx; the kernels' stage 2 works them out). */
 static const struct tshape {
-    int f32, dp, dq, newton, qn[MAXDQ + 1], nck, ck[MAXCK]; /* ck: the nodes the inverse is checked at */
+    int f32, dp, dq, newton;
 } shape[2] = {
-    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32, {0, 4, 8, 12, 16, 20}, 15, {1, 2, 3, 5, 6, 7, 9, 10, 11, 13, 14, 15, 17, 18, 19}},
-    {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64, {0, 4, 8, 12, 16, 20}, 7, {1, 2, 6, 10, 14, 18, 19}},
+    {1, TMK_ARCLEN_DP_f32, TMK_ARCLEN_DQ_f32, TMK_ARCLEN_NEWTON_f32},
+    {0, TMK_ARCLEN_DP_f64, TMK_ARCLEN_DQ_f64, TMK_ARCLEN_NEWTON_f64},
 };
+_Static_assert(TMK_ARCLEN_DQ_f32 == 5 && TMK_ARCLEN_DQ_f64 == 5 && TMK_ARCLEN_NEWTON_f32 == 0 && TMK_ARCLEN_NEWTON_f64 > 0,
+               "stage 2 fits one quintic inverse; f32 checks it alone, f64 after Newton steps");
 
 /* A segment's scale and tolerances (segment()). */
 typedef struct seginfo {
@@ -74,17 +77,16 @@ typedef struct seginfo {
 typedef struct ctx {
     size_t dim, n, cap;             /* pieces so far and room for them */
     double lo;                      /* the curve's length from below (three chords a segment) */
-    double unit32, unit32_inv;      /* the f32 table's unit (kernel_abi.h): 2^k, lo 2^k in [1, 2) for lo < 1 */
     float *r32;
     double *r64;
     int nomem;
     double sum, comp; /* Neumaier: the length up to the next piece is sum + comp */
-    double xn[NV];              /* the nodes in x: -cos(pi j / 20) */
-    double gap[MV], gapmin[MV]; /* xn[j + 1] - xn[j], and the smaller gap next to node j (j >= 1) */
     /* The 21-node matrices split by parity (the nodes are symmetric, x_{20-j} = -x_j), by columns:
      * even k from v_j + v_{20-j} (j < 10) and v_10, odd k from v_j - v_{20-j}; the integrals of
      * the even and the odd T_k(-x) over [-1, x_j] for j <= 10; the antiderivatives' odd powers
-     * from even k, even powers from odd k (kernel_abi.h's tmk_arclen_mats). */
+     * from even k, even powers from odd k (kernel_abi.h's tmk_arclen_mats); the nodes in x,
+     * -cos(pi j / 20), and gap (xn[j + 1] - xn[j]) and gapmin (the smaller gap next to node j);
+     * the f32 table's unit (2^k, lo 2^k in [1, 2) for lo < 1). */
     tmk_arclen_mats m;
     TMK_ARCLEN_STAGE_SIG((*stage));
     double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
@@ -138,65 +140,25 @@ static double round_to(int f32, double x)
     return f;
 }
 
-/* The arc length over the piece as c_0 + ... + c_dp x^dp, (h/2) times the antiderivative
- * vanishing at x = -1 of the speed's Chebyshev series (f64: all 21 coefficients; f32: the first
- * DP; raw: the stage's p64 or p32), rounded as stored. Returns sum |c_j|. */
-static double arc_poly(const ctx *cx, int f32, const double *raw, double h, double *c)
-{
-    double sabs = 0.0;
-    const int dp = f32 ? TMK_ARCLEN_DP_f32 : TMK_ARCLEN_DP_f64;
-    const double un = f32 ? cx->unit32 : 1.0, ui = f32 ? cx->unit32_inv : 1.0; /* (/ un, exactly) */
-    for (int i = 0; i <= dp; i++) {
-        c[i] = round_to(f32, 0.5 * h * raw[i] * un);
-        sabs += fabs(c[i]) * ui;
-    }
-    return sabs;
-}
-
-/* The last inverse fitted in a piece, for the other table to reuse when its nodes are the same. */
-struct fit {
-    const struct tshape *sh;
-    double q[MAXDQ + 1];
-};
-
-/* The inverse of table i from the nodes' x and scaled arc lengths e (2 L / len - 1, -1 to 1), and
- * whether the run time's Newton steps from it converge within tol_u / 4 at the check nodes (where
- * the interpolation error peaks: between its nodes, and next to the ends). At check node j, with
- * B bounding |dv/dx| and vlo the speed from below next to it (from its neighbours, with margins),
- * K = B / (2 vlo): a Newton step maps an error dx <= the node spacing to K dx^2 when K dx <= 1/2,
- * and the last one leaves at most (h/4) B dx^2 of arc length. */
-static int inverse(const ctx *cx, const seginfo *sg, int i, const double *en, const double *v, double h,
-                   double *q, struct fit *fit)
+/* Whether table i's inverse (stage 2's fit through the nodes qn, kernel_abi.h) brings the run
+ * time's Newton steps within tol_u / 4 at the check nodes (where the interpolation error peaks:
+ * between its nodes, and next to the ends). Float's, used alone, moves the arc length by (h/2) v
+ * dx at node j. For double's, with B bounding |dv/dx| and vlo the speed from below next to it (from
+ * its neighbours, with margins), K = B / (2 vlo): a Newton step maps an error dx <= the node
+ * spacing to K dx^2 when K dx <= 1/2, and the last one leaves at most (h/4) B dx^2 of arc length. */
+static int inverse(const ctx *cx, const seginfo *sg, int i, const tmk_arclen_piece *tv, double h)
 {
     const struct tshape *sh = &shape[i];
-    if (!fit->sh || fit->sh->dq != sh->dq || memcmp(fit->sh->qn, sh->qn, sizeof sh->qn)) {
-        double e[MAXDQ + 1], x[MAXDQ + 1]; /* (the tables' fits are one when their nodes are) */
-        for (int m = 0; m <= sh->dq; m++) e[m] = en[sh->qn[m]], x[m] = cx->xn[sh->qn[m]];
-        interp(e, x, sh->dq, fit->q);
-        fit->sh = sh;
-    }
-    for (int m = 0; m <= sh->dq; m++) q[m] = round_to(sh->f32, fit->q[m]);
-    if (sh->newton == 0) { /* the inverse alone: its x moves the arc length by (h/2) v dx (every
-                              node, no early exit: the loop has no branches) */
+    if (sh->newton == 0) {
         int ok = 1;
-        for (int c = 0; c < sh->nck; c++) {
-            const int j = sh->ck[c];
-            double x0 = horner(q, sh->dq, en[j]);
-            x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
-            const double dx = fabs(x0 - cx->xn[j]), vhi = 1.5 * dmax(v[j], dmax(v[j - 1], v[j + 1]));
-            ok &= (dx <= cx->gapmin[j]) & (0.5 * h * vhi * dx <= 0.25 * sg->tol_u[i]);
-        }
+        for (int c = 0; c < 15; c++)
+            ok &= (tv->dx32[c] <= cx->m.gapmin[cx->m.ck32[c]]) & (tv->w32[c] <= 0.25 * sg->tol_u[i]);
         return ok;
     }
-    for (int c = 0; c < sh->nck; c++) {
-        const int j = sh->ck[c];
-        const double gl = cx->gap[j - 1], gr = cx->gap[j], gmin = cx->gapmin[j];
-        double x0 = horner(q, sh->dq, en[j]);
-        x0 = x0 < -1.0 ? -1.0 : x0 > 1.0 ? 1.0 : x0;
-        double dx = fabs(x0 - cx->xn[j]);
-        const double B = 1.5 * dmax(fabs(v[j] - v[j - 1]) / gl, fabs(v[j + 1] - v[j]) / gr);
-        const double vlo = 0.75 * dmin(v[j], dmin(v[j - 1], v[j + 1]));
-        if (!(vlo > 0.0 && dx <= gmin && B * dx <= vlo)) return 0;
+    for (int c = 0; c < 7; c++) {
+        const double B = tv->b64[c], vlo = tv->vlo64[c];
+        double dx = tv->dx64[c];
+        if (!(vlo > 0.0 && dx <= cx->m.gapmin[cx->m.ck64[c]] && B * dx <= vlo)) return 0;
         for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
         if (!(h * B * dx * dx <= sg->tol_u[i])) return 0;
     }
@@ -240,7 +202,7 @@ static void emit(ctx *cx, size_t seg, double a, double h, const double c[2][NP],
 {
     if (!grow(cx)) return;
     const double cum = cx->sum + cx->comp;
-    FILL_ROW(float, f32, cx->unit32, cx->r32 + cx->n * W32, c[0], q[0]);
+    FILL_ROW(float, f32, cx->m.unit32, cx->r32 + cx->n * W32, c[0], q[0]);
     FILL_ROW(double, f64, 1.0, cx->r64 + cx->n * W64, c[1], q[1]);
     const double s = cx->sum + len;
     cx->comp += fabs(cx->sum) >= fabs(len) ? (cx->sum - s) + len : (len - s) + cx->sum;
@@ -308,12 +270,12 @@ static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arcl
     out->seg = it->seg, out->a = it->a, out->h = h, out->len = len;
     memset(out->q, 0, sizeof out->q); /* (a forced piece may skip its fit) */
     if (tv) {
-        const double *y = tv->y; /* 2 L(x_j) / len - 1 at the nodes */
-        struct fit fit = {NULL, {0}};
         for (int i = 0; i < 2; i++) {
             if (it->st[i] != POLY) continue;
-            const int ok = arc_poly(cx, shape[i].f32, i ? tv->p64 : tv->p32, h, out->c[i]) <= sg->cabs[i] &&
-                           inverse(cx, sg, i, y, tv->v, h, out->q[i], &fit);
+            const int dp = i ? TMK_ARCLEN_DP_f64 : TMK_ARCLEN_DP_f32, dq = shape[i].dq;
+            memcpy(out->c[i], i ? tv->c64 : tv->c32, (size_t)(dp + 1) * sizeof(double));
+            memcpy(out->q[i], i ? tv->q64 : tv->q32, (size_t)(dq + 1) * sizeof(double));
+            const int ok = (i ? tv->abs64[0] : tv->abs32[0]) <= sg->cabs[i] && inverse(cx, sg, i, tv, h);
             if (!ok && !it->forced) return 0;
         }
     }
@@ -321,7 +283,7 @@ static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arcl
         if (it->st[i] == LINEAR) {
             memset(out->c[i], 0, sizeof out->c[i]);
             memset(out->q[i], 0, sizeof out->q[i]);
-            out->c[i][0] = out->c[i][1] = round_to(shape[i].f32, 0.5 * len * (shape[i].f32 ? cx->unit32 : 1.0));
+            out->c[i][0] = out->c[i][1] = round_to(shape[i].f32, 0.5 * len * (shape[i].f32 ? cx->m.unit32 : 1.0));
             out->q[i][1] = 1.0;
         }
     return 1;
@@ -334,8 +296,8 @@ static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arcl
  * pieces of 2^-17). */
 static double split_at(const ctx *cx, const double *ve, double a, double h)
 {
-    const double gl = (ve[1] - ve[0]) / ((cx->xn[2] - cx->xn[0]) * ve[0]);
-    const double gr = (ve[MC - 1] - ve[MC]) / ((cx->xn[MV] - cx->xn[MV - 2]) * ve[MC]);
+    const double gl = (ve[1] - ve[0]) / ((cx->m.xn[2] - cx->m.xn[0]) * ve[0]);
+    const double gr = (ve[MC - 1] - ve[MC]) / ((cx->m.xn[MV] - cx->m.xn[MV - 2]) * ve[MC]);
     double f = 0.5;
     if (gl > 4.0 && gl > 4.0 * gr) f = 0.25;
     else if (gr > 4.0 && gr > 4.0 * gl) f = 0.75;
@@ -408,17 +370,22 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
     cx->lo = lo;
     /* Float's table in units of 2^-k, so that the pieces of a short curve keep 2 / P(1) finite (k
      * at most 120, for 2^k to stay a float) */
-    cx->unit32 = lo > 0.0 && lo < 1.0 ? scalbn(1.0, ilogb(lo) < -120 ? 120 : -ilogb(lo)) : 1.0;
-    cx->unit32_inv = 1.0 / cx->unit32;
+    cx->m.unit32 = lo > 0.0 && lo < 1.0 ? scalbn(1.0, ilogb(lo) < -120 ? 120 : -ilogb(lo)) : 1.0;
+    cx->m.unit32_inv = 1.0 / cx->m.unit32;
     double cs[2 * MV]; /* cos(pi m / 20) */
     for (int m = 0; m < 2 * MV; m++) cs[m] = cos(PI * m / MV);
     cs[MV / 2] = cs[3 * MV / 2] = 0.0;
-    for (int j = 0; j < NV; j++) cx->xn[j] = -cs[j];
-    for (int j = 0; j < MV; j++) cx->gap[j] = cx->xn[j + 1] - cx->xn[j];
-    for (int j = 1; j < MV; j++) cx->gapmin[j] = dmin(cx->gap[j - 1], cx->gap[j]);
+    for (int j = 0; j < NV; j++) cx->m.xn[j] = -cs[j];
+    for (int j = 0; j < MV; j++) cx->m.gap[j] = cx->m.xn[j + 1] - cx->m.xn[j];
+    for (int j = 1; j < MV; j++) cx->m.gapmin[j] = dmin(cx->m.gap[j - 1], cx->m.gap[j]);
+    static const int qn[6] = {0, 4, 8, 12, 16, 20}, ck64[7] = {1, 2, 6, 10, 14, 18, 19};
+    memcpy(cx->m.qn, qn, sizeof qn);
+    memcpy(cx->m.ck64, ck64, sizeof ck64);
+    for (int j = 1, c = 0; j < MV; j++)
+        if (j % 4) cx->m.ck32[c++] = j;
     for (int j = 0; j < NCP; j++) {
-        cx->m.tev[j] = 0.5 * (cx->xn[j < NC ? 2 * j : MV] + 1.0);
-        cx->m.tod[j] = 0.5 * (cx->xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
+        cx->m.tev[j] = 0.5 * (cx->m.xn[j < NC ? 2 * j : MV] + 1.0);
+        cx->m.tod[j] = 0.5 * (cx->m.xn[j < MC ? 2 * j + 1 : MV - 1] + 1.0);
     }
     /* c_k = (2/M) sum''_j f_j cos(pi j k / M), the end terms halved, c_0 and c_M halved again. */
     for (int k = 0; k < NV; k++)
@@ -471,7 +438,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 
 /* The level loop's arrays, for CHUNK segments at a time: the tries of this level and the next
  * (pieces pc and pn beside them), the stage calls' lists, the kept pieces. */
-enum { CHUNK = 32 };
+enum { CHUNK = 8 };
 typedef struct work {
     item *cur, *next;
     tmk_arclen_piece *pc, *pn;
@@ -657,7 +624,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     al->first[nseg] = (uint32_t)np;
     /* Cell g covers [g - m, g + 1 + m] cells of arc length, the margin m covering the rounding of
      * the cell index (in float: s * scale is within ngrid 2^-23 cells). */
-    FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22, length * cx->unit32);
+    FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22, length * cx->m.unit32);
     FILL_GRID(double, g64, ng64, cx->r64, W64, 0.0625, length);
     al->grid32 = g32, al->grid64 = g64;
     al->rows32 = cx->r32;
@@ -665,7 +632,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     al->length = length;
     al->bytes = sizeof *al + nfirst * sizeof(uint32_t) + ng32 * sizeof *g32 + ng64 * sizeof *g64 +
                 (np + 1) * (W32 * sizeof(float) + W64 * sizeof(double));
-    const float l32 = (float)(length * cx->unit32), u32 = (float)cx->unit32, ui32 = (float)cx->unit32_inv;
+    const float l32 = (float)(length * cx->m.unit32), u32 = (float)cx->m.unit32, ui32 = (float)cx->m.unit32_inv;
     al->t32 = (tmk_arclen_f32){al->rows32, al->first, g32, np, ng32, l32,
                                l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f, u32, ui32,
                                tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
