@@ -80,8 +80,8 @@ ref_lib = static_library('tmk_reference', 'src/reference.c',
   include_directories: kernels_inc,
   gnu_symbol_visibility: 'hidden')
 
-# The arc-length tables' build takes 21 square roots a piece of non-negative sums: without errno
-# (which they never set) they vectorize.
+# The arc-length builder's square roots are of non-negative sums or NaN and never set errno:
+# without it they inline.
 arclen_lib = static_library('tmk_arclen', 'src/curve_arclen.c', 'src/curve_arclen_api.c',
   c_args: cc.get_supported_arguments('-fno-math-errno') + have_args + native_args,
   include_directories: kernels_inc,

@@ -416,6 +416,9 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * 2^-1000 or 2^900) get their tables; the f32 calls cannot express lengths past FLT_MAX, and
  * their table is then linear. Piece lengths (21-point Clenshaw-Curtis) are summed
  * with Neumaier's compensation into the prefix sums, so 10^6 segments lose nothing visible.
+ * The pieces of a few segments are tried a level of their trees at a time, one try a vector lane
+ * of the active ISA (the speeds, coefficients, polynomials and inverse), each product and sum
+ * rounded on its own: the tables are the same bits whichever ISA runs create.
  * Evaluation is a table look-up and a polynomial: length_at finds the piece in segment floor(u)
  * and evaluates its polynomial at the exactly computed piece variable; u_at_length finds the
  * piece from a uniform grid over the arc length whose cells know their pieces (8 cells a piece
@@ -447,8 +450,9 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  *
  * Cost (measured on the development VM, see README): the pieces a segment, and so create's added
  * time and memory, depend on how smooth the curve is: Catmull-Rom alpha 0.5, dim 3, 10^3 points
- * on a smooth path one piece a segment, about 1.1-1.7 us and 500 bytes a point; points uniform in
- * a cube 4.1 pieces, about 4-5 us and 2.0 KB a point. Without the flag create costs what it did.
+ * on a smooth path one piece a segment, about 1.1-1.4 us and 500 bytes a point; points uniform in
+ * a cube 4.1 pieces, about 3-3.5 us (AVX2) and 2.0 KB a point. Without the flag create costs what
+ * it did.
  *
  * Checks, in tmk_curve_eval's order: n == 0 (nout == 0) -> TMK_OK whatever else; NULL curve, u,
  * s or out -> TMK_ERR_NULL; a curve without the flag -> TMK_ERR_INVALID; (sample_by_length)

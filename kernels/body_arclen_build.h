@@ -1,7 +1,9 @@
 /* body_arclen_build.h -- the arc-length builder's dense steps (kernel_abi.h's TMK_ARCLEN_STAGE_SIG) over the double ops; body.h includes it once. */
-/* A vector holds one try a lane, every lane doing what src/curve_arclen.c's scalar code did before,
- * in its order; a piece's arrays come and go four elements a lane at a time (vd_fetch4, vd_put4).
- * A short last group repeats its last piece in the spare lanes, which store the same values again. */
+/* A vector holds one try a lane, and every lane does that try's operations in one fixed order,
+ * each product and sum rounded on its own (no vd_fma), so that the tables are the same bits on
+ * every ISA, the scalar one included. A piece's arrays come and go four elements a lane at a time
+ * (vd_fetch4, vd_put4); a short last group repeats its last piece in the spare lanes, which store
+ * the same values again. */
 
 #define B_CAT_(a, b) a##_##b
 #define B_CAT(a, b) B_CAT_(a, b)

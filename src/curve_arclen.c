@@ -592,8 +592,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     cx->r32 = malloc(cx->cap * W32 * sizeof(float));
     cx->r64 = malloc(cx->cap * W64 * sizeof(double));
     if (!cx->r32 || !cx->r64) goto fail;
-    const tmk_kernels *kt = tmk_active_kernels();
-    cx->stage = kt->isa == TMK_ISA_COUNT ? tmk_kernels_scalar.arclen_stage : kt->arclen_stage;
+    cx->stage = tmk_build_kernels()->arclen_stage;
     work *w = calloc(1, sizeof *w);
     int ok = w != NULL;
     for (size_t s = 0; s < nseg && ok; s += CHUNK) ok = chunk(cx, w, curve, s, nseg - s < CHUNK ? nseg : s + CHUNK, al->first);

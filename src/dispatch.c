@@ -78,6 +78,15 @@ const tmk_kernels *tmk_active_kernels(void)
 
 tmk_isa tmk_isa_active(void) { return tmk_active_kernels()->isa; }
 
+const tmk_kernels *tmk_build_kernels(void)
+{
+    const tmk_kernels *k = atomic_load_explicit(&active, memory_order_acquire);
+    if (k) return k->isa == TMK_ISA_COUNT ? &tmk_kernels_scalar : k;
+    for (size_t i = 0; i < NCOMPILED; i++)
+        if (tmk_cpu_supports(compiled[i]->isa)) return compiled[i];
+    return &tmk_kernels_scalar;
+}
+
 tmk_status tmk_isa_select(tmk_isa isa)
 {
     const tmk_kernels *k = tmk_kernels_for(isa);

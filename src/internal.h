@@ -16,6 +16,12 @@ struct tmk_lut {
 /* cpu.c: 1 if this CPU and OS can run isa's kernels (whether compiled in or not). */
 int tmk_cpu_supports(tmk_isa isa);
 
+/* dispatch.c: the kernels for create's table builders, whose results do not depend on the ISA:
+ * the active ones once resolved (scalar's where TMK_ISA named one that cannot run), else the best
+ * this CPU runs, without resolving: create is not a dispatched call, so TMK_ISA and
+ * tmk_isa_select still decide at the first one. */
+const tmk_kernels *tmk_build_kernels(void);
+
 /* For templates over the element suffix: nextafter of the type, and the largest per_segment whose
  * sample numbers j are exact in it (t = j * (1/per_segment)). */
 #define tmk_nextafter_f32 nextafterf

@@ -36,7 +36,7 @@ const double *tmk_lut_rows_f64(const tmk_lut *lut);
  * the row length (TMK_CURVE_PAD of its dim); NULL for NULL. */
 const float *tmk_curve_coefficients_f32(const tmk_curve *curve, size_t *pad);
 const double *tmk_curve_coefficients_f64(const tmk_curve *curve, size_t *pad);
-/* curve_arclen.c: the pieces of a curve's arc-length tables (the two have the same) and the bytes
+/* curve_arclen_api.c: the pieces of a curve's arc-length tables (the two have the same) and the bytes
  * they take, 0 for a curve without TMK_CURVE_ARC_LENGTH; the tables as the kernels take them
  * (NULL without the flag). */
 size_t tmk_curve_arclen_pieces(const tmk_curve *curve);
