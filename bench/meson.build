@@ -79,3 +79,9 @@ tmk_bench = executable('tmk_bench',
   dependencies: bench_deps,
   link_with: peer_libs,
   override_options: cpp17)
+
+# Create's cost in two builds of the shared library, interleaved in one process (README, issue 13):
+# it loads both with dlopen, so it links neither.
+executable('tmk_ab_create', 'ab_create.c',
+  include_directories: inc,
+  dependencies: [cc.find_library('dl', required: false), cc.find_library('m', required: false)])
