@@ -36,14 +36,13 @@
  * two, so that curves of any size within double's range (2^-970 or 2^900) get their tables.
  * The grids (kernel_abi.h) let u at length find a piece with one load.
  * Order of work. The trees of CHUNK segments grow a level at a time, so that each step of the
- * arithmetic runs over every try of the level that reaches it, one try a vector lane: the active
- * ISA's arclen_stage (kernel_abi.h) computes the speeds, the coefficients, the length and the raw
- * polynomials, in the scalar order without FMA, so the tables are the same bits on every ISA and
- * the same as one try at a time; the tests below (coarse_ok, fine_ok, keep) stay here. A tree's
- * kept pieces are the same whatever the order its tries run in (but for a segment past the
- * budget), and they are emitted in u order.
+ * arithmetic runs over every try of the level that reaches it, one try a vector lane: the
+ * kernels' arclen_stage (kernel_abi.h; tmk_build_kernels picks the ISA) computes the speeds, the
+ * coefficients, the length, the polynomials as stored, the inverse and its errors at the check
+ * nodes, each product and sum rounded on its own, so the tables are the same bits on every ISA;
+ * the decisions (coarse_ok, fine_ok, keep) stay here. A tree's kept pieces do not depend on the
+ * order its tries run in (but for a segment past the budget), and they are emitted in u order.
  */
-
 
 enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 7 };
 enum { BUDGET = 4096, MAXDEPTH = 40 };
@@ -263,20 +262,21 @@ static int fine_ok(const ctx *cx, const seginfo *sg, item *it, const tmk_arclen_
 }
 
 /* The polynomial tables' sums and inverses (tv: the stage outputs, NULL where neither table
- * takes a polynomial: no stage 2), then the kept piece into out; 0 when a table needs the piece halved. */
+ * takes a polynomial: no stage 2), then the kept piece into out; 0 when a table needs the piece
+ * halved. */
 static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arclen_piece *tv, rec *out)
 {
     const double h = it->h, len = it->len;
     out->seg = it->seg, out->a = it->a, out->h = h, out->len = len;
-    memset(out->q, 0, sizeof out->q); /* (a forced piece may skip its fit) */
+    memset(out->q, 0, sizeof out->q); /* (a forced piece whose sum is too large keeps no fit) */
     if (tv) {
         for (int i = 0; i < 2; i++) {
             if (it->st[i] != POLY) continue;
             const int dp = i ? TMK_ARCLEN_DP_f64 : TMK_ARCLEN_DP_f32, dq = shape[i].dq;
+            const int small = (i ? tv->abs64[0] : tv->abs32[0]) <= sg->cabs[i];
             memcpy(out->c[i], i ? tv->c64 : tv->c32, (size_t)(dp + 1) * sizeof(double));
-            memcpy(out->q[i], i ? tv->q64 : tv->q32, (size_t)(dq + 1) * sizeof(double));
-            const int ok = (i ? tv->abs64[0] : tv->abs32[0]) <= sg->cabs[i] && inverse(cx, sg, i, tv, h);
-            if (!ok && !it->forced) return 0;
+            if (small) memcpy(out->q[i], i ? tv->q64 : tv->q32, (size_t)(dq + 1) * sizeof(double));
+            if (!(small && inverse(cx, sg, i, tv, h)) && !it->forced) return 0;
         }
     }
     for (int i = 0; i < 2; i++)
