@@ -82,9 +82,9 @@ const tmk_kernels *tmk_build_kernels(void)
 {
     const tmk_kernels *k = atomic_load_explicit(&active, memory_order_acquire);
     if (k) return k->isa == TMK_ISA_COUNT ? &tmk_kernels_scalar : k;
-    for (size_t i = 0; i < NCOMPILED; i++)
-        if (tmk_cpu_supports(compiled[i]->isa)) return compiled[i];
-    return &tmk_kernels_scalar;
+    size_t i = 0;
+    while (!tmk_cpu_supports(compiled[i]->isa)) i++; /* (scalar, the last, always runs) */
+    return compiled[i];
 }
 
 tmk_status tmk_isa_select(tmk_isa isa)
