@@ -47,6 +47,14 @@ const tmk_kernels *tmk_kernels_for(tmk_isa isa)
 
 int tmk_isa_available(tmk_isa isa) { return tmk_kernels_for(isa) != NULL; }
 
+/* The first of compiled[] the CPU runs (scalar, the last, always does). */
+static const tmk_kernels *best_supported(void)
+{
+    size_t i = 0;
+    while (!tmk_cpu_supports(compiled[i]->isa)) i++;
+    return compiled[i];
+}
+
 static const tmk_kernels *resolve(void)
 {
     const tmk_kernels *pick = NULL;
@@ -60,8 +68,7 @@ static const tmk_kernels *resolve(void)
                 break;
             }
     } else {
-        for (size_t i = 0; i < NCOMPILED && !pick; i++)
-            if (tmk_cpu_supports(compiled[i]->isa)) pick = compiled[i];
+        pick = best_supported();
     }
     const tmk_kernels *expected = NULL;
     if (atomic_compare_exchange_strong_explicit(&active, &expected, pick, memory_order_acq_rel,
@@ -82,9 +89,7 @@ const tmk_kernels *tmk_build_kernels(void)
 {
     const tmk_kernels *k = atomic_load_explicit(&active, memory_order_acquire);
     if (k) return k->isa == TMK_ISA_COUNT ? &tmk_kernels_scalar : k;
-    size_t i = 0;
-    while (!tmk_cpu_supports(compiled[i]->isa)) i++; /* (scalar, the last, always runs) */
-    return compiled[i];
+    return best_supported();
 }
 
 tmk_status tmk_isa_select(tmk_isa isa)
