@@ -138,11 +138,11 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
             for (int j = 0; j < 11; j++) p64[2 * j + 1] = oe[j];
             for (int j = 0; j < 10; j++) p64[2 * j + 2] = oo[j];
             B_FN(mv)(&m->conv32[0][0], cc, 7, 8, p32);
-            const vd hh = vd_mul(vd_set1(0.5), in[1]), u1 = vd_set1(1.0), un = vd_set1(m->unit32), ui = vd_set1(m->unit32_inv);
+            const vd hh = vd_mul(vd_set1(0.5), in[1]), un = vd_set1(m->unit32), ui = vd_set1(m->unit32_inv);
             vd c64[24], c32[8], a64[4] = {zero, zero, zero, zero}, a32[4] = {zero, zero, zero, zero};
             for (int k = 0; k < 22; k++) {
-                c64[k] = vd_mul(vd_mul(hh, p64[k]), u1);
-                a64[0] = vd_add(a64[0], vd_mul(B_FN(abs)(c64[k]), u1));
+                c64[k] = vd_mul(hh, p64[k]); /* (double's unit is 1) */
+                a64[0] = vd_add(a64[0], B_FN(abs)(c64[k]));
             }
             c64[22] = c64[23] = zero;
             for (int k = 0; k < 8; k++) {

@@ -272,7 +272,7 @@ static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arcl
     if (tv) {
         for (int i = 0; i < 2; i++) {
             if (it->st[i] != POLY) continue;
-            const int dp = i ? TMK_ARCLEN_DP_f64 : TMK_ARCLEN_DP_f32, dq = shape[i].dq;
+            const int dp = shape[i].dp, dq = shape[i].dq;
             const int small = (i ? tv->abs64[0] : tv->abs32[0]) <= sg->cabs[i];
             memcpy(out->c[i], i ? tv->c64 : tv->c32, (size_t)(dp + 1) * sizeof(double));
             if (small) memcpy(out->q[i], i ? tv->q64 : tv->q32, (size_t)(dq + 1) * sizeof(double));
