@@ -125,18 +125,51 @@ static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv, T_V 
     return T_O(min_sel)(T_O(set1)(tab->length), T_O(max_sel)(T_O(set1)((T_S)0), T_O(mul)(sv, unit)));
 }
 
-/* u at the n <= T_ARCLEN_BLOCK arc lengths s, in two passes: the pieces' row offsets of the whole
- * block first, then per vector the rows and the inverse polynomial at e = 2 (s - cum) / P(1) - 1:
+/* u at the arc lengths sc (in the table's unit, clamped) of lanes whose rows are e (4 T_UCH
+ * elements, transposed or broadcast): the inverse polynomial at e = 2 (s - cum) / P(1) - 1;
  * without Newton steps (float) that is u, clamped to [0, nseg]; with them, x in the piece,
  * clamped to it, then T_NEWTON Newton steps on the arc-length polynomial (each clamped), and
- * u = seg + (a + h/2 + x h/2) (x h/2 is exact: h is a power of 2). Apart, each pass's vectors are
+ * u = seg + (a + h/2 + x h/2) (x h/2 is exact: h is a power of 2). One fixed order a lane, so
+ * both callers give an arc length the same bits. */
+static inline T_V T_FN(arclen_u_of)(const T_TAB *TMK_RESTRICT tab, const T_V *e, T_V sc)
+{
+    const T_V zero = T_O(set1)((T_S)0), one = T_O(set1)((T_S)1), mone = T_O(set1)((T_S)-1);
+    const T_V y = T_O(sub)(sc, e[0]), en = T_O(fma)(y, e[1], mone);
+    T_V x, r;
+#if T_DQ == 5
+    { /* Estrin: a shorter chain than Horner's, where the chain is what the loop waits for */
+        const T_V e2 = T_O(mul)(en, en), *w = e + T_OQ;
+        const T_V lo = T_O(fma)(w[1], en, w[0]), mi = T_O(fma)(w[3], en, w[2]), hi = T_O(fma)(w[5], en, w[4]);
+        x = T_O(fma)(e2, T_O(fma)(e2, hi, mi), lo);
+    }
+#else
+    x = e[T_OQ + T_DQ];
+    for (int k = T_DQ - 1; k >= 0; k--) x = T_O(fma)(x, en, e[T_OQ + k]);
+#endif
+    if (T_NEWTON == 0) { /* x is u already: clamped to the curve */
+        r = T_O(min_sel)(T_O(set1)(tab->nseg_down), T_O(max_sel)(zero, x));
+    } else {
+        x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
+        for (int it = 0; it < T_NEWTON; it++) {
+            T_V d;
+            const T_V f = T_O(sub)(T_FN(arclen_poly)(e, x, &d), y);
+            x = T_O(sub)(x, T_O(div)(f, T_O(max_sel)(d, T_O(set1)(T_TINY))));
+            x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
+        }
+        r = T_O(fma)(x, e[2], e[3]);
+    }
+    return r;
+}
+
+/* u at the n <= T_ARCLEN_BLOCK arc lengths s, in two passes: the pieces' row offsets of the whole
+ * block first, then per vector the rows and arclen_u_of. Apart, each pass's vectors are
  * independent short chains the core overlaps; together (grid cell, row, polynomial) one vector's
  * chain was longer than the out-of-order window holds. u may be s (each vector reads its s
  * before it writes its u). */
 #define T_ARCLEN_BLOCK 256
 static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S *s, T_S *u, size_t n, T_V unit)
 {
-    const T_V zero = T_O(set1)((T_S)0), one = T_O(set1)((T_S)1), mone = T_O(set1)((T_S)-1);
+    const T_V zero = T_O(set1)((T_S)0);
     size_t off[T_ARCLEN_BLOCK];
     for (size_t i = 0; i < n; i += T_L) /* NaN: as 0 */
         T_FN(arclen_pieces_u)(tab, T_O(max_sel)(T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, n - i < T_L ? n - i : T_L), unit), zero),
@@ -146,30 +179,7 @@ static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S
         const T_V sc = T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, rem), unit);
         T_V e[4 * T_UCH];
         T_FN(arclen_rows)(tab->rows, off + i, 0, T_UCH, e);
-        const T_V y = T_O(sub)(sc, e[0]), en = T_O(fma)(y, e[1], mone);
-        T_V x, r;
-#if T_DQ == 5
-        { /* Estrin: a shorter chain than Horner's, where the chain is what the loop waits for */
-            const T_V e2 = T_O(mul)(en, en), *w = e + T_OQ;
-            const T_V lo = T_O(fma)(w[1], en, w[0]), mi = T_O(fma)(w[3], en, w[2]), hi = T_O(fma)(w[5], en, w[4]);
-            x = T_O(fma)(e2, T_O(fma)(e2, hi, mi), lo);
-        }
-#else
-        x = e[T_OQ + T_DQ];
-        for (int k = T_DQ - 1; k >= 0; k--) x = T_O(fma)(x, en, e[T_OQ + k]);
-#endif
-        if (T_NEWTON == 0) { /* x is u already: clamped to the curve */
-            r = T_O(min_sel)(T_O(set1)(tab->nseg_down), T_O(max_sel)(zero, x));
-        } else {
-            x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
-            for (int it = 0; it < T_NEWTON; it++) {
-                T_V d;
-                const T_V f = T_O(sub)(T_FN(arclen_poly)(e, x, &d), y);
-                x = T_O(sub)(x, T_O(div)(f, T_O(max_sel)(d, T_O(set1)(T_TINY))));
-                x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
-            }
-            r = T_O(fma)(x, e[2], e[3]);
-        }
+        const T_V r = T_FN(arclen_u_of)(tab, e, sc);
         if (rem == T_L) T_O(storeu)(u + i, r);
         else T_O(store_partial)(u + i, r, rem);
     }
@@ -204,17 +214,90 @@ static TMK_ARCLEN_U_SIG(T_FN(arclen_u), T_S, T_TAB)
         T_FN(arclen_u_block)(tab, s + i, u + i, n - i < T_ARCLEN_BLOCK ? n - i : T_ARCLEN_BLOCK, T_O(set1)(tab->unit));
 }
 
+/* Sampling's arc length of sample i, i step clamped to the length, as a lane forms it (i + l
+ * exact: T_RUNS_MAX; through int64_t, a signed conversion, the ISAs' one instruction). */
+static inline T_S T_FN(arclen_sample_s)(const T_TAB *TMK_RESTRICT tab, size_t i, T_S step)
+{
+    const T_S s = (T_S)(int64_t)i * step;
+    return s < tab->length ? s : tab->length;
+}
+
+/* The first sample i in [lo, n] whose arc length is >= c (n if none; lo <= n), without a
+ * branch: the answer is floor(r) or floor(r) + 1, r = c / step (the step exceeds the rounding of
+ * i step: n < 2^24 in float, T_RUNS_MAX), and q, r rounded to double, has floor(r) <= floor(q) <=
+ * floor(r) + 1 (the integers below T_RUNS_MAX are doubles), so the answer lies in (w, w + 3]
+ * for w = floor(q) - 2 (or at lo), where counting the samples below c finds it. The search after
+ * the count is a guard: it runs only if that argument fails. */
+static inline size_t T_FN(arclen_first_at)(const T_TAB *TMK_RESTRICT tab, T_S c, T_S step, size_t lo, size_t n)
+{
+    const double q = (double)c / (double)step;
+    const size_t top = !(q > 0.0) ? 0 : q >= (double)n ? n : (size_t)q, w = top >= lo + 2 ? top - 2 : lo;
+    size_t cnt = 0;
+    for (size_t j = 0; j < 4; j++) cnt += (size_t)((w + j < n) & (T_FN(arclen_sample_s)(tab, w + j, step) < c));
+    size_t k = w + cnt;
+    if ((cnt > 0 || w == lo) && cnt < 4) return k;
+    while (k > lo && T_FN(arclen_sample_s)(tab, k - 1, step) >= c) k--;
+    while (k < n && T_FN(arclen_sample_s)(tab, k, step) < c) k++;
+    return k;
+}
+
+/* Sampling with many samples a piece, piece by piece (instead of a grid look-up and a transpose
+ * a vector): a piece's samples are a run of consecutive i (the arc lengths grow with i), its row
+ * is broadcast to every lane, and a vector covers T_L of its samples. The lanes past the run,
+ * and the one vector of an empty run, store into the next samples' slots (ub has T_L to spare),
+ * which the next pieces overwrite: no branch on a run's length. A sample gets the same bits as
+ * through arclen_u_block (arclen_u_of on the same piece, the one whose cum is the last <= s, and
+ * the same arc length). *pp, *pf and *pg carry piece p, its first sample and the next piece's
+ * from block to block. */
+static inline void T_FN(arclen_u_runs)(const T_TAB *TMK_RESTRICT tab, T_S step, size_t nout, size_t i0,
+                                       size_t cnt, T_S *ub, size_t *pp, size_t *pf, size_t *pg)
+{
+    const T_V vstep = T_O(set1)(step), iota = T_O(iota)(), one = T_O(set1)((T_S)1);
+    const size_t iend = i0 + cnt;
+    size_t p = *pp, f = *pf, g = *pg;
+    for (;;) {
+        const T_S *row = tab->rows + p * T_AW;
+        T_V e[4 * T_UCH];
+        for (size_t k = 0; k < 4 * T_UCH; k++) e[k] = T_O(set1)(row[k]);
+        const size_t b = g < iend ? g : iend;
+        size_t i = f > i0 ? f : i0;
+        do {
+            const T_V sc = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)i), iota), vstep), one);
+            T_O(storeu)(ub + (i - i0), T_FN(arclen_u_of)(tab, e, sc));
+            i += T_L;
+        } while (i < b);
+        if (g >= iend || p + 1 >= tab->npieces) break;
+        p++, f = g;
+        g = p + 1 < tab->npieces ? T_FN(arclen_first_at)(tab, tab->rows[(p + 1) * T_AW], step, f, nout) : nout;
+    }
+    *pp = p, *pf = f, *pg = g;
+}
+
 /* Blocks of T_ARCLEN_BLOCK arc lengths on the stack (a multiple of every T_L), their u, then the
- * curve kernel at those; the first sample is at u = 0 and the last at u = nseg exactly. */
+ * curve kernel at those; the first sample is at u = 0 and the last at u = nseg exactly. The u
+ * come piece by piece (arclen_u_runs) where there are at least T_RUNS_PER samples a piece (fewer,
+ * and the pieces' own cost is more than the grid's), else by the grid (arclen_u_block). */
+#define T_RUNS_PER 8
+#define T_RUNS_MAX_f32 ((uint64_t)1 << 24)
+#define T_RUNS_MAX_f64 ((uint64_t)1 << 32)
+#define T_RUNS_MAX TMK_XCAT(T_RUNS_MAX_, T_SFX)
 static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
 {
-    T_S ub[T_ARCLEN_BLOCK];
-    const T_V step = T_O(set1)(tab->length / (T_S)(nout - 1)), iota = T_O(iota)();
+    T_S ub[T_ARCLEN_BLOCK + T_L];
+    const T_S step = tab->length / (T_S)(nout - 1);
+    const T_V vstep = T_O(set1)(step), iota = T_O(iota)();
+    const int runs = tab->npieces > 0 && nout / T_RUNS_PER >= tab->npieces && (uint64_t)nout + T_L <= T_RUNS_MAX &&
+                     step > (T_S)0 && step - step == (T_S)0;
+    size_t p = 0, f = 0, g = runs && tab->npieces > 1 ? T_FN(arclen_first_at)(tab, tab->rows[T_AW], step, 0, nout) : nout;
     for (size_t i0 = 0; i0 < nout; i0 += T_ARCLEN_BLOCK) {
         const size_t cnt = nout - i0 < T_ARCLEN_BLOCK ? nout - i0 : T_ARCLEN_BLOCK;
-        for (size_t j = 0; j < cnt; j += T_L) /* (ub has room: cnt <= T_ARCLEN_BLOCK) */
-            T_O(storeu)(ub + j, T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j)), iota), step));
-        T_FN(arclen_u_block)(tab, ub, ub, cnt, T_O(set1)((T_S)1)); /* (ub: in the table's unit) */
+        if (runs) {
+            T_FN(arclen_u_runs)(tab, step, nout, i0, cnt, ub, &p, &f, &g);
+        } else {
+            for (size_t j = 0; j < cnt; j += T_L) /* (ub has room: cnt <= T_ARCLEN_BLOCK) */
+                T_O(storeu)(ub + j, T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j)), iota), vstep));
+            T_FN(arclen_u_block)(tab, ub, ub, cnt, T_O(set1)((T_S)1)); /* (ub: in the table's unit) */
+        }
         if (i0 == 0) ub[0] = (T_S)0;
         if (i0 + cnt == nout) ub[cnt - 1] = tab->nseg_down;
         T_S *o[3] = {NULL, NULL, NULL};
@@ -222,6 +305,10 @@ static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
         T_FN(curve)(coeffs, dim, tab->nseg_down, tab->last_down, ub, cnt, nderiv, o, out_stride);
     }
 }
+#undef T_RUNS_MAX
+#undef T_RUNS_MAX_f64
+#undef T_RUNS_MAX_f32
+#undef T_RUNS_PER
 #undef T_ARCLEN_BLOCK
 
 #undef T_UCH

@@ -112,11 +112,17 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
     F(layout)(buf, o, total, dim, aos);
     F(layout)(ref_buf, e, total, dim, aos);
     TH_OK(API(sample_by_length)(c, nout, nd, o, stride));
-    /* The targets as the kernel forms them, u_at_length on them, the ends exact. */
-    const R len = (R)tmk_curve_length(c), step = len / (R)(nout - 1);
+    /* The targets as the kernel forms them, in the table's unit (the arc length times a power of
+     * 2, so that a short float curve's targets keep their bits: in the caller's unit they can be
+     * subnormal), then u at length on them: the active kernels' (what tmk_curve_u_at_length
+     * calls) on a copy of the table whose unit is 1, as the sampling kernel takes its targets;
+     * the ends exact. */
+    C_CAT(tmk_arclen, SFX) tab = *C_CAT(tmk_curve_arclen, SFX)(c);
+    tab.unit = tab.unit_inv = 1;
+    const R step = tab.length / (R)(nout - 1);
     R *t = th_calloc(nout, sizeof(R)), *uu = th_calloc(nout, sizeof(R));
     for (size_t i = 0; i < nout; i++) t[i] = (R)i * step;
-    TH_OK(API(u_at_length)(c, t, uu, nout));
+    tmk_active_kernels()->SFX->arclen_u(&tab, t, uu, nout);
     uu[0] = 0, uu[nout - 1] = (R)nseg;
     TH_OK(API(eval)(c, uu, nout, nd, e, stride));
     TH_CHECK(F(same_layout)(buf, ref_buf, total), "%s: sample_by_length(nout %zu, nderiv %d, %s) equals eval at u_at_length's u",
@@ -134,7 +140,8 @@ static void F(sample)(const char *what, const tmk_curve *c, const ar_curve *ref,
     /* the positions, against the exact curve at the exact root (once per size: the layouts are
      * the same bits) */
     const long double length = ref->prefix[nseg];
-    for (size_t i = 0; i < nout && nd == 0 && !aos; i += i + check_step < nout || i + 1 == nout ? check_step : nout - 1 - i) {
+    const size_t cs = nout > 200 && check_step < nout / 97 ? nout / 97 | 1 : check_step; /* about 100 a sampling */
+    for (size_t i = 0; i < nout && nd == 0 && !aos; i += i + cs < nout || i + 1 == nout ? cs : nout - 1 - i) {
         const long double target = length * (long double)i / (long double)(nout - 1);
         const int end = i == 0 || i == nout - 1;
         const long double us = i == 0 ? 0 : i == nout - 1 ? (long double)nseg : ar_u_at(ref, target);
@@ -167,6 +174,12 @@ static void F(curve)(const char *what, const tmk_curve *c, const ar_curve *ref, 
     for (size_t k = 0; k < sizeof nouts / sizeof nouts[0]; k++)
         for (int nd = 0; nd <= 2; nd++)
             for (int aos = 0; aos < 2; aos++) F(sample)(what, c, ref, nouts[k], nd, aos);
+    /* Dense: 8 or more samples a piece, where the kernels go piece by piece rather than by the
+     * grid (the same bits, so the comparison with u_at_length above holds there too); 17 and 70
+     * are dense only on the shortest curves. */
+    const size_t dense = 8 * tmk_curve_arclen_pieces(c) + 13;
+    if (dense <= 6000)
+        for (int nd = 0; nd <= 1; nd++) F(sample)(what, c, ref, dense, nd, nd);
 }
 
 /* Bad inputs: each refused call returns its status in tmk.h's order and writes nothing. */
