@@ -133,16 +133,27 @@ static inline void vf_fetch4(const float *base, const size_t off[8], vf k[4])
                                     _mm_loadu_ps(base + off[i + 4]), 1);
     vf_transpose4_(&k[0], &k[1], &k[2], &k[3]);
 }
-/* Arc-length grid cells (kernel_abi.h's tmk_arclen_cell_f32: 32-bit words p, c1) by gathers:
- * lane i's cell g_i, off[i] = ((p & ~bit 31) + (s_i >= c1)) * w; returns whether a lane's p has
- * bit 31 (a cell to search). Each cell is gathered whole as one 64-bit element (two gathers of 4,
- * not two of 8 32-bit words: a gather costs about a load per element) and used in place: s_i is
- * copied next to its c1, and the offsets come out of the 64-bit lanes the cells arrived in. The
- * caller keeps g < 2^31 (gather indices are int32). */
+/* Arc-length grid cells (kernel_abi.h's tmk_arclen_cell_f32: 32-bit words p, c1), each loaded
+ * whole as one 64-bit element: lane i's cell g_i, off[i] = ((p & ~bit 31) + (s_i >= c1)) * w;
+ * returns whether a lane's p has bit 31 (a cell to search). The cells are used in place: s_i is
+ * copied next to its c1, and the offsets come out of the 64-bit lanes the cells arrived in. Plain
+ * loads, not gathers: on Zen 3 a four-element vpgatherdq took 8 cycles where four loads and
+ * their shuffles take about 4, and u at length spent a third of its time in the two a vector
+ * (1.77x curve_eval's time with them, 1.45x without, interleaved in one process); loads cost
+ * about as little on every core. The caller keeps g < 2^31. */
 #define VF_HAS_CELLS 1
-static inline int vf_cells_half(const void *cells, __m128i gi, __m256 sd, __m256i wv, size_t *off)
+static inline __m256i vf_cells_load4_(const void *cells, const int32_t *ix)
 {
-    const __m256i pc = _mm256_i32gather_epi64((const long long *)cells, gi, 8); /* [p c1] per lane */
+    const char *c = (const char *)cells;
+    const __m128i a = _mm_loadl_epi64((const __m128i *)(const void *)(c + 8 * (size_t)ix[0]));
+    const __m128i b = _mm_loadl_epi64((const __m128i *)(const void *)(c + 8 * (size_t)ix[1]));
+    const __m128i d = _mm_loadl_epi64((const __m128i *)(const void *)(c + 8 * (size_t)ix[2]));
+    const __m128i e = _mm_loadl_epi64((const __m128i *)(const void *)(c + 8 * (size_t)ix[3]));
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_unpacklo_epi64(a, b)), _mm_unpacklo_epi64(d, e), 1);
+}
+static inline int vf_cells_half(const void *cells, const int32_t *ix, __m256 sd, __m256i wv, size_t *off)
+{
+    const __m256i pc = vf_cells_load4_(cells, ix); /* [p c1] per lane */
     const __m256i ge = _mm256_castps_si256(_mm256_cmp_ps(sd, _mm256_castsi256_ps(pc), _CMP_GE_OQ));
     /* p without its bit 31 (the low word), plus 1 where s >= c1 (the high word's all-ones mask) */
     const __m256i q = _mm256_add_epi64(_mm256_and_si256(pc, _mm256_set1_epi64x(0x7fffffff)), _mm256_srli_epi64(ge, 63));
@@ -155,8 +166,9 @@ static inline int vf_cells(const void *cells, vf g, vf s, size_t w, size_t off[8
     /* s_i in the high word of 64-bit lane i (the low word's comparison is not used) */
     const __m256 slo = _mm256_permutevar8x32_ps(s, _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
     const __m256 shi = _mm256_permutevar8x32_ps(s, _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7));
-    return vf_cells_half(cells, _mm256_castsi256_si128(gi), slo, wv, off)
-         | vf_cells_half(cells, _mm256_extracti128_si256(gi, 1), shi, wv, off + 4);
+    int32_t ix[8];
+    _mm256_storeu_si256((__m256i *)(void *)ix, gi);
+    return vf_cells_half(cells, ix, slo, wv, off) | vf_cells_half(cells, ix + 4, shi, wv, off + 4);
 }
 static inline vd vd_iota(void) { return _mm256_setr_pd(0, 1, 2, 3); }
 static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[4])
@@ -167,17 +179,24 @@ static inline vd vd_trunc_offsets(vd x, size_t step, size_t off[4])
     for (int i = 0; i < 4; i++) off[i] = (size_t)idx[i] * step;
     return _mm256_cvtepi32_pd(iv);
 }
-/* The same for tmk_arclen_cell_f64 (p, 4 bytes of padding, double c1: 16 bytes); 4 g < 2^31. */
+/* The same for tmk_arclen_cell_f64 (p, 4 bytes of padding, double c1: 16 bytes), each cell one
+ * 128-bit load; the padding, zero (curve_arclen.c allocates the grid zeroed, so that no byte read
+ * is undefined), is masked off with bit 31. g < 2^31. */
 #define VD_HAS_CELLS 1
 static inline int vd_cells(const void *cells, vd g, vd s, size_t w, size_t off[4])
 {
-    const __m128i g2 = _mm_slli_epi32(_mm256_cvttpd_epi32(g), 1);
-    const double *c = (const double *)cells;
-    const __m128i p = _mm_i32gather_epi32((const int *)cells, _mm_add_epi32(g2, g2), 4);
-    const __m256i m1 = _mm256_castpd_si256(_mm256_cmp_pd(s, _mm256_i32gather_pd(c + 1, g2, 8), _CMP_GE_OQ));
-    const __m256i q = _mm256_sub_epi64(_mm256_cvtepu32_epi64(_mm_and_si128(p, _mm_set1_epi32(0x7fffffff))), m1);
+    int32_t ix[4];
+    _mm_storeu_si128((__m128i *)(void *)ix, _mm256_cvttpd_epi32(g));
+    const char *c = (const char *)cells;
+    __m128i k[4]; /* [p, padding, c1] per lane */
+    for (int i = 0; i < 4; i++) k[i] = _mm_loadu_si128((const __m128i *)(const void *)(c + 16 * (size_t)ix[i]));
+    const __m256i p = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_unpacklo_epi64(k[0], k[1])), _mm_unpacklo_epi64(k[2], k[3]), 1);
+    const __m256i c1 = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_unpackhi_epi64(k[0], k[1])), _mm_unpackhi_epi64(k[2], k[3]), 1);
+    const __m256i m1 = _mm256_castpd_si256(_mm256_cmp_pd(s, _mm256_castsi256_pd(c1), _CMP_GE_OQ));
+    /* p without its bit 31 (and without the padding above it), plus 1 where s >= c1 */
+    const __m256i q = _mm256_sub_epi64(_mm256_and_si256(p, _mm256_set1_epi64x(0x7fffffff)), m1);
     _mm256_storeu_si256((__m256i *)(void *)off, _mm256_mul_epu32(q, _mm256_set1_epi64x((long long)w)));
-    return _mm_movemask_ps(_mm_castsi128_ps(p));
+    return _mm256_movemask_ps(_mm256_castsi256_ps(p)) & 0x55;
 }
 static inline void vd_fetch4(const double *base, const size_t off[4], vd k[4])
 {

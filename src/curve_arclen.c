@@ -614,7 +614,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     const double length = cx->sum + cx->comp;
     struct tmk_arclen *al2 = realloc(al, sizeof *al + nfirst * sizeof(uint32_t));
     tmk_arclen_cell_f32 *g32 = malloc(ng32 * sizeof *g32);
-    tmk_arclen_cell_f64 *g64 = malloc(ng64 * sizeof *g64);
+    tmk_arclen_cell_f64 *g64 = calloc(ng64, sizeof *g64); /* zeroed: the AVX2 kernels load the padding too */
     if (al2) al = al2;
     if (!al2 || !g32 || !g64) {
         free(g32), free(g64);
