@@ -85,3 +85,7 @@ tmk_bench = executable('tmk_bench',
 executable('tmk_ab_create', 'ab_create.c',
   include_directories: inc,
   dependencies: [cc.find_library('dl', required: false), cc.find_library('m', required: false)])
+# u at length and sampling by length in two builds, the same way (README, issue 13).
+executable('tmk_ab_sample', 'ab_sample.c',
+  include_directories: inc,
+  dependencies: [cc.find_library('dl', required: false)])
