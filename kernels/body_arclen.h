@@ -125,44 +125,68 @@ static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv, T_V 
     return T_O(min_sel)(T_O(set1)(tab->length), T_O(max_sel)(T_O(set1)((T_S)0), T_O(mul)(sv, unit)));
 }
 
-/* u at the arc lengths sc (in the table's unit, clamped) of lanes whose rows are e (4 T_UCH
- * elements, transposed or broadcast): the inverse polynomial at e = 2 (s - cum) / P(1) - 1;
- * without Newton steps (float) that is u, clamped to [0, nseg]; with them, x in the piece,
- * clamped to it, then T_NEWTON Newton steps on the arc-length polynomial (each clamped), and
- * u = seg + (a + h/2 + x h/2) (x h/2 is exact: h is a power of 2). One fixed order a lane, so
- * both callers give an arc length the same bits. */
-static inline T_V T_FN(arclen_u_of)(const T_TAB *TMK_RESTRICT tab, const T_V *e, T_V sc)
+/* u at the arc lengths sc[g] (in the table's unit, clamped) of lanes whose rows are e + g es (4
+ * T_UCH elements, transposed or broadcast), g < G: the inverse polynomial at e = 2 (s - cum) /
+ * P(1) - 1; without Newton steps (float) that is u, clamped to [0, nseg]; with them, x in the
+ * piece, clamped to it, then T_NEWTON Newton steps on the arc-length polynomial (each clamped),
+ * and u = seg + (a + h/2 + x h/2) (x h/2 is exact: h is a power of 2). The G vectors go through
+ * each step together, so that their Horner chains (P and P', degree T_DP: the steps' latency)
+ * overlap; each lane's operations and their order are the same for any G, so every caller gives
+ * an arc length the same bits. */
+#define T_UG 4 /* vectors a group, where Newton steps follow */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void T_FN(arclen_u_of_n)(const T_TAB *TMK_RESTRICT tab, const T_V *e, size_t es, const T_V *sc,
+                                       T_V *r, int G)
 {
     const T_V zero = T_O(set1)((T_S)0), one = T_O(set1)((T_S)1), mone = T_O(set1)((T_S)-1);
-    const T_V y = T_O(sub)(sc, e[0]), en = T_O(fma)(y, e[1], mone);
-    T_V x, r;
+    T_V y[T_UG], x[T_UG];
+    for (int g = 0; g < G; g++) {
+        const T_V *eg = e + (size_t)g * es;
+        y[g] = T_O(sub)(sc[g], eg[0]);
+        const T_V en = T_O(fma)(y[g], eg[1], mone);
 #if T_DQ == 5
-    { /* Estrin: a shorter chain than Horner's, where the chain is what the loop waits for */
-        const T_V e2 = T_O(mul)(en, en), *w = e + T_OQ;
-        const T_V lo = T_O(fma)(w[1], en, w[0]), mi = T_O(fma)(w[3], en, w[2]), hi = T_O(fma)(w[5], en, w[4]);
-        x = T_O(fma)(e2, T_O(fma)(e2, hi, mi), lo);
-    }
-#else
-    x = e[T_OQ + T_DQ];
-    for (int k = T_DQ - 1; k >= 0; k--) x = T_O(fma)(x, en, e[T_OQ + k]);
-#endif
-    if (T_NEWTON == 0) { /* x is u already: clamped to the curve */
-        r = T_O(min_sel)(T_O(set1)(tab->nseg_down), T_O(max_sel)(zero, x));
-    } else {
-        x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
-        for (int it = 0; it < T_NEWTON; it++) {
-            T_V d;
-            const T_V f = T_O(sub)(T_FN(arclen_poly)(e, x, &d), y);
-            x = T_O(sub)(x, T_O(div)(f, T_O(max_sel)(d, T_O(set1)(T_TINY))));
-            x = T_O(min_sel)(one, T_O(max_sel)(mone, x));
+        { /* Estrin: a shorter chain than Horner's, where the chain is what the loop waits for */
+            const T_V e2 = T_O(mul)(en, en), *w = eg + T_OQ;
+            const T_V lo = T_O(fma)(w[1], en, w[0]), mi = T_O(fma)(w[3], en, w[2]), hi = T_O(fma)(w[5], en, w[4]);
+            x[g] = T_O(fma)(e2, T_O(fma)(e2, hi, mi), lo);
         }
-        r = T_O(fma)(x, e[2], e[3]);
+#else
+        x[g] = eg[T_OQ + T_DQ];
+        for (int k = T_DQ - 1; k >= 0; k--) x[g] = T_O(fma)(x[g], en, eg[T_OQ + k]);
+#endif
     }
+    if (T_NEWTON == 0) { /* x is u already: clamped to the curve */
+        for (int g = 0; g < G; g++) r[g] = T_O(min_sel)(T_O(set1)(tab->nseg_down), T_O(max_sel)(zero, x[g]));
+        return;
+    }
+    for (int g = 0; g < G; g++) x[g] = T_O(min_sel)(one, T_O(max_sel)(mone, x[g]));
+    for (int it = 0; it < T_NEWTON; it++) {
+        T_V p[T_UG], d[T_UG]; /* arclen_poly's P and P', lane by lane in its order */
+        for (int g = 0; g < G; g++) p[g] = d[g] = e[(size_t)g * es + T_OP + T_DP];
+        for (int k = T_DP - 1; k >= 0; k--)
+            for (int g = 0; g < G; g++) {
+                if (k < T_DP - 1) d[g] = T_O(fma)(d[g], x[g], p[g]);
+                p[g] = T_O(fma)(p[g], x[g], e[(size_t)g * es + T_OP + (size_t)k]);
+            }
+        for (int g = 0; g < G; g++) {
+            const T_V f = T_O(sub)(p[g], y[g]);
+            x[g] = T_O(sub)(x[g], T_O(div)(f, T_O(max_sel)(d[g], T_O(set1)(T_TINY))));
+            x[g] = T_O(min_sel)(one, T_O(max_sel)(mone, x[g]));
+        }
+    }
+    for (int g = 0; g < G; g++) r[g] = T_O(fma)(x[g], e[(size_t)g * es + 2], e[(size_t)g * es + 3]);
+}
+static inline T_V T_FN(arclen_u_of)(const T_TAB *TMK_RESTRICT tab, const T_V *e, T_V sc)
+{
+    T_V r;
+    T_FN(arclen_u_of_n)(tab, e, 0, &sc, &r, 1);
     return r;
 }
 
 /* u at the n <= T_ARCLEN_BLOCK arc lengths s, in two passes: the pieces' row offsets of the whole
- * block first, then per vector the rows and arclen_u_of. Apart, each pass's vectors are
+ * block first, then per vector (with Newton steps, per group of T_UG) the rows and arclen_u_of. Apart, each pass's vectors are
  * independent short chains the core overlaps; together (grid cell, row, polynomial) one vector's
  * chain was longer than the out-of-order window holds. u may be s (each vector reads its s
  * before it writes its u). */
@@ -174,7 +198,18 @@ static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S
     for (size_t i = 0; i < n; i += T_L) /* NaN: as 0 */
         T_FN(arclen_pieces_u)(tab, T_O(max_sel)(T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, n - i < T_L ? n - i : T_L), unit), zero),
                               off + i);
-    for (size_t i = 0; i < n; i += T_L) {
+    size_t i = 0;
+    if (T_NEWTON) /* whole groups of T_UG vectors (each reads its s before it writes its u) */
+        for (; i + T_UG * T_L <= n; i += T_UG * T_L) {
+            T_V e[T_UG][4 * T_UCH], sc[T_UG], r[T_UG];
+            for (int g = 0; g < T_UG; g++) {
+                sc[g] = T_FN(arclen_clamp)(tab, T_O(loadu)(s + i + (size_t)g * T_L), unit);
+                T_FN(arclen_rows)(tab->rows, off + i + (size_t)g * T_L, 0, T_UCH, e[g]);
+            }
+            T_FN(arclen_u_of_n)(tab, e[0], 4 * T_UCH, sc, r, T_UG);
+            for (int g = 0; g < T_UG; g++) T_O(storeu)(u + i + (size_t)g * T_L, r[g]);
+        }
+    for (; i < n; i += T_L) {
         const size_t rem = n - i < T_L ? n - i : T_L;
         const T_V sc = T_FN(arclen_clamp)(tab, T_FN(load_u)(s + i, rem), unit);
         T_V e[4 * T_UCH];
@@ -262,6 +297,15 @@ static inline void T_FN(arclen_u_runs)(const T_TAB *TMK_RESTRICT tab, T_S step, 
         const size_t b = g < iend ? g : iend;
         size_t i = f > i0 ? f : i0;
         do {
+            if (T_NEWTON && i + T_UG * T_L <= b) { /* a group of T_UG vectors on this row (es = 0) */
+                T_V sc[T_UG], r[T_UG];
+                for (int g = 0; g < T_UG; g++)
+                    sc[g] = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)(i + (size_t)g * T_L)), iota), vstep), one);
+                T_FN(arclen_u_of_n)(tab, e, 0, sc, r, T_UG);
+                for (int g = 0; g < T_UG; g++) T_O(storeu)(ub + (i - i0) + (size_t)g * T_L, r[g]);
+                i += T_UG * T_L;
+                continue;
+            }
             const T_V sc = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)i), iota), vstep), one);
             T_O(storeu)(ub + (i - i0), T_FN(arclen_u_of)(tab, e, sc));
             i += T_L;
@@ -311,6 +355,7 @@ static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
 #undef T_RUNS_PER
 #undef T_ARCLEN_BLOCK
 
+#undef T_UG
 #undef T_UCH
 #undef T_HAS_CELLS
 #undef T_TINY
