@@ -270,9 +270,10 @@ static inline size_t T_FN(arclen_first_at)(const T_TAB *TMK_RESTRICT tab, T_S c,
     size_t cnt = 0;
     for (size_t j = 0; j < 4; j++) cnt += (size_t)((w + j < n) & (T_FN(arclen_sample_s)(tab, w + j, step) < c));
     size_t k = w + cnt;
-    if ((cnt > 0 || w == lo) && cnt < 4) return k;
-    while (k > lo && T_FN(arclen_sample_s)(tab, k - 1, step) >= c) k--;
-    while (k < n && T_FN(arclen_sample_s)(tab, k, step) < c) k++;
+    if (!((cnt > 0 || w == lo) && cnt < 4)) {
+        while (k > lo && T_FN(arclen_sample_s)(tab, k - 1, step) >= c) k--;
+        while (k < n && T_FN(arclen_sample_s)(tab, k, step) < c) k++;
+    }
     return k;
 }
 
