@@ -4,7 +4,7 @@
  * the arc length over the piece and one of its inverse. Per vector of samples the lanes find their
  * pieces (length at u: a scalar search within the segment floor(u), usually one or two pieces; u
  * at length: a uniform grid over the arc length, so sorted and random input alike cost a look-up
- * and one comparison a lane, gathered where the ISA header can), fetch their rows in four-element
+ * and one comparison a lane, in vector code where the ISA header has it), fetch their rows in four-element
  * chunks (fetch4, as the curve kernel fetches coefficients), and the rest is vector arithmetic in
  * one fixed order per lane, so a result does not depend on the lane, the vector width or the
  * neighbouring samples, and the ISAs of one fusedness group agree bit for bit. */
@@ -23,7 +23,8 @@
 #define T_TINY_f32 0x1p-126f
 #define T_TINY_f64 0x1p-1022
 #define T_TINY TMK_XCAT(T_TINY_, T_SFX)
-/* Whether the ISA header gathers grid cells (VF_HAS_CELLS / VD_HAS_CELLS: vf_cells, vd_cells). */
+/* Whether the ISA header looks up grid cells itself (VF_HAS_CELLS / VD_HAS_CELLS: vf_cells, vd_cells:
+ * AVX2's loads, AVX-512's gathers). */
 #define T_HAS_CELLS TMK_XCAT(T_UV, _HAS_CELLS)
 
 /* The piece of segment seg that holds tau: the last whose start a <= tau (NaN: the first). Two
@@ -72,7 +73,7 @@ static inline void T_FN(arclen_pieces_u)(const T_TAB *TMK_RESTRICT tab, T_V ss, 
     const T_V gv = T_O(min_sel)(T_O(mul)(ss, T_O(set1)(tab->grid_scale)), T_O(set1)(tab->grid_last));
     int gathered = 0;
 #if T_HAS_CELLS
-    /* gathers where the ISA has them (the same integers and comparisons: the same offsets) */
+    /* the ISA's own look-up where it has one (the same integers and comparisons: the same offsets) */
     if (tab->ngrid <= ((size_t)1 << 28)) {
         if (!T_O(cells)(tab->grid, gv, ss, T_AW, off)) return;
         gathered = 1;
