@@ -9,22 +9,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
+#include "ab_util.h"
 #include "tmk.h"
 
 typedef tmk_status (*create_fn)(const tmk_curve_spec *, const float *, size_t, size_t, tmk_curve **);
 typedef void (*destroy_fn)(tmk_curve *);
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-static int cmp(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
 
 int main(int argc, char **argv)
 {
@@ -41,7 +31,8 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s\n", dlerror());
             return 1;
         }
-        cr[v] = (create_fn)dlsym(h, "tmk_curve_create_f32"), de[v] = (destroy_fn)dlsym(h, "tmk_curve_destroy");
+        /* (through void **: ISO C has no conversion from dlsym's object pointer to a function's) */
+        *(void **)&cr[v] = dlsym(h, "tmk_curve_create_f32"), *(void **)&de[v] = dlsym(h, "tmk_curve_destroy");
         if (!cr[v] || !de[v]) return 1;
     }
     enum { NP = 1000, DIM = 3 };
@@ -58,12 +49,12 @@ int main(int argc, char **argv)
         for (int k = 0; k < 2; k++) {
             const int v = (r & 1) ^ k;
             tmk_curve *c;
-            const double t0 = now();
+            const double t0 = ab_now();
             if (cr[v](&sp, p, NP, DIM, &c) != TMK_OK) return 1;
             de[v](c);
-            t[v][r] = (now() - t0) / NP * 1e9;
+            t[v][r] = (ab_now() - t0) / NP * 1e9;
         }
-    for (int v = 0; v < 2; v++) qsort(t[v], (size_t)rounds, sizeof(double), cmp);
+    for (int v = 0; v < 2; v++) qsort(t[v], (size_t)rounds, sizeof(double), ab_cmp);
     printf("%s: A %s min %.0f median %.0f ns a point; B %s min %.0f median %.0f; B/A median %.3f min %.3f\n",
            smooth ? "smooth path" : "points in a cube", argv[1], t[0][0], t[0][rounds / 2], argv[2], t[1][0],
            t[1][rounds / 2], t[1][rounds / 2] / t[0][rounds / 2], t[1][0] / t[0][0]);

@@ -10,19 +10,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
+#include "ab_util.h"
 #include "tmk.h"
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-static int cmp(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
 
 typedef struct calls { /* one build's calls, both precisions */
     tmk_status (*create32)(const tmk_curve_spec *, const float *, size_t, size_t, tmk_curve **);
@@ -45,14 +35,14 @@ static double best_of(const calls *k, int f64, int what, void *in, void *out, si
     double best = 1e300;
     for (int r = 0; r < REPS; r++) {
         void *outs[1] = {out};
-        const double t0 = now();
+        const double t0 = ab_now();
         if (what == 0 && f64) k->eval64(k->c, in, N, 0, (double *const *)outs, DIM);
         if (what == 0 && !f64) k->eval32(k->c, in, N, 0, (float *const *)outs, DIM);
         if (what == 1 && f64) k->u64(k->c, in, out, N);
         if (what == 1 && !f64) k->u32(k->c, in, out, N);
         if (what == 2 && f64) k->sample64(k->c, nout, 0, (double *const *)outs, DIM);
         if (what == 2 && !f64) k->sample32(k->c, nout, 0, (float *const *)outs, DIM);
-        const double dt = now() - t0;
+        const double dt = ab_now() - t0;
         if (dt < best) best = dt;
     }
     return best / (double)(what == 2 ? nout : N) * 1e9;
@@ -99,7 +89,7 @@ int main(int argc, char **argv)
     if (rounds < 1 || nout < 2 || !u || !s || !uin || !sin || !out) return 1;
     const double length = k[0].length(k[0].c);
     for (size_t i = 0; i < N; i++) u[i] = rand() / (RAND_MAX + 1.0) * (NP - 3), s[i] = rand() / (RAND_MAX + 1.0) * length;
-    qsort(u, N, sizeof(double), cmp), qsort(s, N, sizeof(double), cmp);
+    qsort(u, N, sizeof(double), ab_cmp), qsort(s, N, sizeof(double), ab_cmp);
     for (size_t i = 0; i < N; i++) {
         if (f64) ((double *)uin)[i] = u[i], ((double *)sin)[i] = s[i];
         else ((float *)uin)[i] = (float)u[i], ((float *)sin)[i] = (float)s[i];
@@ -114,7 +104,7 @@ int main(int argc, char **argv)
         }
     double med[2][3];
     for (int v = 0; v < 2; v++) {
-        for (int w = 0; w < 3; w++) qsort(t[v][w], (size_t)rounds, sizeof(double), cmp), med[v][w] = t[v][w][rounds / 2];
+        for (int w = 0; w < 3; w++) qsort(t[v][w], (size_t)rounds, sizeof(double), ab_cmp), med[v][w] = t[v][w][rounds / 2];
         printf("%s %s: curve_eval %.3f, u_at_length %.3f (%.2fx), sample_by_length of %zu %.3f (%.2fx) ns an output\n",
                v ? "B" : "A", argv[1 + v], med[v][0], med[v][1], med[v][1] / med[v][0], nout, med[v][2], med[v][2] / med[v][0]);
     }
