@@ -187,10 +187,10 @@ static inline T_V T_FN(arclen_u_of)(const T_TAB *TMK_RESTRICT tab, const T_V *e,
 }
 
 /* u at the n <= T_ARCLEN_BLOCK arc lengths s, in two passes: the pieces' row offsets of the whole
- * block first, then per vector (with Newton steps, per group of T_UG) the rows and arclen_u_of. Apart, each pass's vectors are
- * independent short chains the core overlaps; together (grid cell, row, polynomial) one vector's
- * chain was longer than the out-of-order window holds. u may be s (each vector reads its s
- * before it writes its u). */
+ * block first, then per vector (with Newton steps, per group of T_UG) the rows and arclen_u_of.
+ * Apart, each pass's vectors are independent short chains the core overlaps; together (grid cell,
+ * row, polynomial) one vector's chain was longer than the out-of-order window holds. u may be s
+ * (each vector reads its s before it writes its u). */
 #define T_ARCLEN_BLOCK 256
 static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S *s, T_S *u, size_t n, T_V unit)
 {
@@ -301,10 +301,10 @@ static inline void T_FN(arclen_u_runs)(const T_TAB *TMK_RESTRICT tab, T_S step, 
         do {
             if (T_NEWTON && i + T_UG * T_L <= b) { /* a group of T_UG vectors on this row (es = 0) */
                 T_V sc[T_UG], r[T_UG];
-                for (int g = 0; g < T_UG; g++)
-                    sc[g] = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)(i + (size_t)g * T_L)), iota), vstep), one);
+                for (int v = 0; v < T_UG; v++)
+                    sc[v] = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)(i + (size_t)v * T_L)), iota), vstep), one);
                 T_FN(arclen_u_of_n)(tab, e, 0, sc, r, T_UG);
-                for (int g = 0; g < T_UG; g++) T_O(storeu)(ub + (i - i0) + (size_t)g * T_L, r[g]);
+                for (int v = 0; v < T_UG; v++) T_O(storeu)(ub + (i - i0) + (size_t)v * T_L, r[v]);
                 i += T_UG * T_L;
                 continue;
             }
