@@ -103,17 +103,23 @@ static inline void T_FN(arclen_rows)(const T_S *TMK_RESTRICT rows, const size_t 
     for (size_t c = c0; c < c1; c++) T_O(fetch4)(rows + 4 * c, off, e + 4 * c);
 }
 
-/* P(x) = c_0 + x (c_1 + ... x c_DP) by Horner, and with it P'(x) when d is not NULL. */
-static inline T_V T_FN(arclen_poly)(const T_V *e, T_V x, T_V *d)
+/* P(x[g]) = c_0 + x (c_1 + ... x c_DP) by Horner for the G vectors whose rows are e + g es, and
+ * with it P'(x[g]) when d is not NULL; the G chains go step by step together (so that they
+ * overlap), each lane's operations in the same order for any G. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void T_FN(arclen_poly)(const T_V *e, size_t es, const T_V *x, T_V *p, T_V *d, int G)
 {
-    const T_V *c = e + T_OP; /* c[k] multiplies x^k */
-    T_V p = c[T_DP], dp = p;
-    for (int k = T_DP - 1; k >= 0; k--) {
-        if (d && k < T_DP - 1) dp = T_O(fma)(dp, x, p);
-        p = T_O(fma)(p, x, c[k]);
+    for (int g = 0; g < G; g++) {
+        p[g] = e[(size_t)g * es + T_OP + T_DP]; /* c[k] multiplies x^k */
+        if (d) d[g] = p[g];
     }
-    if (d) *d = dp;
-    return p;
+    for (int k = T_DP - 1; k >= 0; k--)
+        for (int g = 0; g < G; g++) {
+            if (d && k < T_DP - 1) d[g] = T_O(fma)(d[g], x[g], p[g]);
+            p[g] = T_O(fma)(p[g], x[g], e[(size_t)g * es + T_OP + (size_t)k]);
+        }
 }
 
 /* The chunks u at length reads: the inverse's, and P's too where Newton steps follow. */
@@ -131,9 +137,9 @@ static inline T_V T_FN(arclen_clamp)(const T_TAB *TMK_RESTRICT tab, T_V sv, T_V 
  * P(1) - 1; without Newton steps (float) that is u, clamped to [0, nseg]; with them, x in the
  * piece, clamped to it, then T_NEWTON Newton steps on the arc-length polynomial (each clamped),
  * and u = seg + (a + h/2 + x h/2) (x h/2 is exact: h is a power of 2). The G vectors go through
- * each step together, so that their Horner chains (P and P', degree T_DP: the steps' latency)
- * overlap; each lane's operations and their order are the same for any G, so every caller gives
- * an arc length the same bits. */
+ * each step together, so that their Horner chains (arclen_poly's P and P', degree T_DP: the
+ * steps' latency) overlap; each lane's operations and their order are the same for any G, so
+ * every caller gives an arc length the same bits. */
 #define T_UG 4 /* vectors a group, where Newton steps follow */
 #if defined(__GNUC__)
 __attribute__((always_inline))
@@ -164,13 +170,8 @@ static inline void T_FN(arclen_u_of_n)(const T_TAB *TMK_RESTRICT tab, const T_V 
     }
     for (int g = 0; g < G; g++) x[g] = T_O(min_sel)(one, T_O(max_sel)(mone, x[g]));
     for (int it = 0; it < T_NEWTON; it++) {
-        T_V p[T_UG], d[T_UG]; /* arclen_poly's P and P', lane by lane in its order */
-        for (int g = 0; g < G; g++) p[g] = d[g] = e[(size_t)g * es + T_OP + T_DP];
-        for (int k = T_DP - 1; k >= 0; k--)
-            for (int g = 0; g < G; g++) {
-                if (k < T_DP - 1) d[g] = T_O(fma)(d[g], x[g], p[g]);
-                p[g] = T_O(fma)(p[g], x[g], e[(size_t)g * es + T_OP + (size_t)k]);
-            }
+        T_V p[T_UG], d[T_UG];
+        T_FN(arclen_poly)(e, es, x, p, d, G);
         for (int g = 0; g < G; g++) {
             const T_V f = T_O(sub)(p[g], y[g]);
             x[g] = T_O(sub)(x[g], T_O(div)(f, T_O(max_sel)(d[g], T_O(set1)(T_TINY))));
@@ -238,7 +239,9 @@ static TMK_ARCLEN_AT_SIG(T_FN(arclen_at), T_S, T_TAB)
         T_FN(arclen_rows)(tab->rows, off, 0, 1, e);
         T_FN(arclen_rows)(tab->rows, off, T_OP / 4, T_AW / 4, e);
         const T_V x = T_O(fma)(T_O(sub)(tau, e[T_OA]), e[T_OA + 1], T_O(set1)((T_S)-1));
-        const T_V r = T_O(mul)(T_O(add)(e[0], T_FN(arclen_poly)(e, x, NULL)), T_O(set1)(tab->unit_inv));
+        T_V pv;
+        T_FN(arclen_poly)(e, 0, &x, &pv, NULL, 1);
+        const T_V r = T_O(mul)(T_O(add)(e[0], pv), T_O(set1)(tab->unit_inv));
         if (rem == T_L) T_O(storeu)(s + i, r);
         else T_O(store_partial)(s + i, r, rem);
     }
