@@ -106,7 +106,11 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
             co[10] = co[11] = vd_set1(0.0);
             /* the length: h times half the integral, from 0 in k order */
             vd s = vd_set1(0.0);
-            for (int k = 0; k < 21; k++) s = vd_add(s, vd_mul((k & 1) ? co[k / 2] : ce[k / 2], vd_set1(m->wint[k])));
+            for (int k = 0; k < 20; k += 2) { /* (k in order, even and odd, each from its own array) */
+                s = vd_add(s, vd_mul(ce[k / 2], vd_set1(m->wint[k])));
+                s = vd_add(s, vd_mul(co[k / 2], vd_set1(m->wint[k + 1])));
+            }
+            s = vd_add(s, vd_mul(ce[10], vd_set1(m->wint[20])));
             len[0] = vd_mul(in[1], s), len[1] = len[2] = len[3] = vd_set1(0.0);
             B_FN(put)(b, off, B_OFF(v), v, 24);
             B_FN(put)(b, off, B_OFF(ce), ce, 12);
@@ -133,7 +137,11 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
             B_FN(mv)(&m->conv_e[0][0], ce, 11, 12, oe);
             B_FN(mv)(&m->conv_o[0][0], co, 10, 10, oo);
             vd c0 = zero;
-            for (int k = 0; k < 21; k++) c0 = vd_add(c0, vd_mul(vd_set1(m->conv0[k]), (k & 1) ? co[k / 2] : ce[k / 2]));
+            for (int k = 0; k < 20; k += 2) {
+                c0 = vd_add(c0, vd_mul(vd_set1(m->conv0[k]), ce[k / 2]));
+                c0 = vd_add(c0, vd_mul(vd_set1(m->conv0[k + 1]), co[k / 2]));
+            }
+            c0 = vd_add(c0, vd_mul(vd_set1(m->conv0[20]), ce[10]));
             p64[0] = c0;
             for (int j = 0; j < 11; j++) p64[2 * j + 1] = oe[j];
             for (int j = 0; j < 10; j++) p64[2 * j + 2] = oo[j];
