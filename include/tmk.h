@@ -420,7 +420,9 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * of the active ISA (the speeds, coefficients, polynomials and inverse), each product and sum
  * rounded on its own: the tables are the same bits whichever ISA runs create.
  * Evaluation is a table look-up and a polynomial: length_at finds the piece in segment floor(u)
- * and evaluates its polynomial at the exactly computed piece variable; u_at_length finds the
+ * from a grid over the segment's u whose cells know their pieces (a power of 2 cells a segment, at
+ * least its pieces on average) and evaluates its polynomial at the exactly computed piece
+ * variable; u_at_length finds the
  * piece from a uniform grid over the arc length whose cells know their pieces (8 cells a piece
  * for f32, 4 for f64; sorted and random s alike) and evaluates the inverse polynomial: for f32
  * that is u (stored in u, clamped to [0, nseg]); for f64 it starts two Newton steps on the
@@ -451,7 +453,7 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * Cost (measured on the development VM, see README): the pieces a segment, and so create's added
  * time and memory, depend on how smooth the curve is: Catmull-Rom alpha 0.5, dim 3, 10^3 points
  * on a smooth path one piece a segment, about 0.8-1.2 us and 500 bytes a point; points uniform in
- * a cube 4.1 pieces, about 3-4 us (AVX2) and 2.0 KB a point. Without the flag create costs what it
+ * a cube 4.1 pieces, about 3-4 us (AVX2) and 2.1 KB a point. Without the flag create costs what it
  * did.
  *
  * Checks, in tmk_curve_eval's order: n == 0 (nout == 0) -> TMK_OK whatever else; NULL curve, u,

@@ -2,8 +2,8 @@
 /* In body_tmpl.h's scope (T_S, T_V, T_O, T_L, T_FN, spline_t, load_u) and body_curve.h's curve
  * kernel. The tables are kernel_abi.h's (TMK_ARCLEN_TAB): per piece of a segment, a polynomial of
  * the arc length over the piece and one of its inverse. Per vector of samples the lanes find their
- * pieces (length at u: a scalar search within the segment floor(u), usually one or two pieces; u
- * at length: a uniform grid over the arc length, so sorted and random input alike cost a look-up
+ * pieces (length at u: a grid over each segment's tau, a look-up and one comparison a lane; u at
+ * length: a uniform grid over the arc length, so sorted and random input alike cost a look-up
  * and one comparison a lane, in vector code where the ISA header has it), fetch their rows in four-element
  * chunks (fetch4, as the curve kernel fetches coefficients), and the rest is vector arithmetic in
  * one fixed order per lane, so a result does not depend on the lane, the vector width or the
@@ -27,9 +27,9 @@
  * AVX2's loads, AVX-512's gathers). */
 #define T_HAS_CELLS TMK_XCAT(T_UV, _HAS_CELLS)
 
-/* The piece of segment seg that holds tau: the last whose start a <= tau (NaN: the first). Two
- * branch-free steps cover the usual one or two pieces a segment (the row after the segment's
- * last is the next segment's first, or the sentinel); a binary search the rest. */
+/* The piece of segment seg that holds tau: the last whose start a <= tau (NaN: the first), for the
+ * u grid's flagged cells. Two branch-free steps cover one or two pieces (the row after the
+ * segment's last is the next segment's first, or the sentinel); a binary search the rest. */
 static inline size_t T_FN(arclen_piece_at)(const T_TAB *TMK_RESTRICT tab, size_t seg, T_S tau)
 {
     const T_S *a = tab->rows + T_OA;
@@ -222,26 +222,49 @@ static inline void T_FN(arclen_u_block)(const T_TAB *TMK_RESTRICT tab, const T_S
     }
 }
 
+/* Length at u's pieces for one vector of u: their tau (exact, as in the curve kernel) and row
+ * offsets, from the u grid (cell j = tau 2^ulog, below 2^ulog at tau = 1; NaN: 0, the first piece)
+ * with a flagged cell's by the search: the same piece either way. */
+static inline T_V T_FN(arclen_at_pieces)(const T_TAB *TMK_RESTRICT tab, T_V uv, size_t off[T_L])
+{
+    const T_V tau = T_FN(spline_t)(uv, T_O(set1)(tab->nseg_down), T_O(set1)(tab->last_down), 1, off);
+    const T_V ucells = T_O(set1)(tab->ucells), ujmax = T_O(set1)(tab->ucells - (T_S)1);
+    T_S tb[T_L];
+    T_O(storeu)(tb, tau);
+    size_t col[T_L], seg[T_L];
+    T_O(trunc_offsets)(T_O(min_sel)(ujmax, T_O(max_sel)(T_O(mul)(tau, ucells), T_O(set1)((T_S)0))), 1, col);
+    uint32_t any = 0;
+    for (size_t l = 0; l < T_L; l++) { /* (row p + 1 exists: the sentinel follows the last piece) */
+        const uint32_t c = tab->ugrid[(off[l] << tab->ulog) + col[l]];
+        const size_t p = c & TMK_ARCLEN_UCELL_P;
+        any |= c, seg[l] = off[l];
+        const size_t nx = (size_t)(c >> 30) & (size_t)(tb[l] >= tab->rows[(p + 1) * T_AW + T_OA]); /* (bit 30) */
+        off[l] = (p + nx) * T_AW;
+    }
+    if (any & TMK_ARCLEN_CELL_SEARCH)
+        for (size_t l = 0; l < T_L; l++)
+            if (tab->ugrid[(seg[l] << tab->ulog) + col[l]] & TMK_ARCLEN_CELL_SEARCH)
+                off[l] = T_FN(arclen_piece_at)(tab, seg[l], tb[l]) * T_AW;
+    return tau;
+}
+
+/* L is taken at the u given, but for the rounding of x (2^-24 of the piece in float): tau - a is
+ * exact (Sterbenz, or a = 0; a has few bits). (Double's Horner chains four vectors at a time, as
+ * u at length's Newton steps go, took the same time: the core overlaps them already.) */
 static TMK_ARCLEN_AT_SIG(T_FN(arclen_at), T_S, T_TAB)
 {
-    const T_V useg = T_O(set1)(tab->nseg_down), ulast = T_O(set1)(tab->last_down);
+    const T_V mone = T_O(set1)((T_S)-1), uinv = T_O(set1)(tab->unit_inv);
     for (size_t i = 0; i < n; i += T_L) {
         const size_t rem = n - i < T_L ? n - i : T_L;
         size_t off[T_L];
-        /* tau exact as in the curve kernel, and so is tau - a (Sterbenz, or a = 0; a has few
-         * bits): L is taken at the u given, but for the rounding of x (2^-24 of the piece in
-         * float). */
-        const T_V tau = T_FN(spline_t)(T_FN(load_u)(u + i, rem), useg, ulast, 1, off);
-        T_S tb[T_L];
-        T_O(storeu)(tb, tau);
-        for (size_t l = 0; l < T_L; l++) off[l] = T_FN(arclen_piece_at)(tab, off[l], tb[l]) * T_AW;
+        const T_V tau = T_FN(arclen_at_pieces)(tab, T_FN(load_u)(u + i, rem), off);
         T_V e[T_AW];
         T_FN(arclen_rows)(tab->rows, off, 0, 1, e);
         T_FN(arclen_rows)(tab->rows, off, T_OP / 4, T_AW / 4, e);
-        const T_V x = T_O(fma)(T_O(sub)(tau, e[T_OA]), e[T_OA + 1], T_O(set1)((T_S)-1));
+        const T_V x = T_O(fma)(T_O(sub)(tau, e[T_OA]), e[T_OA + 1], mone);
         T_V pv;
         T_FN(arclen_poly)(e, 0, &x, &pv, NULL, 1);
-        const T_V r = T_O(mul)(T_O(add)(e[0], pv), T_O(set1)(tab->unit_inv));
+        const T_V r = T_O(mul)(T_O(add)(e[0], pv), uinv);
         if (rem == T_L) T_O(storeu)(s + i, r);
         else T_O(store_partial)(s + i, r, rem);
     }

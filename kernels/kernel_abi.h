@@ -95,7 +95,14 @@ extern "C" {
 /* A grid cell: the piece p at the cell's start (less a margin for the rounding of the cell
  * index) and the start c1 of the next piece (+inf if none) up to its end (plus the margin), so the
  * piece of an arc length s in the cell is p + (s >= c1); bit 31 of p set: more pieces start there,
- * search. The grid is fine enough (8 cells a piece in float, 4 in double) that few cells are. */
+ * search. The grid is fine enough (8 cells a piece in float, 4 in double) that few cells are.
+ * Length at u's grid has cells of 2^-ulog over each segment's tau, one word a cell for both
+ * tables: the piece p whose start a is the last <= the cell's start (bits 0-29), bit 30 if the
+ * next piece starts inside the cell, so that the piece of tau there is p + (tau >= a_{p+1}) (the
+ * table's own a; exact comparisons: the cells' edges and the starts have few bits), and bit 31
+ * (search) where two pieces start inside, where the two tables' starts disagree, or p >= 2^30. */
+#define TMK_ARCLEN_UCELL_NEXT 0x40000000u
+#define TMK_ARCLEN_UCELL_P 0x3fffffffu
 #define TMK_ARCLEN_CELL_SEARCH 0x80000000u
 #define TMK_ARCLEN_CELL(S, name) typedef struct name { uint32_t p; S c1; } name
 TMK_ARCLEN_CELL(float, tmk_arclen_cell_f32);
@@ -116,6 +123,10 @@ TMK_STATIC_ASSERT(sizeof(tmk_arclen_cell_f64) == 16 && offsetof(tmk_arclen_cell_
                                   a power of 2 (float's tables of curves shorter than 1) */     \
         S grid_last;           /* ngrid - 1 rounded down to S (ngrid <= 2^30) */               \
         S nseg_down, last_down; /* nseg, nseg - 1 as TMK_CURVE_SIG takes them */               \
+        const uint32_t *ugrid; /* length at u's: 2^ulog cells a segment in tau (both tables'), \
+                                  cell (s, j) from tau = j 2^-ulog (TMK_ARCLEN_UCELL_*) */     \
+        unsigned ulog;                                                                         \
+        S ucells;              /* 2^ulog */                                                    \
     } name
 TMK_ARCLEN_TAB(float, tmk_arclen_cell_f32, tmk_arclen_f32);
 TMK_ARCLEN_TAB(double, tmk_arclen_cell_f64, tmk_arclen_f64);

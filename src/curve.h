@@ -40,6 +40,7 @@ struct tmk_arclen {
     double *rows64;
     tmk_arclen_cell_f32 *grid32;
     tmk_arclen_cell_f64 *grid64;
+    uint32_t *ugrid;
     tmk_arclen_f32 t32;
     tmk_arclen_f64 t64;
     uint32_t first[]; /* nseg + 1, shared: both tables have the same pieces */

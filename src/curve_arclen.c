@@ -580,6 +580,22 @@ static int chunk(ctx *cx, work *w, const tmk_curve *curve, size_t s0, size_t s1,
         }                                                                                          \
     } while (0)
 
+/* Segment s's pieces in one table (starts a at rows + oa, stride w) for the tau cell [lo, hi):
+ * the last p whose a <= lo, and how many start inside (0, 1 or 2: 2 or more). */
+static uint32_t ucell(const uint32_t *first, size_t s, const void *rows, int f32, size_t w, size_t oa, double lo,
+                      double hi, size_t *pp)
+{
+    const float *r32 = rows;
+    const double *r64 = rows;
+#define UA_(q) (f32 ? (double)r32[(q) * w + oa] : r64[(q) * w + oa])
+    size_t p = *pp > first[s] ? *pp : first[s], k = 0;
+    while (p + 1 < first[s + 1] && UA_(p + 1) <= lo) p++;
+    while (k < 2 && p + 1 + k < first[s + 1] && UA_(p + 1 + k) < hi) k++;
+#undef UA_
+    *pp = p;
+    return (uint32_t)k;
+}
+
 tmk_status tmk_curve_arclen_build(tmk_curve *curve)
 {
     const size_t nseg = curve->nseg;
@@ -615,9 +631,14 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     struct tmk_arclen *al2 = realloc(al, sizeof *al + nfirst * sizeof(uint32_t));
     tmk_arclen_cell_f32 *g32 = malloc(ng32 * sizeof *g32);
     tmk_arclen_cell_f64 *g64 = calloc(ng64, sizeof *g64); /* zeroed: the AVX2 kernels load the padding too */
+    /* length at u's grid: a power of 2 cells a segment, at least the pieces a segment (at most 64) */
+    unsigned ulog = 0;
+    while (ulog < 6 && (nseg << ulog) < np) ulog++;
+    const size_t nu = nseg <= (SIZE_MAX / sizeof(uint32_t)) >> ulog ? nseg << ulog : 0;
+    uint32_t *ug = nu ? malloc(nu * sizeof *ug) : NULL;
     if (al2) al = al2;
-    if (!al2 || !g32 || !g64) {
-        free(g32), free(g64);
+    if (!al2 || !g32 || !g64 || !ug) {
+        free(g32), free(g64), free(ug);
         goto fail;
     }
     al->first[nseg] = (uint32_t)np;
@@ -625,19 +646,29 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
      * the cell index (in float: s * scale is within ngrid 2^-23 cells). */
     FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22, length * cx->m.unit32);
     FILL_GRID(double, g64, ng64, cx->r64, W64, 0.0625, length);
+    for (size_t s = 0, g = 0; s < nseg; s++)
+        for (size_t j = 0, p32 = 0, p64 = 0; j < ((size_t)1 << ulog); j++, g++) {
+            const double lo = (double)j / (double)((size_t)1 << ulog), hi = (double)(j + 1) / (double)((size_t)1 << ulog);
+            const uint32_t k32 = ucell(al->first, s, cx->r32, 1, W32, a32, lo, hi, &p32);
+            const uint32_t k64 = ucell(al->first, s, cx->r64, 0, W64, a64, lo, hi, &p64);
+            const int search = k64 > 1 || k32 != k64 || p32 != p64 || p64 > TMK_ARCLEN_UCELL_P;
+            ug[g] = search ? TMK_ARCLEN_CELL_SEARCH : (uint32_t)p64 | (k64 ? TMK_ARCLEN_UCELL_NEXT : 0u);
+        }
+    al->ugrid = ug;
     al->grid32 = g32, al->grid64 = g64;
     al->rows32 = cx->r32;
     al->rows64 = cx->r64;
     al->length = length;
-    al->bytes = sizeof *al + nfirst * sizeof(uint32_t) + ng32 * sizeof *g32 + ng64 * sizeof *g64 +
+    al->bytes = sizeof *al + nfirst * sizeof(uint32_t) + ng32 * sizeof *g32 + ng64 * sizeof *g64 + nu * sizeof *ug +
                 (np + 1) * (W32 * sizeof(float) + W64 * sizeof(double));
     const float l32 = (float)(length * cx->m.unit32), u32 = (float)cx->m.unit32, ui32 = (float)cx->m.unit32_inv;
     al->t32 = (tmk_arclen_f32){al->rows32, al->first, g32, np, ng32, l32,
                                l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f, u32, ui32,
-                               tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1)};
+                               tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1),
+                               ug, ulog, (float)(1u << ulog)};
     al->t64 = (tmk_arclen_f64){al->rows64, al->first, g64, np, ng64, length,
                                length > 0.0 ? (double)ng64 / length : 0.0, 1.0, 1.0, tmk_round_down_f64(ng64 - 1),
-                               tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1)};
+                               tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1), ug, ulog, (double)(1u << ulog)};
     curve->arclen = al;
     free(cx);
     return TMK_OK;

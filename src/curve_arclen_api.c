@@ -8,6 +8,7 @@ void tmk_curve_arclen_free(tmk_curve *curve)
     if (curve->arclen) {
         free(curve->arclen->rows32), free(curve->arclen->rows64);
         free(curve->arclen->grid32), free(curve->arclen->grid64);
+        free(curve->arclen->ugrid);
     }
     free(curve->arclen);
     curve->arclen = NULL;
