@@ -57,6 +57,22 @@ double tb_arclen_u_worst(const tb_arclen_ref *r, int f64, const void *s, const v
     return worst;
 }
 
+double tb_arclen_at_worst(const tb_arclen_ref *r, int f64, const void *u, const void *s, size_t n, size_t stride)
+{
+    const ar_curve *c = &r->c;
+    const tc_prec p = f64 ? TC_F64 : TC_F32;
+    const long double length = c->prefix[c->nseg];
+    double worst = 0;
+    for (size_t i = 0; i < n; i += stride) {
+        const long double ui = at(u, f64, i), si = at(s, f64, i);
+        const long double uc = ui != ui ? ui : ui < 0 ? 0 : ui > (long double)c->nseg ? (long double)c->nseg : ui;
+        const tc_expect x = tc_arclen_at(p, uc != uc ? 0 : ar_length_at(c, uc), length, c->mag, si, uc != uc);
+        const double q = ratio(si, &x);
+        worst = q > worst ? q : worst;
+    }
+    return worst;
+}
+
 double tb_arclen_sample_worst(const tb_arclen_ref *r, int f64, const void *out, size_t nout, size_t stride)
 {
     const ar_curve *c = &r->c;

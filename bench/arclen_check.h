@@ -17,6 +17,9 @@ double tb_arclen_ref_length(const tb_arclen_ref *r);
 // precision f64 or f32 (s clamped to [0, length]; INFINITY where the verdict fails otherwise, as
 // a NaN u for a number s). <= 1: within the contract.
 double tb_arclen_u_worst(const tb_arclen_ref *r, int f64, const void *s, const void *u, size_t n, size_t stride);
+// Every stride-th i of n: the worst |s[i] - L(u[i])| over tc_arclen_at's bound plus its slack
+// (u clamped to [0, nseg] as tmk_curve_eval; INFINITY where the verdict fails otherwise).
+double tb_arclen_at_worst(const tb_arclen_ref *r, int f64, const void *u, const void *s, size_t n, size_t stride);
 // The same for nout points of dim sampled at arc lengths i length / (nout - 1) (interleaved, out
 // stride dim): the distance from the exact curve at the exact root, over tc_arclen_sample's bound.
 double tb_arclen_sample_worst(const tb_arclen_ref *r, int f64, const void *out, size_t nout, size_t stride);

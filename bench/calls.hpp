@@ -38,6 +38,7 @@ template <> struct Api<float> {
     static constexpr auto curve_eval = tmk_curve_eval_f32;
     static constexpr auto curve_coefficients = tmk_curve_coefficients_f32;
     static constexpr auto u_at_length = tmk_curve_u_at_length_f32;
+    static constexpr auto length_at = tmk_curve_length_at_f32;
     static constexpr auto sample_by_length = tmk_curve_sample_by_length_f32;
     static const tmk_kernels_f32_part *part(const tmk_kernels *k) { return k->f32; }
 };
@@ -55,6 +56,7 @@ template <> struct Api<double> {
     static constexpr auto curve_eval = tmk_curve_eval_f64;
     static constexpr auto curve_coefficients = tmk_curve_coefficients_f64;
     static constexpr auto u_at_length = tmk_curve_u_at_length_f64;
+    static constexpr auto length_at = tmk_curve_length_at_f64;
     static constexpr auto sample_by_length = tmk_curve_sample_by_length_f64;
     static const tmk_kernels_f64_part *part(const tmk_kernels *k) { return k->f64; }
 };
@@ -207,15 +209,16 @@ template <class S> Io<S> io_for(Session &session, const Row &r)
         return b->get<S>();
     };
     if (r.is_arclen()) {
-        // The curve with its arc-length tables; t holds the arc lengths (u_at_length rows), out
-        // one array: u, or the sampled points.
+        // The curve with its arc-length tables; t holds the arc lengths (u_at_length rows) or u
+        // (length_at, as the curve rows'), out one array: u, s, or the sampled points.
         const CurveEntry<S> &e = session.curves.get<S>(r.shape, r.dim, r.npoints, TMK_CURVE_ARC_LENGTH);
         io.curve = e.curve, io.cpts = e.points.data();
         if (r.kind == Kind::arclen_create) return io;
         if (r.kind == Kind::arclen_peer_u || r.kind == Kind::arclen_peer_sample)
             io.peer = session.curves.peer(r.shape, r.dim, r.npoints);
         const bool sampling = r.kind == Kind::arclen_sample || r.kind == Kind::arclen_peer_sample;
-        if (!sampling) io.t = hold(session.pool.arclen_s<S>(r.n, r.nseg(), tmk_curve_length(e.curve), r.sorted));
+        if (r.kind == Kind::arclen_at) io.t = hold(session.pool.spline_u<S>(r.n, r.nseg(), r.sorted));
+        else if (!sampling) io.t = hold(session.pool.arclen_s<S>(r.n, r.nseg(), tmk_curve_length(e.curve), r.sorted));
         io.out.push_back(hold(session.pool.curve_out<S>(r.n, sampling ? r.n * r.dim : r.n, 0)));
         return io;
     }
@@ -348,6 +351,11 @@ template <class S, class Visit> void with_call(const Row &r, const Io<S> &io, Vi
     case Kind::arclen_u: {
         const tmk_curve *c = io.curve;
         visit([&, c] { return A::u_at_length(c, t, out, n); });
+        return;
+    }
+    case Kind::arclen_at: {
+        const tmk_curve *c = io.curve;
+        visit([&, c] { return A::length_at(c, t, out, n); });
         return;
     }
     case Kind::arclen_sample: {

@@ -14,8 +14,8 @@ namespace tb {
 // Checked entries: about 1000 a row (the reference's root finder takes microseconds a point).
 inline size_t arclen_stride(size_t n) { return n > 1000 ? n / 1000 : 1; }
 
-// One call on outputs poisoned with NaN, then u_at_length's u or sample_by_length's points
-// against the contract (the peers, which promise nothing, are measured in the report instead).
+// One call on outputs poisoned with NaN, then u_at_length's u, length_at's s or
+// sample_by_length's points against the contract (the peers, which promise nothing, are measured in the report instead).
 // create: the curve it makes has the cached curve's length, bit for bit.
 template <class S> void check_arclen(const Row &r, const Io<S> &io)
 {
@@ -44,8 +44,10 @@ template <class S> void check_arclen(const Row &r, const Io<S> &io)
     tb_arclen_ref *ref = tb_arclen_ref_new(&sp, f64 ? nullptr : (const float *)(const void *)io.cpts,
                                            f64 ? (const double *)(const void *)io.cpts : nullptr, r.npoints);
     if (!ref) std::abort();
-    const double worst = r.kind == Kind::arclen_u ? tb_arclen_u_worst(ref, f64, io.t, io.out[0], r.n, arclen_stride(r.n))
-                                                  : tb_arclen_sample_worst(ref, f64, io.out[0], r.n, arclen_stride(r.n));
+    const size_t st = arclen_stride(r.n);
+    const double worst = r.kind == Kind::arclen_u    ? tb_arclen_u_worst(ref, f64, io.t, io.out[0], r.n, st)
+                         : r.kind == Kind::arclen_at ? tb_arclen_at_worst(ref, f64, io.t, io.out[0], r.n, st)
+                                                     : tb_arclen_sample_worst(ref, f64, io.out[0], r.n, st);
     tb_arclen_ref_free(ref);
     if (worst <= 1) return;
     std::fprintf(stderr,

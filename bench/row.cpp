@@ -34,6 +34,7 @@ const char *kind_name(Kind k)
     case Kind::curve_stream_nt: return "limit/curve_stream_nt";
     case Kind::arclen_u: return "arclen_u";
     case Kind::arclen_sample: return "arclen_sample";
+    case Kind::arclen_at: return "arclen_at";
     case Kind::arclen_create: return "arclen_create";
     case Kind::arclen_peer_u: return "peer/arclen_u";
     case Kind::arclen_peer_sample: return "peer/arclen_sample";

@@ -39,6 +39,7 @@ enum class Kind {
     // Arc length (issue 13), on the curve of the row's shape made with TMK_CURVE_ARC_LENGTH:
     arclen_u,           // tmk_curve_u_at_length_f32 (_f64): n arc lengths s over [0, length]
     arclen_sample,      // tmk_curve_sample_by_length_f32 (_f64): n points, value only
+    arclen_at,          // tmk_curve_length_at_f32 (_f64): n u over [0, nseg], as the curve rows'
     arclen_create,      // tmk_curve_create_f32 (_f64) with TMK_CURVE_ARC_LENGTH, and destroy, per point
     arclen_peer_u,      // peer: the user's trapezoid tables and bisection (peer_arclen.c), u at length
     arclen_peer_sample, // ... and its evenly spaced sampling
@@ -80,7 +81,7 @@ struct Row {
         return kind == Kind::direct || kind == Kind::direct_general || kind == Kind::batched ||
                kind == Kind::batched_general || kind == Kind::table || kind == Kind::kernel ||
                kind == Kind::kernel_general || kind == Kind::curve || kind == Kind::arclen_u ||
-               kind == Kind::arclen_sample || is_spline();
+               kind == Kind::arclen_sample || kind == Kind::arclen_at || is_spline();
     }
     bool is_spline() const
     {
@@ -100,7 +101,7 @@ struct Row {
     // The arc-length rows: no streaming or FMA limit describes a table search and a Newton step.
     bool is_arclen() const
     {
-        return kind == Kind::arclen_u || kind == Kind::arclen_sample || kind == Kind::arclen_create ||
+        return kind == Kind::arclen_u || kind == Kind::arclen_sample || kind == Kind::arclen_at || kind == Kind::arclen_create ||
                kind == Kind::arclen_peer_u || kind == Kind::arclen_peer_sample;
     }
     // Rows made and destroyed once a call (n = npoints, per point).

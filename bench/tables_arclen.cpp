@@ -14,6 +14,7 @@ std::string arclen_label(const Row &r)
 {
     const std::string f = r.prec == Prec::f64 ? " f64" : "";
     if (r.kind == Kind::arclen_sample) return "sample_by_length" + f + ", value, " + count_str(r.n) + " points";
+    if (r.kind == Kind::arclen_at) return "length_at" + f + ", " + count_str(r.n) + (r.sorted ? " sorted" : " random") + " u";
     if (r.kind == Kind::curve) return "curve_eval" + f + ", value, " + count_str(r.n) + (r.sorted ? " sorted" : " random") + " u";
     return "u_at_length" + f + ", " + count_str(r.n) + (r.sorted ? " sorted" : " random") + " s";
 }
