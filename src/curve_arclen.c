@@ -633,7 +633,7 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     tmk_arclen_cell_f64 *g64 = calloc(ng64, sizeof *g64); /* zeroed: the AVX2 kernels load the padding too */
     /* length at u's grid: a power of 2 cells a segment, at least the pieces a segment (at most 64) */
     unsigned ulog = 0;
-    while (ulog < 6 && (nseg << ulog) < np) ulog++;
+    while (ulog < 6 && nseg <= SIZE_MAX >> (ulog + 3) && (nseg << ulog) < np) ulog++; /* (no shift overflows) */
     const size_t nu = nseg <= (SIZE_MAX / sizeof(uint32_t)) >> ulog ? nseg << ulog : 0;
     uint32_t *ug = nu ? malloc(nu * sizeof *ug) : NULL;
     if (al2) al = al2;
