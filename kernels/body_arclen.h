@@ -233,9 +233,9 @@ static inline T_V T_FN(arclen_at_pieces)(const T_TAB *TMK_RESTRICT tab, T_V uv, 
     T_O(storeu)(tb, tau);
     size_t col[T_L], seg[T_L];
     T_O(trunc_offsets)(T_O(min_sel)(ujmax, T_O(max_sel)(T_O(mul)(tau, ucells), T_O(set1)((T_S)0))), 1, col);
-    uint32_t any = 0;
+    uint32_t cw[T_L], any = 0;
     for (size_t l = 0; l < T_L; l++) { /* (row p + 1 exists: the sentinel follows the last piece) */
-        const uint32_t c = tab->ugrid[(off[l] << tab->ulog) + col[l]];
+        const uint32_t c = cw[l] = tab->ugrid[(off[l] << tab->ulog) + col[l]];
         const size_t p = c & TMK_ARCLEN_UCELL_P;
         any |= c, seg[l] = off[l];
         const size_t nx = (size_t)(c >> 30) & (size_t)(tb[l] >= tab->rows[(p + 1) * T_AW + T_OA]); /* (bit 30) */
@@ -243,8 +243,7 @@ static inline T_V T_FN(arclen_at_pieces)(const T_TAB *TMK_RESTRICT tab, T_V uv, 
     }
     if (any & TMK_ARCLEN_CELL_SEARCH)
         for (size_t l = 0; l < T_L; l++)
-            if (tab->ugrid[(seg[l] << tab->ulog) + col[l]] & TMK_ARCLEN_CELL_SEARCH)
-                off[l] = T_FN(arclen_piece_at)(tab, seg[l], tb[l]) * T_AW;
+            if (cw[l] & TMK_ARCLEN_CELL_SEARCH) off[l] = T_FN(arclen_piece_at)(tab, seg[l], tb[l]) * T_AW;
     return tau;
 }
 
@@ -282,6 +281,12 @@ static inline T_S T_FN(arclen_sample_s)(const T_TAB *TMK_RESTRICT tab, size_t i,
 {
     const T_S s = (T_S)(int64_t)i * step;
     return s < tab->length ? s : tab->length;
+}
+/* The same for samples i .. i + T_L - 1, unclamped (iota: 0, 1, ...; vstep: step): each lane's
+ * (i + l) step, i converted as above. */
+static inline T_V T_FN(arclen_sample_sv)(size_t i, T_V iota, T_V vstep)
+{
+    return T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)i), iota), vstep);
 }
 
 /* The first sample i in [lo, n] whose arc length is >= c (n if none; lo <= n), without a
@@ -328,13 +333,13 @@ static inline void T_FN(arclen_u_runs)(const T_TAB *TMK_RESTRICT tab, T_S step, 
             if (T_NEWTON && i + T_UG * T_L <= b) { /* a group of T_UG vectors on this row (es = 0) */
                 T_V sc[T_UG], r[T_UG];
                 for (int v = 0; v < T_UG; v++)
-                    sc[v] = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)(i + (size_t)v * T_L)), iota), vstep), one);
+                    sc[v] = T_FN(arclen_clamp)(tab, T_FN(arclen_sample_sv)(i + (size_t)v * T_L, iota, vstep), one);
                 T_FN(arclen_u_of_n)(tab, e, 0, sc, r, T_UG);
                 for (int v = 0; v < T_UG; v++) T_O(storeu)(ub + (i - i0) + (size_t)v * T_L, r[v]);
                 i += T_UG * T_L;
                 continue;
             }
-            const T_V sc = T_FN(arclen_clamp)(tab, T_O(mul)(T_O(add)(T_O(set1)((T_S)(int64_t)i), iota), vstep), one);
+            const T_V sc = T_FN(arclen_clamp)(tab, T_FN(arclen_sample_sv)(i, iota, vstep), one);
             T_O(storeu)(ub + (i - i0), T_FN(arclen_u_of)(tab, e, sc));
             i += T_L;
         } while (i < b);
@@ -367,7 +372,7 @@ static TMK_ARCLEN_SAMPLE_SIG(T_FN(arclen_sample), T_S, T_TAB)
             T_FN(arclen_u_runs)(tab, step, nout, i0, cnt, ub, &p, &f, &g);
         } else {
             for (size_t j = 0; j < cnt; j += T_L) /* (ub has room: cnt <= T_ARCLEN_BLOCK) */
-                T_O(storeu)(ub + j, T_O(mul)(T_O(add)(T_O(set1)((T_S)(i0 + j)), iota), vstep));
+                T_O(storeu)(ub + j, T_FN(arclen_sample_sv)(i0 + j, iota, vstep));
             T_FN(arclen_u_block)(tab, ub, ub, cnt, T_O(set1)((T_S)1)); /* (ub: in the table's unit) */
         }
         if (i0 == 0) ub[0] = (T_S)0;

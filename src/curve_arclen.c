@@ -646,9 +646,10 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
      * the cell index (in float: s * scale is within ngrid 2^-23 cells). */
     FILL_GRID(float, g32, ng32, cx->r32, W32, 0.0625 + (double)ng32 * 0x1p-22, length * cx->m.unit32);
     FILL_GRID(double, g64, ng64, cx->r64, W64, 0.0625, length);
+    const size_t ucells = (size_t)1 << ulog;
     for (size_t s = 0, g = 0; s < nseg; s++)
-        for (size_t j = 0, p32 = 0, p64 = 0; j < ((size_t)1 << ulog); j++, g++) {
-            const double lo = (double)j / (double)((size_t)1 << ulog), hi = (double)(j + 1) / (double)((size_t)1 << ulog);
+        for (size_t j = 0, p32 = 0, p64 = 0; j < ucells; j++, g++) {
+            const double lo = (double)j / (double)ucells, hi = (double)(j + 1) / (double)ucells;
             const uint32_t k32 = ucell(al->first, s, cx->r32, 1, W32, a32, lo, hi, &p32);
             const uint32_t k64 = ucell(al->first, s, cx->r64, 0, W64, a64, lo, hi, &p64);
             const int search = k64 > 1 || k32 != k64 || p32 != p64 || p64 > TMK_ARCLEN_UCELL_P;
@@ -665,10 +666,10 @@ tmk_status tmk_curve_arclen_build(tmk_curve *curve)
     al->t32 = (tmk_arclen_f32){al->rows32, al->first, g32, np, ng32, l32,
                                l32 > 0.0f ? (float)((double)ng32 / (double)l32) : 0.0f, u32, ui32,
                                tmk_round_down_f32(ng32 - 1), tmk_round_down_f32(nseg), tmk_round_down_f32(nseg - 1),
-                               ug, ulog, (float)(1u << ulog)};
+                               ug, ulog, (float)ucells};
     al->t64 = (tmk_arclen_f64){al->rows64, al->first, g64, np, ng64, length,
                                length > 0.0 ? (double)ng64 / length : 0.0, 1.0, 1.0, tmk_round_down_f64(ng64 - 1),
-                               tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1), ug, ulog, (double)(1u << ulog)};
+                               tmk_round_down_f64(nseg), tmk_round_down_f64(nseg - 1), ug, ulog, (double)ucells};
     curve->arclen = al;
     free(cx);
     return TMK_OK;
