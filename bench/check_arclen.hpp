@@ -15,7 +15,8 @@ namespace tb {
 inline size_t arclen_stride(size_t n) { return n > 1000 ? n / 1000 : 1; }
 
 // One call on outputs poisoned with NaN, then u_at_length's u, length_at's s or
-// sample_by_length's points against the contract (the peers, which promise nothing, are measured in the report instead).
+// sample_by_length's points against the contract (the peers, which promise nothing, are
+// measured in the report instead).
 // create: the curve it makes has the cached curve's length, bit for bit.
 template <class S> void check_arclen(const Row &r, const Io<S> &io)
 {

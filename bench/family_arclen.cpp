@@ -4,10 +4,10 @@
 namespace tb {
 
 // On the best ISA (full: every ISA) the targets' case, centripetal Catmull-Rom, dim 3, 10^3
-// points: sample_by_length at 10^4 points (and 10^6: dense, about 240 a piece) and u_at_length at 10^4 sorted s beside tmk_curve_eval
-// at 10^4 sorted u (what the targets compare them with); random s and 10^6 s; f64; length_at at
-// the curve rows' 10^4 sorted u, both precisions. Once, the
-// peer's u at length and sampling at 10^4, and create per point with and without the tables.
+// points: sample_by_length at 10^4 points (and 10^6: dense, about 240 a piece) and u_at_length
+// at 10^4 sorted s beside tmk_curve_eval at 10^4 sorted u (what the targets compare them with);
+// random s and 10^6 s; f64; length_at at the curve rows' 10^4 sorted u, both precisions. Once,
+// the peer's u at length and sampling at 10^4, and create per point with and without the tables.
 void arclen_rows(Matrix &m, const Config &cfg, const Model &)
 {
     const Shape cr = Shape::cr_centripetal;
