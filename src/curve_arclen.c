@@ -566,17 +566,23 @@ static int chunk(ctx *cx, work *w, const tmk_curve *curve, size_t s0, size_t s1,
 }
 
 /* The grid of a table (rows of width W, element T; np pieces, the rows' cum as stored): cell g's
- * first piece at (g - m) cells and the next start up to (g + 1 + m), or the search flag. */
-#define FILL_GRID(T, grid, ng, rows, W, m, length)                                                         \
+ * first piece at (g - m) cells and the next start up to (g + 1 + m), or the search flag. The next
+ * two starts ride along as s1 and s2 (NaN past the last piece: no comparison holds), so that a
+ * cell costs two comparisons and a row is read once. */
+#define FILL_GRID(T, grid, ng, rows, W, m, length)                                                 \
     do {                                                                                           \
-        const double w_ = length / (double)(ng);                                                   \
-        for (size_t g_ = 0, p_ = 0; g_ < (ng); g_++) {                                             \
-            const double lo_ = ((double)g_ - (m)) * w_, hi_ = ((double)g_ + 1.0 + (m)) * w_;      \
-            while (p_ + 1 < np && (double)(rows)[(p_ + 1) * (W)] <= lo_) p_++;                     \
-            size_t k_ = 0;                                                                         \
-            while (k_ < 2 && p_ + 1 + k_ < np && (double)(rows)[(p_ + 1 + k_) * (W)] <= hi_) k_++; \
+        const double w_ = length / (double)(ng), m_ = (m);                                         \
+        size_t p_ = 0;                                                                             \
+        double s1_ = np > 1 ? (double)(rows)[W] : NAN, s2_ = np > 2 ? (double)(rows)[2 * (W)] : NAN; \
+        for (size_t g_ = 0; g_ < (ng); g_++) {                                                     \
+            const double lo_ = ((double)g_ - m_) * w_, hi_ = ((double)g_ + 1.0 + m_) * w_;        \
+            while (s1_ <= lo_) {                                                                   \
+                p_++, s1_ = s2_;                                                                   \
+                s2_ = p_ + 2 < np ? (double)(rows)[(p_ + 2) * (W)] : NAN;                          \
+            }                                                                                      \
+            const unsigned k_ = s1_ <= hi_ ? 1u + (s2_ <= hi_) : 0u; /* (the first miss ends it) */ \
             (grid)[g_].p = (uint32_t)p_ | (k_ > 1 ? TMK_ARCLEN_CELL_SEARCH : 0u);                  \
-            (grid)[g_].c1 = k_ >= 1 ? (rows)[(p_ + 1) * (W)] : (T)INFINITY;                        \
+            (grid)[g_].c1 = k_ >= 1 ? (T)s1_ : (T)INFINITY;                                        \
         }                                                                                          \
     } while (0)
 
