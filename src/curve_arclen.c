@@ -438,7 +438,7 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
 
 /* The level loop's arrays, for CHUNK segments at a time: the tries of this level and the next
  * (pieces pc and pn beside them), the stage calls' lists, the kept pieces. */
-enum { CHUNK = 8 };
+enum { CHUNK = 16 };
 typedef struct work {
     item *cur, *next;
     tmk_arclen_piece *pc, *pn;
