@@ -345,9 +345,13 @@ int tmk_points_meet_range(const tmk_points_span *a, const void *lo, size_t len)
     const uintptr_t P = (uintptr_t)a->p, L = (uintptr_t)lo, H = L + len;
     const uintptr_t blk = a->dim * a->esz, per = a->stride * a->esz;
     if (len == 0 || a->n == 0) return 0;
-    /* The first point whose block ends past lo, then whether it starts before hi. */
+    /* The first point whose block ends past lo, then whether it starts before hi. One point does
+     * not use the stride, which may then be any value (per may wrap, even to 0). */
     size_t i0 = 0;
-    if (L >= P + blk) i0 = (size_t)((L - P - blk) / per) + 1;
+    if (L >= P + blk) {
+        if (a->n == 1) return 0;
+        i0 = (size_t)((L - P - blk) / per) + 1;
+    }
     return i0 < a->n && P + i0 * per < H;
 }
 
@@ -363,8 +367,8 @@ int tmk_points_meet_points(const tmk_points_span *a, const tmk_points_span *b)
     /* Same n, stride, dim and element size. Elements i*S + d of a and j*S + e of b share a byte
      * when |delta - m E| < E for m = (i - j) S + (d - e): m is floor(delta/E) or the next one, and
      * such an m exists when some |k| < n has |m - k S| < dim. */
-    const intmax_t E = (intmax_t)a->esz, S = (intmax_t)a->stride, D = (intmax_t)a->dim;
-    const intmax_t N = (intmax_t)a->n;
+    const intmax_t N = (intmax_t)a->n; /* (one point: k = 0 only, whatever the stride, which need not fit) */
+    const intmax_t E = (intmax_t)a->esz, S = N > 1 ? (intmax_t)a->stride : 1, D = (intmax_t)a->dim;
     const uintptr_t pa = (uintptr_t)a->p, pb = (uintptr_t)b->p;
     const uintptr_t span = ((uintptr_t)(a->n - 1) * a->stride + a->dim) * a->esz;
     if (pb >= pa + span || pa >= pb + span) return 0; /* apart: also bounds delta below */
@@ -372,7 +376,7 @@ int tmk_points_meet_points(const tmk_points_span *a, const tmk_points_span *b)
     const intmax_t m0 = floor_div(delta, E);
     for (intmax_t m = m0; m <= m0 + 1; m++) {
         if (m == m0 + 1 && m0 * E == delta) break; /* exactly aligned: only m0 */
-        const intmax_t k0 = floor_div(m, S);
+        const intmax_t k0 = N > 1 ? floor_div(m, S) : 0;
         for (intmax_t k = k0; k <= k0 + 1; k++) {
             if (k <= -N || k >= N) continue;
             const intmax_t x = m - k * S;

@@ -152,6 +152,14 @@ static void test_eval(int p)
         {"dim 1: out[1] = out[0] + 1, out[2] = out[0] + 2, out_stride 3", 200, 0, 2, 1, 2, 3, NU, 1, TMK_OK},
         {"dim 1: out[1] = out[0] + 1, out_stride 1, n 2", 200, 0, 1, 1, 0, 1, 2, 1, TMK_ERR_OVERLAP},
         {"dim 1: out[1] = out[0] + 1, out_stride 1, n 1", 200, 0, 1, 1, 0, 1, 1, 1, TMK_OK},
+        /* n 1 does not use out_stride, so any value >= dim is allowed: SIZE_MAX fits no signed
+         * type, and 2^62 elements (SIZE_MAX / 4 + 1) of 4 or 8 bytes wrap to 0 bytes */
+        {"n 1, out_stride SIZE_MAX: out[1] = out[0] + 2", 200, 0, 1, 2, 0, SIZE_MAX, 1, 0, TMK_ERR_OVERLAP},
+        {"n 1, out_stride SIZE_MAX: out[1] = out[0] - 2", 200, 0, 1, -2, 0, SIZE_MAX, 1, 0, TMK_ERR_OVERLAP},
+        {"n 1, out_stride SIZE_MAX: out[1] = out[0] + 3", 200, 0, 1, 3, 0, SIZE_MAX, 1, 0, TMK_OK},
+        {"n 1, out_stride 2^62: u right after the point", 3, 0, 0, 0, 0, SIZE_MAX / 4 + 1, 1, 0, TMK_OK},
+        {"n 1, out_stride 2^62: u on the point's last element", 2, 0, 0, 0, 0, SIZE_MAX / 4 + 1, 1, 0, TMK_ERR_OVERLAP},
+        {"n 1, out_stride 2^62: out[1] = out[0] + 3", 200, 0, 1, 3, 0, SIZE_MAX / 4 + 1, 1, 0, TMK_OK},
     };
     for (size_t q = 0; q < sizeof ov / sizeof ov[0]; q++) {
         unsigned char *base = el(p, 600, 0);
