@@ -148,7 +148,8 @@ void cc_decode_points(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x)
         return;
     }
     void *col = malloc(N * p->esz);
-    for (size_t d = 0; d < S; d++) {
+    /* (one point has no padding, and its stride may be anything up to SIZE_MAX: only dim) */
+    for (size_t d = 0; d < (N > 1 ? S : dim); d++) {
         if (d >= dim) {
             for (size_t i = 0; i + 1 < N; i++) p->put(c->pts[0], i * S + d, i & 1 ? INFINITY : NAN, 0);
             continue;
@@ -179,7 +180,7 @@ void cc_decode_points(fz_src *r, fz_case *c, const fz_prec *cp, cc_create *x)
             if (q == 0) p->put(c->pts[0], i * S, 0.0L, 0);
             break;
         case 5: {
-            const long double p0 = p->get(c->pts[0], q), dl = p->get(c->pts[0], S + q) - p0;
+            const long double p0 = p->get(c->pts[0], q), dl = N > 1 ? p->get(c->pts[0], S + q) - p0 : 0.0L;
             for (size_t k = 0; k < N; k++) p->put(c->pts[0], k * S + q, p0 + (long double)k * dl, 0);
             break;
         }
