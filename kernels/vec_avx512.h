@@ -238,10 +238,21 @@ static inline void vd_fetch4(const double *base, const size_t off[8], vd k[4])
 }
 static inline void vd_put4(double *base, const size_t off[8], const vd k[4])
 {
-    double t[4][8]; /* (through memory: this machine's tests cannot run AVX-512) */
-    for (int j = 0; j < 4; j++) _mm512_storeu_pd(t[j], k[j]);
-    for (int l = 0; l < 8; l++)
-        for (int j = 0; j < 4; j++) base[off[l] + j] = t[j][l];
+    /* u0 = (k0 k1) of lanes 0 2 4 6, u1 of lanes 1 3 5 7, u2 and u3 the same of k2 k3; each
+     * permute joins two lanes' rows (l, l + 2) as halves */
+    const __m512d u0 = _mm512_unpacklo_pd(k[0], k[1]), u1 = _mm512_unpackhi_pd(k[0], k[1]);
+    const __m512d u2 = _mm512_unpacklo_pd(k[2], k[3]), u3 = _mm512_unpackhi_pd(k[2], k[3]);
+    const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), hi = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+    const __m512d r02 = _mm512_permutex2var_pd(u0, lo, u2), r46 = _mm512_permutex2var_pd(u0, hi, u2);
+    const __m512d r13 = _mm512_permutex2var_pd(u1, lo, u3), r57 = _mm512_permutex2var_pd(u1, hi, u3);
+    _mm256_storeu_pd(base + off[0], _mm512_castpd512_pd256(r02));
+    _mm256_storeu_pd(base + off[2], _mm512_extractf64x4_pd(r02, 1));
+    _mm256_storeu_pd(base + off[1], _mm512_castpd512_pd256(r13));
+    _mm256_storeu_pd(base + off[3], _mm512_extractf64x4_pd(r13, 1));
+    _mm256_storeu_pd(base + off[4], _mm512_castpd512_pd256(r46));
+    _mm256_storeu_pd(base + off[6], _mm512_extractf64x4_pd(r46, 1));
+    _mm256_storeu_pd(base + off[5], _mm512_castpd512_pd256(r57));
+    _mm256_storeu_pd(base + off[7], _mm512_extractf64x4_pd(r57, 1));
 }
 
 #endif
