@@ -65,6 +65,17 @@ static inline void B_FN(interp5)(const vd *e, const double *x, vd *q)
     }
 }
 
+/* kernel_abi.h's tail numbers of c_0 .. c_M into o[0 .. 4], in tail_error's order (h: the piece's). */
+static inline void B_FN(tail)(const vd *c, int M, vd h, vd *o)
+{
+    const vd E = vd_max_sel(B_FN(abs)(c[M - 1]), B_FN(abs)(c[M])), E2 = vd_max_sel(B_FN(abs)(c[M - 5]), B_FN(abs)(c[M - 4]));
+    const vd r = vd_sqrt(vd_sqrt(vd_div(E, E2)));
+    o[TMK_ARCLEN_TAIL_E] = E, o[TMK_ARCLEN_TAIL_E2] = E2;
+    o[TMK_ARCLEN_TAIL_FLOOR] = vd_mul(vd_set1(0x1p-46), vd_add(B_FN(abs)(c[0]), B_FN(abs)(c[1])));
+    o[TMK_ARCLEN_TAIL_R] = r;
+    o[TMK_ARCLEN_TAIL_ERR] = vd_mul(vd_mul(vd_mul(vd_set1(0.5), h), E), vd_add(vd_div(r, vd_sub(vd_set1(1.0), r)), vd_set1(0.05)));
+}
+
 /* out[k] = sum over j of mt[j rows + k] in[j], j in order, from 0. */
 static inline void B_FN(mv)(const double *mt, const vd *in, int ncol, int rows, vd *out)
 {
@@ -90,12 +101,18 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
         if (stage == 0) {
             vd ve[12], cc[12];
             B_FN(speeds)(e, in, dim, m->tev, ve);
+            vd t0[8], s = vd_set1(0.0);
             B_FN(mv)(&m->dct_c[0][0], ve, 11, 12, cc);
+            B_FN(tail)(cc, 10, in[1], t0);
+            for (int k = 0; k <= 10; k++) s = vd_add(s, vd_mul(cc[k], vd_set1(m->wint[k])));
+            t0[TMK_ARCLEN_TAIL_MORE] = vd_mul(in[1], s), t0[6] = t0[7] = vd_set1(0.0);
             B_FN(put)(b, off, B_OFF(ve), ve, 12);
             B_FN(put)(b, off, B_OFF(cc), cc, 12);
+            B_FN(put)(b, off, B_OFF(t0), t0, 8);
         } else if (stage == 1) {
-            vd ve[12], vo[12], v[24], vs[11], va[10], ce[12], co[12], len[4];
+            vd ve[12], vo[12], v[24], vs[11], va[10], ce[12], co[12], len[4], cc[12], cf[23], t1[8];
             B_FN(get)(b, off, B_OFF(ve), ve, 12);
+            B_FN(get)(b, off, B_OFF(cc), cc, 12);
             B_FN(speeds)(e, in, dim, m->tod, vo);
             for (int j = 0; j < 10; j++) v[2 * j] = ve[j], v[2 * j + 1] = vo[j];
             v[20] = ve[10], v[21] = v[22] = v[23] = vd_set1(0.0);
@@ -112,10 +129,23 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
             }
             s = vd_add(s, vd_mul(ce[10], vd_set1(m->wint[20])));
             len[0] = vd_mul(in[1], s), len[1] = len[2] = len[3] = vd_set1(0.0);
+            /* the fine tail, then float's: the integral of (the fine less the coarse truncated)
+             * bounded by its antiderivative's Chebyshev coefficients, A_1 = d_0 - d_2 / 2, A_k =
+             * (d_{k-1} - d_{k+1}) / (2k), each term moving by at most 2 |A_k| */
+            for (int k = 0; k < 11; k++) cf[2 * k] = ce[k];
+            for (int k = 0; k < 10; k++) cf[2 * k + 1] = co[k];
+            cf[21] = cf[22] = vd_set1(0.0);
+            B_FN(tail)(cf, 20, in[1], t1);
+            for (int k = 0; k < TMK_ARCLEN_DP_f32; k++) cf[k] = vd_sub(cf[k], cc[k]);
+            vd bd = vd_mul(B_FN(abs)(vd_sub(vd_mul(vd_set1(2.0), cf[0]), cf[2])), vd_set1(0.5));
+            for (int k = 2; k <= 21; k++)
+                bd = vd_add(bd, vd_mul(vd_mul(B_FN(abs)(vd_sub(cf[k - 1], cf[k + 1])), vd_set1(0.5)), vd_set1(1.0 / k)));
+            t1[TMK_ARCLEN_TAIL_MORE] = bd, t1[6] = t1[7] = vd_set1(0.0);
             B_FN(put)(b, off, B_OFF(v), v, 24);
             B_FN(put)(b, off, B_OFF(ce), ce, 12);
             B_FN(put)(b, off, B_OFF(co), co, 12);
             B_FN(put)(b, off, B_OFF(len), len, 4);
+            B_FN(put)(b, off, B_OFF(t1), t1, 8);
         } else {
             vd cc[12], ce[12], co[12], len[4], v[24], ie[12], io[12], oe[12], oo[10], y[24], p64[22], p32[8];
             B_FN(get)(b, off, B_OFF(cc), cc, 12);
@@ -158,7 +188,7 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
                 a32[0] = vd_add(a32[0], vd_mul(B_FN(abs)(c32[k]), ui));
             }
             /* the inverse through the nodes qn, and its errors at the check nodes */
-            vd e6[6], q64[8], q32[8], dx32[16], w32[16], dx64[8], b64[8], vlo64[8];
+            vd e6[6], q64[8], q32[8], dx32[16], w32[16], dx64[8], bdx64[8], vlo64[8], fin64[8];
             double x6[6];
             for (int k = 0; k < 6; k++) e6[k] = y[m->qn[k]], x6[k] = m->xn[m->qn[k]];
             B_FN(interp5)(e6, x6, q64);
@@ -177,11 +207,15 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
                 const vd x0 = B_FN(clamp1)(B_FN(horner5)(q64, y[j]));
                 const vd bl = vd_div(B_FN(abs)(vd_sub(v[j], v[j - 1])), vd_set1(m->gap[j - 1]));
                 const vd br = vd_div(B_FN(abs)(vd_sub(v[j + 1], v[j])), vd_set1(m->gap[j]));
-                dx64[c] = B_FN(abs)(vd_sub(x0, vd_set1(m->xn[j])));
-                b64[c] = vd_mul(vd_set1(1.5), vd_max_sel(br, bl));
+                const vd B = vd_mul(vd_set1(1.5), vd_max_sel(br, bl));
+                vd dx = B_FN(abs)(vd_sub(x0, vd_set1(m->xn[j])));
+                dx64[c] = dx, bdx64[c] = vd_mul(B, dx);
                 vlo64[c] = vd_mul(vd_set1(0.75), vd_min_sel(vd_min_sel(v[j + 1], v[j - 1]), v[j]));
+                /* (curve_arclen.c's inverse() takes these only where vlo > 0) */
+                for (int it = 1; it < TMK_ARCLEN_NEWTON_f64; it++) dx = vd_mul(vd_mul(vd_div(vd_mul(vd_set1(0.5), B), vlo64[c]), dx), dx);
+                fin64[c] = vd_mul(vd_mul(vd_mul(in[1], B), dx), dx);
             }
-            dx64[7] = b64[7] = vlo64[7] = zero;
+            dx64[7] = bdx64[7] = vlo64[7] = fin64[7] = zero;
             B_FN(put)(b, off, B_OFF(y), y, 24);
             B_FN(put)(b, off, B_OFF(c64), c64, 24);
             B_FN(put)(b, off, B_OFF(c32), c32, 8);
@@ -192,8 +226,9 @@ static TMK_ARCLEN_STAGE_SIG(B_FN(stage))
             B_FN(put)(b, off, B_OFF(dx32), dx32, 16);
             B_FN(put)(b, off, B_OFF(w32), w32, 16);
             B_FN(put)(b, off, B_OFF(dx64), dx64, 8);
-            B_FN(put)(b, off, B_OFF(b64), b64, 8);
+            B_FN(put)(b, off, B_OFF(bdx64), bdx64, 8);
             B_FN(put)(b, off, B_OFF(vlo64), vlo64, 8);
+            B_FN(put)(b, off, B_OFF(fin64), fin64, 8);
         }
     }
 }

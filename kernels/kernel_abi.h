@@ -168,16 +168,26 @@ typedef struct tmk_arclen_mats {
 typedef struct tmk_arclen_piece {
     const double *e;           /* in: e2[0..dim), e1[0..dim), e0[0..dim) */
     double in[4];              /* in: a, h, vscale (and a spare) */
-    double ve[12], cc[12];     /* stage 0: the even speeds, the coarse coefficients */
-    double v[24], ce[12], co[12], len[4]; /* stage 1: all 21 speeds, the fine ones by parity, the length */
+    double ve[12], cc[12];     /* stage 0: the even speeds, the coarse coefficients, */
+    double t0[8];              /*   their tail's numbers (TMK_ARCLEN_TAIL_*) and h half their integral */
+    double v[24], ce[12], co[12], len[4]; /* stage 1: all 21 speeds, the fine ones by parity, the length, */
+    double t1[8];              /*   the fine tail's numbers and float's bound over h (TMK_ARCLEN_TAIL_*) */
     double y[24];              /* stage 2: 2 L(x_j) / len - 1 at the nodes, */
     double c64[24], c32[8];    /*   the polynomials scaled (c32 also rounded to float), */
     double abs64[4], abs32[4]; /*   the sums of their |c_j| (c32's over unit32), */
     double q64[8], q32[8];     /*   the inverse through the nodes qn (q32 rounded to float), */
     double dx32[16], w32[16];  /*   at the nodes ck32 |x(e_j) - x_j| and h/2 vhi_j that (vhi: 1.5 */
                                /*   times the largest speed of j and its neighbours), */
-    double dx64[8], b64[8], vlo64[8]; /* and at ck64 the same dx, the slope bound B and vlo */
+    double dx64[8], bdx64[8], vlo64[8]; /* and at ck64 the same dx, B dx (B: the slope bound), vlo */
+    double fin64[8];           /*   and h B dx^2 after the Newton steps (dx <- B / (2 vlo) dx^2) */
 } tmk_arclen_piece;
+/* The numbers of a tail of coefficients c_0 .. c_M (t0: M = 10, the coarse; t1: M = 20, the fine),
+ * from which src/curve_arclen.c's tail_error decides: E = max(|c_M|, |c_{M-1}|), E2 the same of
+ * c_{M-4}, c_{M-5}, 2^-46 (|c_0| + |c_1|), r = (E / E2)^(1/4) and 0.5 h E (r / (1 - r) + 0.05)
+ * (left to right, any value where E2 = 0); then in t0 h times half the coarse integral, in t1 the
+ * bound over h of float's truncation's integral (cheb_integral_bound's). */
+enum { TMK_ARCLEN_TAIL_E, TMK_ARCLEN_TAIL_E2, TMK_ARCLEN_TAIL_FLOOR, TMK_ARCLEN_TAIL_R, TMK_ARCLEN_TAIL_ERR,
+       TMK_ARCLEN_TAIL_MORE };
 /* The stages of pieces[idx[i]], i < n. */
 #define TMK_ARCLEN_STAGE_SIG(name)                                                              \
     void name(const tmk_arclen_mats *TMK_RESTRICT m, size_t dim, int stage,                    \

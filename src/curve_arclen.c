@@ -88,44 +88,26 @@ typedef struct ctx {
      * the f32 table's unit (2^k, lo 2^k in [1, 2) for lo < 1). */
     tmk_arclen_mats m;
     TMK_ARCLEN_STAGE_SIG((*stage));
-    double rk[NP + 1];          /* 1 / k (rk[0] = 0) */
 } ctx;
 
 static double dmin(double a, double b) { return b < a ? b : a; }
 static double dmax(double a, double b) { return b > a ? b : a; }
 
-/* The integral over x in [-1, 1] of sum_{k<=M} c_k T_k, halved (the piece's length over h). */
-static double half_integral(const ctx *cx, const double *c, int M)
+/* An error bound (in arc length) from a tail of coefficients (t: the kernel's numbers of it,
+ * kernel_abi.h's TMK_ARCLEN_TAIL_*, E its last pair and E2 the pair four before): the tail
+ * extrapolated with ratio r per index, integrated (about 2/M of it: an oscillation of degree M),
+ * with a margin of 2 or more. A tail down at the rounding of the coefficients or of the speed itself
+ * (vnoise: C' in the power basis cancels near its zeros) counts as converged, with that as its
+ * error. */
+static double tail_error(const seginfo *sg, const double *t, double h, double *ratio)
 {
-    double s = 0.0;
-    for (int k = 0; k <= M; k++) s += c[k] * cx->m.wint[k];
-    return s;
-}
-
-/* A bound of |integral over [-1, x] of sum_k d_k T_k| / 2 for x in [-1, 1]: the antiderivative's
- * Chebyshev coefficients A_1 = d_0 - d_2 / 2, A_k = (d_{k-1} - d_{k+1}) / (2k), each term moving
- * by at most 2 |A_k|. */
-static double cheb_integral_bound(const ctx *cx, const double *d, int M)
-{
-    double t[NP + 1], s = fabs(2.0 * d[0] - d[2]) * 0.5; /* d[M + 1], d[M + 2]: zeros */
-    for (int k = 2; k <= M + 1; k++) t[k] = fabs(d[k - 1] - d[k + 1]) * 0.5 * cx->rk[k]; /* (vectorizes) */
-    for (int k = 2; k <= M + 1; k++) s += t[k];
-    return s;
-}
-
-/* An error bound (in arc length) from coefficients ck whose last pair is E and the pair four
- * before E2: the tail extrapolated with ratio r per index, integrated (about 2/M of it: an
- * oscillation of degree M), with a margin of 2 or more. A tail down at the rounding of the
- * coefficients or of the speed itself (vnoise: C' in the power basis cancels near its zeros)
- * counts as converged, with that as its error. */
-static double tail_error(const seginfo *sg, const double *ck, int M, double h, double *ratio)
-{
-    const double E = dmax(fabs(ck[M]), fabs(ck[M - 1])), E2 = dmax(fabs(ck[M - 4]), fabs(ck[M - 5]));
-    const double noise = dmax(0x1p-46 * (fabs(ck[0]) + fabs(ck[1])), sg->vnoise);
-    const double r = E2 > 0.0 ? sqrt(sqrt(E / E2)) : 0.0;
+    const double E = t[TMK_ARCLEN_TAIL_E], E2 = t[TMK_ARCLEN_TAIL_E2];
+    const double noise = dmax(t[TMK_ARCLEN_TAIL_FLOOR], sg->vnoise);
+    const double r = E2 > 0.0 ? t[TMK_ARCLEN_TAIL_R] : 0.0;
     *ratio = E <= noise ? 0.0 : r;
     if (E <= noise) return h * noise;
-    return r < 0.8 ? 0.5 * h * E * (r / (1.0 - r) + 0.05) : INFINITY;
+    if (!(E2 > 0.0)) return 0.5 * h * E * 0.05; /* (r = 0) */
+    return r < 0.8 ? t[TMK_ARCLEN_TAIL_ERR] : INFINITY;
 }
 
 /* x as the f32 table stores it. Through a volatile float: GCC 12.2's SLP vectorizer at -O3 drops
@@ -145,7 +127,7 @@ static double round_to(int f32, double x)
  * dx at node j. For double's, with B bounding |dv/dx| and vlo the speed from below next to it (from
  * its neighbours, with margins), K = B / (2 vlo): a Newton step maps an error dx <= the node
  * spacing to K dx^2 when K dx <= 1/2, and the last one leaves at most (h/4) B dx^2 of arc length. */
-static int inverse(const ctx *cx, const seginfo *sg, int i, const tmk_arclen_piece *tv, double h)
+static int inverse(const ctx *cx, const seginfo *sg, int i, const tmk_arclen_piece *tv)
 {
     const struct tshape *sh = &shape[i];
     if (sh->newton == 0) {
@@ -154,13 +136,10 @@ static int inverse(const ctx *cx, const seginfo *sg, int i, const tmk_arclen_pie
             ok &= (tv->dx32[c] <= cx->m.gapmin[cx->m.ck32[c]]) & (tv->w32[c] <= 0.25 * sg->tol_u[i]);
         return ok;
     }
-    for (int c = 0; c < 7; c++) {
-        const double B = tv->b64[c], vlo = tv->vlo64[c];
-        double dx = tv->dx64[c];
-        if (!(vlo > 0.0 && dx <= cx->m.gapmin[cx->m.ck64[c]] && B * dx <= vlo)) return 0;
-        for (int it = 1; it < sh->newton; it++) dx = 0.5 * B / vlo * dx * dx;
-        if (!(h * B * dx * dx <= sg->tol_u[i])) return 0;
-    }
+    for (int c = 0; c < 7; c++) /* (the kernel's bdx64 = B dx, fin64 = h B dx^2 after the steps) */
+        if (!(tv->vlo64[c] > 0.0 && tv->dx64[c] <= cx->m.gapmin[cx->m.ck64[c]] && tv->bdx64[c] <= tv->vlo64[c] &&
+              tv->fin64[c] <= sg->tol_u[i]))
+            return 0;
     return 1;
 }
 
@@ -227,34 +206,28 @@ typedef struct rec {
 
 /* Stage 0's verdict: a piece whose coarse tail predicts an error 16 times the tolerance is halved
  * at once. */
-static int coarse_ok(const ctx *cx, const seginfo *sg, const item *it, const tmk_arclen_piece *tv)
+static int coarse_ok(const seginfo *sg, const item *it, const tmk_arclen_piece *tv)
 {
     double r;
-    const double h = it->h, ec = tail_error(sg, tv->cc, MC, h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
-    return it->forced || !(h * half_integral(cx, tv->cc, MC) > 0.25 * sg->tol_l[1] &&
+    const double ec = tail_error(sg, tv->t0, it->h, &r), r2 = r * r, r10 = r2 * r2 * r2 * r2 * r2;
+    return it->forced || !(tv->t0[TMK_ARCLEN_TAIL_MORE] > 0.25 * sg->tol_l[1] &&
                            (ec > 16.0 * sg->tol_l[0] || ec * r10 > 16.0 * sg->tol_l[1]));
 }
 
 /* Stage 1's: the length, and for each table a polynomial, a linear piece (the whole length within
  * its bound, or the work forced to end) or FAIL (halve). */
-static int fine_ok(const ctx *cx, const seginfo *sg, item *it, const tmk_arclen_piece *tv)
+static int fine_ok(const seginfo *sg, item *it, const tmk_arclen_piece *tv)
 {
-    double cf[NP], dif[NP + 1], r;
+    double r;
     const double h = it->h;
-    for (int kk = 0; kk < NC; kk++) cf[2 * kk] = tv->ce[kk];
-    for (int kk = 0; kk < MC; kk++) cf[2 * kk + 1] = tv->co[kk];
-    cf[NV] = 0.0;
-    const double len = tv->len[0]; /* (h * half_integral(cx, cf, MV), by the kernel) */
-    const double e64 = tail_error(sg, cf, MV, h, &r);
+    const double len = tv->len[0]; /* (h times half the fine integral, by the kernel) */
+    const double e64 = tail_error(sg, tv->t1, h, &r);
     int *st = it->st;
     it->len = len;
     /* f64 first: where its tail fails (the usual failure) f32's bound is not needed */
     st[1] = !(len > 0.25 * sg->tol_l[1]) || !isfinite(len) ? LINEAR : e64 <= sg->tol_l[1] || it->forced ? POLY : FAIL;
     if (st[1] == FAIL) return 0;
-    for (int k = 0; k < TMK_ARCLEN_DP_f32; k++) dif[k] = cf[k] - tv->cc[k];
-    for (int k = TMK_ARCLEN_DP_f32; k < NV; k++) dif[k] = cf[k];
-    dif[NV] = dif[NV + 1] = 0.0;
-    const double e32 = h * cheb_integral_bound(cx, dif, MV) + e64;
+    const double e32 = h * tv->t1[TMK_ARCLEN_TAIL_MORE] + e64;
     /* (float cannot hold a piece's length past 2^120: the f32 table of such a curve is linear, as
      * the f32 calls cannot express its lengths anyway) */
     st[0] = !(len > 0.25 * sg->tol_l[0]) || !isfinite(len) || !(len <= 0x1p120) ? LINEAR : e32 <= sg->tol_l[0] || it->forced ? POLY : FAIL;
@@ -276,7 +249,7 @@ static int keep(const ctx *cx, const seginfo *sg, const item *it, const tmk_arcl
             const int small = (i ? tv->abs64[0] : tv->abs32[0]) <= sg->cabs[i];
             memcpy(out->c[i], i ? tv->c64 : tv->c32, (size_t)(dp + 1) * sizeof(double));
             if (small) memcpy(out->q[i], i ? tv->q64 : tv->q32, (size_t)(dq + 1) * sizeof(double));
-            if (!(small && inverse(cx, sg, i, tv, h)) && !it->forced) return 0;
+            if (!(small && inverse(cx, sg, i, tv)) && !it->forced) return 0;
         }
     }
     for (int i = 0; i < 2; i++)
@@ -433,7 +406,6 @@ static void init_ctx(ctx *cx, const tmk_curve *c, double lo)
         }
     }
     for (int k = 0; k < NP; k++) cx->m.wint[k] = (k & 1) || k > MV ? 0.0 : 1.0 / (1.0 - (double)k * k);
-    for (int k = 1; k <= NP; k++) cx->rk[k] = 1.0 / k;
 }
 
 /* The level loop's arrays, for CHUNK segments at a time: the tries of this level and the next
@@ -524,7 +496,7 @@ static int chunk(ctx *cx, work *w, const tmk_curve *curve, size_t s0, size_t s1,
         cx->stage(&cx->m, cx->dim, 0, w->pc, w->idx, w->ncur);
         for (size_t i = 0; i < w->ncur; i++) { /* (idx[n1], n1 <= i, is read) */
             const item *it = &w->cur[i];
-            if (coarse_ok(cx, &w->sg[it->seg - s0], it, &w->pc[i])) w->idx[n1++] = i;
+            if (coarse_ok(&w->sg[it->seg - s0], it, &w->pc[i])) w->idx[n1++] = i;
             else split(cx, w, it, w->pc[i].ve, s0);
         }
         cx->stage(&cx->m, cx->dim, 1, w->pc, w->idx, n1);
@@ -532,7 +504,7 @@ static int chunk(ctx *cx, work *w, const tmk_curve *curve, size_t s0, size_t s1,
             const size_t i = w->idx[k];
             item *it = &w->cur[i];
             rec *r;
-            if (!fine_ok(cx, &w->sg[it->seg - s0], it, &w->pc[i])) split(cx, w, it, w->pc[i].ve, s0);
+            if (!fine_ok(&w->sg[it->seg - s0], it, &w->pc[i])) split(cx, w, it, w->pc[i].ve, s0);
             else if (it->st[0] == POLY || it->st[1] == POLY) w->idx[n2++] = i;
             else if (!(r = new_rec(w))) return 0;
             else keep(cx, &w->sg[it->seg - s0], it, NULL, r), w->nrec++;
