@@ -106,8 +106,7 @@ static double tail_error(const seginfo *sg, const double *t, double h, double *r
     const double r = E2 > 0.0 ? t[TMK_ARCLEN_TAIL_R] : 0.0;
     *ratio = E <= noise ? 0.0 : r;
     if (E <= noise) return h * noise;
-    if (!(E2 > 0.0)) return 0.5 * h * E * 0.05; /* (r = 0) */
-    return r < 0.8 ? t[TMK_ARCLEN_TAIL_ERR] : INFINITY;
+    return r < 0.8 ? (E2 > 0.0 ? t[TMK_ARCLEN_TAIL_ERR] : 0.5 * h * E * 0.05) : INFINITY; /* (r = 0: E2 = 0) */
 }
 
 /* x as the f32 table stores it. Through a volatile float: GCC 12.2's SLP vectorizer at -O3 drops
