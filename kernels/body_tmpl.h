@@ -127,6 +127,9 @@ static inline T_V T_FN(step)(const T_V *m, const T_S *F, T_V w, T_V t, int c)
 
 /* Weights w_j = ((M0j t + M1j) t + M2j) t + M3j by Horner: 12 multiply-adds, and Horner's error is
  * bounded by the sum of |terms| the contract is stated in. */
+#if defined(__GNUC__)
+__attribute__((always_inline)) /* (with prep_general: GCC 12's inliner spends one budget a unit, and */
+#endif                         /* a change elsewhere in avx512.c had it call them out of line) */
 static inline void T_FN(weights)(const T_FN(mat) *M, T_V t, T_V w[4])
 {
     const T_V *m = M->m;
@@ -172,6 +175,9 @@ T_SPLINE_T(spline_t_shared, trunc_offsets_shared) /* the batched loop's: every c
 typedef struct T_FN(st) { T_V w[4]; } T_FN(st);
 
 /* General: weights by Horner (12 multiply-adds), then the dot (4). */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 static inline void T_FN(prep_general)(const T_FN(mat) *M, T_V t, T_FN(st) *st)
 {
     T_FN(weights)(M, t, st->w);
