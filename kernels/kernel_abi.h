@@ -184,8 +184,9 @@ typedef struct tmk_arclen_piece {
 /* The numbers of a tail of coefficients c_0 .. c_M (t0: M = 10, the coarse; t1: M = 20, the fine),
  * from which src/curve_arclen.c's tail_error decides: E = max(|c_M|, |c_{M-1}|), E2 the same of
  * c_{M-4}, c_{M-5}, 2^-46 (|c_0| + |c_1|), r = (E / E2)^(1/4) and 0.5 h E (r / (1 - r) + 0.05)
- * (left to right, any value where E2 = 0); then in t0 h times half the coarse integral, in t1 the
- * bound over h of float's truncation's integral (cheb_integral_bound's). */
+ * (left to right, any value where E2 = 0); then in t0 h times half the coarse integral, in t1 a
+ * bound over h of the integral of the fine less the coarse truncated to float's degree (from its
+ * antiderivative's Chebyshev coefficients). */
 enum { TMK_ARCLEN_TAIL_E, TMK_ARCLEN_TAIL_E2, TMK_ARCLEN_TAIL_FLOOR, TMK_ARCLEN_TAIL_R, TMK_ARCLEN_TAIL_ERR,
        TMK_ARCLEN_TAIL_MORE };
 /* The stages of pieces[idx[i]], i < n. */

@@ -38,9 +38,9 @@
  * Order of work. The trees of CHUNK segments grow a level at a time, so that each step of the
  * arithmetic runs over every try of the level that reaches it, one try a vector lane: the
  * kernels' arclen_stage (kernel_abi.h; tmk_build_kernels picks the ISA) computes the speeds, the
- * coefficients, the length, the polynomials as stored, the inverse and its errors at the check
- * nodes, each product and sum rounded on its own, so the tables are the same bits on every ISA;
- * the decisions (coarse_ok, fine_ok, keep) stay here. A tree's kept pieces do not depend on the
+ * coefficients and their tails' estimates, the length, the polynomials as stored, the inverse and
+ * its errors at the check nodes, each product and sum rounded on its own, so the tables are the
+ * same bits on every ISA; the decisions (coarse_ok, fine_ok, keep) stay here. A tree's kept pieces do not depend on the
  * order its tries run in (but for a segment past the budget), and they are emitted in u order.
  */
 
