@@ -453,8 +453,8 @@ TMK_API tmk_status tmk_curve_eval_f64(const tmk_curve *curve, const double *u, s
  * Cost (measured on the development VM, see README): the pieces a segment, and so create's added
  * time and memory, depend on how smooth the curve is: Catmull-Rom alpha 0.5, dim 3, 10^3 points
  * on a smooth path one piece a segment, about 0.6-1.2 us and 500 bytes a point; points uniform in
- * a cube 4.1 pieces, about 1.5-1.6 us (AVX-512, Zen 5) to 3-4 us (AVX2, Zen 3) and 2.1 KB a point,
- * plus the first touch of the tables' pages. Without the flag create costs what it did.
+ * a cube 4.1 pieces, about 1.5-2.3 us (AVX-512, Zen 5, by the VM's hour) to 3-4 us (AVX2, Zen 3)
+ * and 2.1 KB a point, plus the first touch of the tables' pages. Without the flag create costs what it did.
  *
  * Checks, in tmk_curve_eval's order: n == 0 (nout == 0) -> TMK_OK whatever else; NULL curve, u,
  * s or out -> TMK_ERR_NULL; a curve without the flag -> TMK_ERR_INVALID; (sample_by_length)
