@@ -40,8 +40,9 @@
  * kernels' arclen_stage (kernel_abi.h; tmk_build_kernels picks the ISA) computes the speeds, the
  * coefficients and their tails' estimates, the length, the polynomials as stored, the inverse and
  * its errors at the check nodes, each product and sum rounded on its own, so the tables are the
- * same bits on every ISA; the decisions (coarse_ok, fine_ok, keep) stay here. A tree's kept pieces do not depend on the
- * order its tries run in (but for a segment past the budget), and they are emitted in u order.
+ * same bits on every ISA; the decisions (coarse_ok, fine_ok, keep) stay here. A tree's kept
+ * pieces do not depend on the order its tries run in (but for a segment past the budget), and they
+ * are emitted in u order.
  */
 
 enum { MV = 20, NV = MV + 1, NP = NV + 1, MC = MV / 2, NC = MC + 1, NCP = NC + 1, MAXDQ = 7 };
